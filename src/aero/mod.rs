@@ -1,0 +1,8 @@
+//! Aerodynamic matrices: per unit length (eqs. 1-3), per space-frame member
+//! (eqs. 4-6), and generalized over the modes (eq. 9).
+
+pub mod coefficients;
+pub mod member;
+pub mod system;
+
+pub use system::{AeroGroup, FlutterSystem, ModeProps, ShapeIntegrals};

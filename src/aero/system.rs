@@ -1,0 +1,157 @@
+//! The generalized flutter system of Namini et al. (1992), eq. 9:
+//! Mg ξ̈ + Dg ξ̇ + Kg ξ = ½ρU² (Ags ξ + (1/U) Agd ξ̇).
+//!
+//! The generalized aerodynamic matrices are linear in the derivatives, so
+//! they are stored as shape integrals ∫ φᵢᵃ φⱼᵇ dx (a, b ∈ {h, p, α}) per
+//! aerodynamic group (one derivative set and deck width), computed once;
+//! at each K they are combined with the 3×3 per-length coefficients of
+//! [`super::coefficients`]. For a space frame this equals Φᵀ A Φ with the
+//! member matrices of eqs. 5-6 (half the member load at each end is the
+//! trapezoid rule).
+
+use super::coefficients::per_length;
+use crate::derivatives::Source;
+
+/// One mode's structural properties.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeProps {
+    pub name: String,
+    /// Natural frequency in Hz.
+    pub frequency_hz: f64,
+    /// Mechanical damping ratio (fraction of critical).
+    pub damping_ratio: f64,
+    /// Generalized mass (units that go with the shape normalisation).
+    pub generalized_mass: f64,
+}
+
+impl ModeProps {
+    pub fn omega(&self) -> f64 {
+        2.0 * std::f64::consts::PI * self.frequency_hz
+    }
+    /// Generalized stiffness Kg = ω²Mg.
+    pub fn kg(&self) -> f64 {
+        self.omega().powi(2) * self.generalized_mass
+    }
+    /// Generalized viscous damping Dg = 2ζωMg.
+    pub fn dg(&self) -> f64 {
+        2.0 * self.damping_ratio * self.omega() * self.generalized_mass
+    }
+}
+
+/// ∫ φᵢᵃ φⱼᵇ dx for every pair of modes: `ab[a][b][i*m + j]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShapeIntegrals {
+    pub m: usize,
+    pub ab: [[Vec<f64>; 3]; 3],
+}
+
+impl ShapeIntegrals {
+    pub fn zeros(m: usize) -> Self {
+        let z = || vec![0.0; m * m];
+        ShapeIntegrals {
+            m,
+            ab: [[z(), z(), z()], [z(), z(), z()], [z(), z(), z()]],
+        }
+    }
+
+    /// Add w·(shape_i^a · shape_j^b) for one point with (h, p, α) values per mode.
+    pub fn add_point(&mut self, w: f64, shape: &[[f64; 3]]) {
+        let m = self.m;
+        for a in 0..3 {
+            for b in 0..3 {
+                let dst = &mut self.ab[a][b];
+                for i in 0..m {
+                    let si = w * shape[i][a];
+                    if si == 0.0 {
+                        continue;
+                    }
+                    for j in 0..m {
+                        dst[i * m + j] += si * shape[j][b];
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Members or deck portions that share one derivative set and one width.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroGroup {
+    /// Index into [`FlutterSystem::sets`].
+    pub set: usize,
+    /// Deck width of this portion in m (the B of eqs. 1-6).
+    pub width: f64,
+    pub integrals: ShapeIntegrals,
+}
+
+/// Everything the solvers need: the generalized equation of motion (eq. 9).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlutterSystem {
+    /// Reference deck width B in m; K = Bω/U.
+    pub b: f64,
+    /// Air density ρ in kg/m³.
+    pub rho: f64,
+    pub modes: Vec<ModeProps>,
+    pub sets: Vec<Source>,
+    pub set_names: Vec<String>,
+    pub groups: Vec<AeroGroup>,
+}
+
+/// Generalized aerodynamic matrices at one K, row-major m×m:
+/// generalized force = ½ρU² (qs ξ + (1/U) qd ξ̇) (eq. 9).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroMatrices {
+    pub qs: Vec<f64>,
+    pub qd: Vec<f64>,
+    /// True when some table was extrapolated at this K.
+    pub extrapolated: bool,
+}
+
+impl AeroMatrices {
+    pub fn zeros(m: usize) -> Self {
+        AeroMatrices {
+            qs: vec![0.0; m * m],
+            qd: vec![0.0; m * m],
+            extrapolated: false,
+        }
+    }
+}
+
+impl FlutterSystem {
+    pub fn m(&self) -> usize {
+        self.modes.len()
+    }
+
+    /// Generalized aerodynamic matrices at reduced frequency K = Bω/U
+    /// (B = reference width); a group of width Bg sees K·Bg/B.
+    pub fn aero_into(&self, k: f64, out: &mut AeroMatrices) {
+        out.qs.iter_mut().for_each(|x| *x = 0.0);
+        out.qd.iter_mut().for_each(|x| *x = 0.0);
+        out.extrapolated = false;
+        for g in &self.groups {
+            let kg = k * g.width / self.b;
+            let ev = self.sets[g.set].eval(kg);
+            out.extrapolated |= ev.extrapolated;
+            let (cs, cd) = per_length(&ev.values, kg, g.width);
+            for a in 0..3 {
+                for b in 0..3 {
+                    let (s, d) = (cs[a][b], cd[a][b]);
+                    if s == 0.0 && d == 0.0 {
+                        continue;
+                    }
+                    let src = &g.integrals.ab[a][b];
+                    for ((qs, qd), x) in out.qs.iter_mut().zip(out.qd.iter_mut()).zip(src) {
+                        *qs += s * x;
+                        *qd += d * x;
+                    }
+                }
+            }
+        }
+    }
+
+    pub fn aero(&self, k: f64) -> AeroMatrices {
+        let mut out = AeroMatrices::zeros(self.m());
+        self.aero_into(k, &mut out);
+        out
+    }
+}

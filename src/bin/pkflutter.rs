@@ -1,0 +1,88 @@
+//! `pkflutter CASE.json` (or `-` for standard input) prints the result JSON;
+//! `--csv` prints the pre- and postflutter curves instead.
+//! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
+//! path, the value and what was expected), 1 other failures.
+
+use std::io::Read;
+use std::process::ExitCode;
+
+const USAGE: &str =
+    "usage: pkflutter [--csv] CASE.json   (use - to read the case from standard input)
+
+Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
+and Scanlan's single-mode criterion. The case format is described in
+docs/case-format.md; examples are in examples/.";
+
+fn main() -> ExitCode {
+    let mut csv = false;
+    let mut file: Option<String> = None;
+    for arg in std::env::args().skip(1) {
+        match arg.as_str() {
+            "--csv" => csv = true,
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return ExitCode::SUCCESS;
+            }
+            "--version" => {
+                println!("pkflutter {}", env!("CARGO_PKG_VERSION"));
+                return ExitCode::SUCCESS;
+            }
+            other if other.starts_with("--") => {
+                eprintln!("pkflutter: unknown option {other}\n{USAGE}");
+                return ExitCode::from(2);
+            }
+            other if file.is_none() => file = Some(other.to_string()),
+            other => {
+                eprintln!("pkflutter: one case at a time (got a second argument {other})\n{USAGE}");
+                return ExitCode::from(2);
+            }
+        }
+    }
+    let Some(file) = file else {
+        eprintln!("{USAGE}");
+        return ExitCode::from(2);
+    };
+    let text = if file == "-" {
+        let mut s = String::new();
+        if let Err(e) = std::io::stdin().read_to_string(&mut s) {
+            eprintln!("pkflutter: cannot read standard input: {e}");
+            return ExitCode::from(1);
+        }
+        s
+    } else {
+        match std::fs::read_to_string(&file) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("pkflutter: cannot read {file}: {e}");
+                return ExitCode::from(1);
+            }
+        }
+    };
+    let case = match pkflutter::case::parse_case_text(&text) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("pkflutter: invalid case {file}:");
+            for p in &e.problems {
+                eprintln!("  {p}");
+            }
+            return ExitCode::from(2);
+        }
+    };
+    match pkflutter::analyze_case(&case) {
+        Ok(a) if csv => {
+            print!("{}", a.to_csv());
+            ExitCode::SUCCESS
+        }
+        Ok(a) => {
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&a.to_json()).expect("serializable")
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("pkflutter: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,187 @@
+//! The case: everything one flutter analysis needs, read from JSON
+//! (`docs/case-format.md`, `schema/case.schema.json`).
+//!
+//! Units: SI throughout (m, kg, s, rad, Hz) except where a field says
+//! otherwise (`wind.unit` may be `"km/h"`, incidence in degrees).
+
+pub mod parse;
+pub mod parse_structure;
+pub mod reader;
+
+use crate::derivatives::{Convention, Source};
+use crate::solver::Method;
+
+pub use parse::{parse_case, parse_case_text};
+
+/// Limits that keep a run interactive; larger inputs are rejected with a
+/// `too_large` error naming the field.
+pub mod limits {
+    pub const MAX_MODES: usize = 48;
+    pub const MAX_SPEEDS: usize = 20_000;
+    pub const MAX_STATIONS: usize = 100_000;
+    pub const MAX_MEMBERS: usize = 100_000;
+    pub const MAX_NODES: usize = 100_000;
+    pub const MAX_TABLE_ROWS: usize = 1_000;
+    pub const MAX_SETS: usize = 64;
+    pub const MAX_ANGLES: usize = 64;
+    pub const MAX_STAGES: usize = 32;
+}
+
+/// Speed unit of the wind range (and of `design_speed`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpeedUnit {
+    MetresPerSecond,
+    KilometresPerHour,
+}
+
+impl SpeedUnit {
+    /// Factor from this unit to m/s.
+    pub fn to_m_s(self) -> f64 {
+        match self {
+            SpeedUnit::MetresPerSecond => 1.0,
+            SpeedUnit::KilometresPerHour => 1.0 / 3.6,
+        }
+    }
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SpeedUnit::MetresPerSecond => "m/s",
+            SpeedUnit::KilometresPerHour => "km/h",
+        }
+    }
+}
+
+/// Wind-speed range, converted to m/s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wind {
+    pub u_min: f64,
+    pub u_max: f64,
+    pub u_step: f64,
+    /// The unit the user wrote (results are given in both).
+    pub unit: SpeedUnit,
+}
+
+/// Degree of freedom of a section-model mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dof {
+    Heave,
+    Sway,
+    Torsion,
+}
+
+impl Dof {
+    /// Index in (h, p, α).
+    pub fn index(self) -> usize {
+        match self {
+            Dof::Heave => 0,
+            Dof::Sway => 1,
+            Dof::Torsion => 2,
+        }
+    }
+}
+
+/// Name, natural frequency (Hz) and mechanical damping ratio of a mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeHeader {
+    pub name: String,
+    pub frequency_hz: f64,
+    pub damping_ratio: f64,
+}
+
+/// A section model per unit span: mass m (kg/m), mass moment of inertia
+/// I (kg·m²/m), one mode per DOF.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    pub mass: f64,
+    pub inertia: f64,
+    pub set: usize,
+    pub modes: Vec<(ModeHeader, Dof)>,
+}
+
+/// A mode of a modal model: shapes at the stations (m for heave down and sway
+/// downwind, rad for twist nose-up).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalMode {
+    pub header: ModeHeader,
+    pub generalized_mass: f64,
+    /// (h, p, α) at each station.
+    pub shape: Vec<[f64; 3]>,
+}
+
+/// A modal model: stations along the deck with mode shapes there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Modal {
+    pub stations: Vec<f64>,
+    /// Derivative set of each interval between consecutive stations.
+    pub interval_sets: Vec<usize>,
+    /// Deck width of each interval (m).
+    pub interval_widths: Vec<f64>,
+    pub modes: Vec<ModalMode>,
+}
+
+/// A space-frame deck member (Namini et al. 1992, Fig. 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Member {
+    pub i: usize,
+    pub j: usize,
+    pub width: f64,
+    pub set: usize,
+}
+
+/// A mode of a frame model: six DOFs per node in global axes
+/// (ux, uy, uz, rx, ry, rz), x along the span, y up, z lateral downwind.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameMode {
+    pub header: ModeHeader,
+    pub generalized_mass: f64,
+    pub shape: Vec<[f64; 6]>,
+}
+
+/// The paper's space-frame deck.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    pub nodes: Vec<[f64; 3]>,
+    pub members: Vec<Member>,
+    pub modes: Vec<FrameMode>,
+}
+
+/// One of the three structure kinds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Structure {
+    Section(Section),
+    Modal(Modal),
+    Frame(Frame),
+}
+
+/// One angle of incidence of a flutter profile (paper Fig. 12).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Incidence {
+    pub angle_deg: f64,
+    pub set: usize,
+}
+
+/// A construction stage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stage {
+    pub name: String,
+    pub structure: Structure,
+}
+
+/// A whole, validated case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    pub name: Option<String>,
+    /// ρ in kg/m³.
+    pub air_density: f64,
+    /// B in m: the reference width of K = Bω/U and of the derivatives.
+    pub deck_width: f64,
+    pub convention: Option<Convention>,
+    pub set_names: Vec<String>,
+    pub sets: Vec<Source>,
+    pub structure: Structure,
+    pub wind: Wind,
+    pub method: Method,
+    pub incidence: Vec<Incidence>,
+    /// Design wind speed in m/s.
+    pub design_speed: Option<f64>,
+    pub stages: Vec<Stage>,
+}

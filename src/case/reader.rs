@@ -1,0 +1,281 @@
+//! A small JSON reader that remembers where it is (JSON pointer) and collects
+//! every problem it meets, so that `validate` can list them all at once.
+
+use crate::error::{join, ErrorCode, Problem};
+use serde_json::{Map, Value};
+
+/// Largest magnitude accepted for any physical number. Beyond it a value is
+/// almost surely a paste error and would overflow squared terms.
+pub const MAX_MAGNITUDE: f64 = 1e15;
+
+/// The problems found so far.
+#[derive(Debug, Default)]
+pub struct Problems {
+    pub list: Vec<Problem>,
+}
+
+impl Problems {
+    pub fn push(&mut self, code: ErrorCode, path: impl Into<String>, message: impl Into<String>) {
+        self.list.push(Problem::new(code, path, message));
+    }
+    pub fn is_empty(&self) -> bool {
+        self.list.is_empty()
+    }
+}
+
+/// Short printable form of a JSON value for messages.
+pub fn show(v: &Value) -> String {
+    let s = v.to_string();
+    if s.chars().count() > 60 {
+        let cut: String = s.chars().take(57).collect();
+        format!("{cut}...")
+    } else {
+        s
+    }
+}
+
+/// Name of the JSON type of a value, for messages.
+pub fn type_name(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+/// What a number must satisfy.
+#[derive(Debug, Clone, Copy)]
+pub enum Range {
+    /// Any finite number within ±MAX_MAGNITUDE.
+    Finite,
+    /// Strictly positive.
+    Positive,
+    /// Zero or positive.
+    NonNegative,
+    /// Within [lo, hi].
+    Between(f64, f64),
+    /// Within [lo, hi).
+    BetweenExclusiveHigh(f64, f64),
+}
+
+impl Range {
+    fn check(self, x: f64) -> Result<(), String> {
+        let ok = match self {
+            Range::Finite => true,
+            Range::Positive => x > 0.0,
+            Range::NonNegative => x >= 0.0,
+            Range::Between(lo, hi) => x >= lo && x <= hi,
+            Range::BetweenExclusiveHigh(lo, hi) => x >= lo && x < hi,
+        };
+        if ok && x.abs() <= MAX_MAGNITUDE {
+            Ok(())
+        } else {
+            Err(match self {
+                Range::Finite => format!("a number of magnitude at most {MAX_MAGNITUDE:e}"),
+                Range::Positive => "a positive number".into(),
+                Range::NonNegative => "a number zero or greater".into(),
+                Range::Between(lo, hi) => format!("a number from {lo} to {hi}"),
+                Range::BetweenExclusiveHigh(lo, hi) => {
+                    format!("a number from {lo} up to (not including) {hi}")
+                }
+            })
+        }
+    }
+}
+
+/// Read a number at `path`, checking its range; `what` describes the field with
+/// its unit, e.g. "deck width B in m".
+pub fn number(p: &mut Problems, v: &Value, path: &str, what: &str, range: Range) -> Option<f64> {
+    match v.as_f64() {
+        Some(x) if v.is_number() => match range.check(x) {
+            Ok(()) => Some(x),
+            Err(expected) => {
+                p.push(
+                    ErrorCode::InvalidInput,
+                    path,
+                    format!("{what} is {}, expected {expected}", show(v)),
+                );
+                None
+            }
+        },
+        _ => {
+            p.push(
+                ErrorCode::InvalidInput,
+                path,
+                format!(
+                    "{what} is {} ({}), expected a number",
+                    show(v),
+                    type_name(v)
+                ),
+            );
+            None
+        }
+    }
+}
+
+/// Read an array of numbers; every element is checked with `range`.
+pub fn number_array(
+    p: &mut Problems,
+    v: &Value,
+    path: &str,
+    what: &str,
+    range: Range,
+) -> Option<Vec<f64>> {
+    let Some(items) = v.as_array() else {
+        p.push(
+            ErrorCode::InvalidInput,
+            path,
+            format!(
+                "{what} is {} ({}), expected an array of numbers",
+                show(v),
+                type_name(v)
+            ),
+        );
+        return None;
+    };
+    let before = p.list.len();
+    let out: Vec<f64> = items
+        .iter()
+        .enumerate()
+        .map(|(i, x)| number(p, x, &join(path, i), &format!("{what}[{i}]"), range).unwrap_or(0.0))
+        .collect();
+    (p.list.len() == before).then_some(out)
+}
+
+/// A JSON object being read, with its pointer.
+pub struct Obj<'a> {
+    pub map: &'a Map<String, Value>,
+    pub path: String,
+}
+
+impl<'a> Obj<'a> {
+    /// View `v` as an object with the given allowed keys; unknown keys are
+    /// reported (they are usually typos that would otherwise be ignored).
+    pub fn new(
+        p: &mut Problems,
+        v: &'a Value,
+        path: &str,
+        what: &str,
+        allowed: &[&str],
+    ) -> Option<Self> {
+        let Some(map) = v.as_object() else {
+            p.push(
+                ErrorCode::InvalidInput,
+                path,
+                format!(
+                    "{what} is {} ({}), expected an object",
+                    show(v),
+                    type_name(v)
+                ),
+            );
+            return None;
+        };
+        for key in map.keys() {
+            if !allowed.contains(&key.as_str()) {
+                p.push(
+                    ErrorCode::UnknownField,
+                    join(path, key),
+                    format!(
+                        "unknown field \"{key}\" in {what}; expected one of: {}",
+                        allowed.join(", ")
+                    ),
+                );
+            }
+        }
+        Some(Obj {
+            map,
+            path: path.to_string(),
+        })
+    }
+
+    pub fn path_of(&self, key: &str) -> String {
+        join(&self.path, key)
+    }
+
+    pub fn get(&self, key: &str) -> Option<&'a Value> {
+        self.map.get(key).filter(|v| !v.is_null())
+    }
+
+    pub fn has(&self, key: &str) -> bool {
+        self.get(key).is_some()
+    }
+
+    /// A required field.
+    pub fn req(&self, p: &mut Problems, key: &str, what: &str) -> Option<&'a Value> {
+        let v = self.get(key);
+        if v.is_none() {
+            p.push(
+                ErrorCode::MissingField,
+                self.path_of(key),
+                format!("{what} (\"{key}\") is required but missing"),
+            );
+        }
+        v
+    }
+
+    pub fn req_number(&self, p: &mut Problems, key: &str, what: &str, range: Range) -> Option<f64> {
+        let v = self.req(p, key, what)?;
+        number(p, v, &self.path_of(key), what, range)
+    }
+
+    /// An optional number with a default.
+    pub fn opt_number(
+        &self,
+        p: &mut Problems,
+        key: &str,
+        what: &str,
+        range: Range,
+        default: f64,
+    ) -> Option<f64> {
+        match self.get(key) {
+            None => Some(default),
+            Some(v) => number(p, v, &self.path_of(key), what, range),
+        }
+    }
+
+    pub fn opt_str(&self, p: &mut Problems, key: &str, what: &str) -> Option<Option<&'a str>> {
+        match self.get(key) {
+            None => Some(None),
+            Some(Value::String(s)) => Some(Some(s.as_str())),
+            Some(v) => {
+                p.push(
+                    ErrorCode::InvalidInput,
+                    self.path_of(key),
+                    format!(
+                        "{what} is {} ({}), expected a string",
+                        show(v),
+                        type_name(v)
+                    ),
+                );
+                None
+            }
+        }
+    }
+
+    pub fn req_str(&self, p: &mut Problems, key: &str, what: &str) -> Option<&'a str> {
+        self.req(p, key, what)?;
+        self.opt_str(p, key, what).flatten()
+    }
+
+    pub fn req_array(&self, p: &mut Problems, key: &str, what: &str) -> Option<&'a Vec<Value>> {
+        let v = self.req(p, key, what)?;
+        match v.as_array() {
+            Some(a) => Some(a),
+            None => {
+                p.push(
+                    ErrorCode::InvalidInput,
+                    self.path_of(key),
+                    format!(
+                        "{what} is {} ({}), expected an array",
+                        show(v),
+                        type_name(v)
+                    ),
+                );
+                None
+            }
+        }
+    }
+}

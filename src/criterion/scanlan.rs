@@ -1,0 +1,119 @@
+//! Scanlan's single-mode (damping-driven) flutter criterion (Namini et al.
+//! 1992, eqs. 27-29; Scanlan 1987; Scanlan & Jones 1990).
+//!
+//! Aerodynamic coupling between modes is ignored: mode i alone obeys
+//! Mg ξ̈ + (Dg − ½ρU·Agd_ii(K)) ξ̇ + (Kg − ½ρU²·Ags_ii(K)) ξ = 0,
+//! using the diagonal terms of the same generalized matrices as pK-F. Flutter
+//! is the lowest U where the net damping vanishes,
+//! Dg = ½ρU·Agd_ii(K)  (eq. 27; for a pure torsional mode
+//! A2*(K) G_α = 4Iζωᵢ/(ρB⁴ω) in `simiu-scanlan`),
+//! with the frequency from the stiffness balance
+//! ω² = (Kg − ½ρU²·Ags_ii(K))/Mg  (eq. 28) and K = Bω/U (eq. 29).
+//! For a single uncoupled mode this is exactly the pK-F condition at δ = 0.
+
+use crate::aero::FlutterSystem;
+
+/// Flutter of one mode by the criterion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScanlanPoint {
+    pub mode: usize,
+    /// m/s
+    pub velocity: f64,
+    /// Hz
+    pub frequency_hz: f64,
+}
+
+/// What the criterion predicts for one mode over a speed range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Outcome {
+    /// Net damping stays positive over the range.
+    None,
+    /// Net damping is already ≤ 0 at the lowest speed.
+    BelowRange,
+    /// Stiffness vanished (ω → 0) before any flutter: static divergence.
+    Divergence {
+        velocity: f64,
+    },
+    Flutter(ScanlanPoint),
+}
+
+/// Frequency ω (rad/s) of mode i alone at speed u, solving eq. 28 with
+/// K = Bω/U by fixed-point iteration from `start`. None when the stiffness
+/// vanishes.
+pub fn frequency(sys: &FlutterSystem, mode: usize, u: f64, start: f64) -> Option<f64> {
+    let m = sys.m();
+    let md = &sys.modes[mode];
+    let q = 0.5 * sys.rho * u * u;
+    let mut w = start;
+    for _ in 0..500 {
+        let k = sys.b * w / u;
+        let qs = sys.aero(k).qs[mode * m + mode];
+        let w2 = (md.kg() - q * qs) / md.generalized_mass;
+        if w2.is_nan() || w2 <= 0.0 {
+            return None;
+        }
+        let next = w2.sqrt();
+        // damped update keeps the iteration stable where Ags_ii varies fast
+        let next = 0.5 * (w + next);
+        if (next - w).abs() <= 1e-14 * next {
+            return Some(next);
+        }
+        w = next;
+    }
+    Some(w)
+}
+
+/// Net modal damping Dg − ½ρU·Agd_ii(K) at speed u and frequency ω.
+fn net_damping(sys: &FlutterSystem, mode: usize, u: f64, w: f64) -> f64 {
+    let m = sys.m();
+    let k = sys.b * w / u;
+    sys.modes[mode].dg() - 0.5 * sys.rho * u * sys.aero(k).qd[mode * m + mode]
+}
+
+/// The criterion for `mode` over `speeds` (m/s, increasing), the crossing
+/// refined by bisection to 1e-10 relative.
+pub fn single_mode(sys: &FlutterSystem, mode: usize, speeds: &[f64]) -> Outcome {
+    let mut w = sys.modes[mode].omega();
+    let mut prev: Option<(f64, f64, f64)> = None; // (u, w, net damping)
+    for &u in speeds {
+        let Some(wu) = frequency(sys, mode, u, w) else {
+            return Outcome::Divergence { velocity: u };
+        };
+        w = wu;
+        let g = net_damping(sys, mode, u, w);
+        match prev {
+            None if g <= 0.0 => return Outcome::BelowRange,
+            Some((ua, wa, ga)) if g <= 0.0 => {
+                return Outcome::Flutter(refine(sys, mode, (ua, wa, ga), (u, w)));
+            }
+            _ => {}
+        }
+        prev = Some((u, w, g));
+    }
+    Outcome::None
+}
+
+fn refine(
+    sys: &FlutterSystem,
+    mode: usize,
+    (mut a, mut wa, _): (f64, f64, f64),
+    (mut b, mut wb): (f64, f64),
+) -> ScanlanPoint {
+    for _ in 0..200 {
+        if b - a <= 1e-10 * b {
+            break;
+        }
+        let c = 0.5 * (a + b);
+        match frequency(sys, mode, c, wa) {
+            Some(wc) if net_damping(sys, mode, c, wc) > 0.0 => (a, wa) = (c, wc),
+            Some(wc) => (b, wb) = (c, wc),
+            None => (b, wb) = (c, wb),
+        }
+    }
+    let _ = wa;
+    ScanlanPoint {
+        mode,
+        velocity: b,
+        frequency_hz: wb / (2.0 * std::f64::consts::PI),
+    }
+}

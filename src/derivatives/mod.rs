@@ -1,0 +1,83 @@
+//! Flutter derivatives: where they come from (measured tables, Theodorsen's
+//! flat plate, quasi-steady theory) and the two conventions they are quoted in.
+//!
+//! Internally every derivative is held in the `simiu-scanlan` convention
+//! (forces referenced to ½ρU²B, 18 derivatives; method-notes §1). Heave h and
+//! lift L are positive downward, sway p and drag D positive downwind, twist α
+//! and moment M positive nose-up (Namini et al. 1992, Fig. 1 and eqs. 1-3).
+
+pub mod convention;
+pub mod quasi_steady;
+pub mod table;
+pub mod theodorsen;
+
+pub use convention::Convention;
+pub use quasi_steady::QuasiSteady;
+pub use table::Table;
+
+/// Names of the 18 derivatives in storage order: H1..H6, P1..P6, A1..A6.
+pub const NAMES: [&str; 18] = [
+    "H1", "H2", "H3", "H4", "H5", "H6", "P1", "P2", "P3", "P4", "P5", "P6", "A1", "A2", "A3", "A4",
+    "A5", "A6",
+];
+
+/// Index of a derivative name (`"A2"` → 13), or None.
+pub fn index_of(name: &str) -> Option<usize> {
+    NAMES.iter().position(|n| *n == name)
+}
+
+/// The 18 derivative values at one reduced frequency, `simiu-scanlan`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Values(pub [f64; 18]);
+
+impl Values {
+    pub fn get(&self, name: &str) -> f64 {
+        index_of(name).map(|i| self.0[i]).unwrap_or(0.0)
+    }
+}
+
+/// Where a derivative set comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Source {
+    /// Tabulated against reduced velocity U/(NB), linear inter- and
+    /// extrapolation as in the paper's program LEAF.
+    Table(Box<Table>),
+    /// Theodorsen's thin flat plate, computed exactly at any K.
+    Theodorsen,
+    /// Quasi-steady theory from static coefficients.
+    QuasiSteady(QuasiSteady),
+}
+
+/// Derivatives evaluated at one reduced frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluated {
+    pub values: Values,
+    /// True when a table was extrapolated beyond its reduced-velocity range.
+    pub extrapolated: bool,
+}
+
+impl Source {
+    /// Evaluate all 18 derivatives (`simiu-scanlan`) at reduced frequency
+    /// K = Bω/U > 0.
+    pub fn eval(&self, k: f64) -> Evaluated {
+        match self {
+            Source::Table(t) => t.eval(k),
+            Source::Theodorsen => Evaluated {
+                values: theodorsen::derivatives(k),
+                extrapolated: false,
+            },
+            Source::QuasiSteady(q) => Evaluated {
+                values: q.derivatives(k),
+                extrapolated: false,
+            },
+        }
+    }
+
+    /// Reduced-velocity range covered by data, if the source is a table.
+    pub fn table_range(&self) -> Option<(f64, f64)> {
+        match self {
+            Source::Table(t) => Some(t.range()),
+            _ => None,
+        }
+    }
+}

@@ -1,0 +1,58 @@
+//! Tabulated flutter derivatives with linear inter- and extrapolation in
+//! reduced velocity U/(NB) = 2π/K, as the paper's program LEAF did
+//! (Namini et al. 1992, "pK-F method", step 7).
+
+use super::{Evaluated, Values};
+
+/// A derivative table, stored in `simiu-scanlan` convention.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// Strictly increasing reduced velocities U/(NB), at least two.
+    pub reduced_velocity: Vec<f64>,
+    /// One column per derivative (storage order of `NAMES`); `None` = zero.
+    pub columns: [Option<Vec<f64>>; 18],
+}
+
+impl Table {
+    /// (lowest, highest) tabulated reduced velocity.
+    pub fn range(&self) -> (f64, f64) {
+        (
+            self.reduced_velocity[0],
+            *self
+                .reduced_velocity
+                .last()
+                .expect("validated: two rows or more"),
+        )
+    }
+
+    /// Segment index i and weight t so that the value is (1-t)·y[i] + t·y[i+1];
+    /// t < 0 or t > 1 means extrapolation.
+    pub fn locate(&self, vr: f64) -> (usize, f64) {
+        let x = &self.reduced_velocity;
+        let n = x.len();
+        let i = match x.partition_point(|&xi| xi <= vr) {
+            0 => 0,
+            j if j >= n => n - 2,
+            j => j - 1,
+        };
+        let t = (vr - x[i]) / (x[i + 1] - x[i]);
+        (i, t)
+    }
+
+    /// All derivatives at reduced frequency K (`simiu-scanlan`).
+    pub fn eval(&self, k: f64) -> Evaluated {
+        let vr = 2.0 * std::f64::consts::PI / k;
+        let (i, t) = self.locate(vr);
+        let mut values = [0.0; 18];
+        for (out, col) in values.iter_mut().zip(self.columns.iter()) {
+            if let Some(y) = col {
+                *out = (1.0 - t) * y[i] + t * y[i + 1];
+            }
+        }
+        let (lo, hi) = self.range();
+        Evaluated {
+            values: Values(values),
+            extrapolated: vr < lo || vr > hi,
+        }
+    }
+}

@@ -1,0 +1,29 @@
+//! # pkflutter
+//!
+//! Flutter velocity of cable-suspended bridges by the pK-F method of Namini,
+//! Albrecht & Bosch (1992), "Finite element-based flutter analysis of
+//! cable-suspended bridges", J. Struct. Eng. 118(6), 1509-1526, with
+//! Scanlan's single-mode criterion beside it.
+//!
+//! The crate is plain Rust: [`analysis::analyze`] takes a case (JSON, see
+//! `docs/case-format.md`) and returns the result JSON. The WebAssembly
+//! binding lives in one module, `wasm`, compiled only for `wasm32`.
+//!
+//! Layout: [`derivatives`] (tables, Theodorsen, quasi-steady, conventions) →
+//! [`case`] (reading and validating input) → [`structure`] (section, modal,
+//! frame → generalized system) → [`aero`] (eqs. 1-9) → [`solver`] (pK-F,
+//! eigen, oracle) and [`criterion`] (Scanlan, Selberg) → [`analysis`] →
+//! [`result`].
+
+pub mod aero;
+pub mod analysis;
+pub mod case;
+pub mod criterion;
+pub mod derivatives;
+pub mod error;
+pub mod result;
+pub mod solver;
+pub mod structure;
+
+pub use analysis::{analyze, analyze_case};
+pub use error::{Error, ErrorCode, Problem};

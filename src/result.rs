@@ -1,0 +1,172 @@
+//! The result document (JSON) and its CSV form. Field names are a fixed
+//! contract shared by the command-line program, the JS API and the page.
+
+use serde::Serialize;
+
+/// Speeds are reported in m/s and km/h.
+pub fn km_h(u: f64) -> f64 {
+    u * 3.6
+}
+
+/// The flutter point: the lowest speed where some mode's δ crosses zero.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Flutter {
+    pub velocity_m_s: f64,
+    pub velocity_km_h: f64,
+    pub frequency_hz: f64,
+    /// U/(N·B) at flutter, N the flutter frequency.
+    pub reduced_velocity: f64,
+    /// Reduced frequency K = Bω/U at flutter.
+    pub reduced_frequency: f64,
+    /// Name of the critical mode.
+    pub mode: String,
+    /// "damping-driven" or "stiffness-driven".
+    pub kind: &'static str,
+}
+
+/// Pre- and postflutter curves of one mode (paper Figs. 13-16). Points that
+/// did not converge are left out (and reported in `warnings`).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct Curve {
+    pub velocity_m_s: Vec<f64>,
+    /// The paper's "logarithmic decrement" δ = Re p / Im p (growth per radian).
+    pub delta: Vec<f64>,
+    /// ζ = −δ/√(1+δ²); negative means unstable.
+    pub damping_ratio: Vec<f64>,
+    pub frequency_hz: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ModeResult {
+    pub name: String,
+    pub natural_frequency_hz: f64,
+    /// Mechanical damping ratio as given.
+    pub mechanical_damping_ratio: f64,
+    pub generalized_mass: f64,
+    pub curve: Curve,
+}
+
+/// Scanlan's single-mode criterion for one mode.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Scanlan {
+    pub mode: String,
+    pub velocity_m_s: f64,
+    pub velocity_km_h: f64,
+    pub frequency_hz: f64,
+}
+
+/// Something the user should know about the result.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Warning {
+    pub code: &'static str,
+    pub message: String,
+    /// JSON pointer to the input it concerns, when there is one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub path: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub velocity_m_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mode: Option<String>,
+}
+
+/// The analysis of one structure with one derivative assignment.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct StructureResult {
+    pub flutter: Option<Flutter>,
+    pub modes: Vec<ModeResult>,
+    /// One entry per mode, in mode order; null where the criterion predicts
+    /// no flutter in the range.
+    pub scanlan: Vec<Option<Scanlan>>,
+}
+
+/// One angle of a flutter profile (paper Fig. 12, Table 2).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ProfilePoint {
+    pub angle_deg: f64,
+    pub derivatives: String,
+    pub flutter: Option<Flutter>,
+    pub scanlan: Vec<Option<Scanlan>>,
+    /// Flutter speed / design speed, when a design speed is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub margin: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct StageResult {
+    pub name: String,
+    #[serde(flatten)]
+    pub result: StructureResult,
+}
+
+/// The whole result document.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Analysis {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub method: &'static str,
+    /// Convention the input tables were given in (null if no table).
+    pub derivative_convention: Option<&'static str>,
+    pub air_density: f64,
+    pub deck_width: f64,
+    /// The swept range in m/s.
+    pub wind_m_s: [f64; 3],
+    #[serde(flatten)]
+    pub main: StructureResult,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub profile: Option<Vec<ProfilePoint>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design_speed_m_s: Option<f64>,
+    /// Lowest flutter speed (main and profile) / design speed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub margin: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stages: Option<Vec<StageResult>>,
+    pub warnings: Vec<Warning>,
+    /// pkflutter version that computed this.
+    pub version: &'static str,
+}
+
+impl Analysis {
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::to_value(self).expect("result holds only finite numbers and strings")
+    }
+
+    /// The curves as CSV: one row per mode and speed, grouped by structure
+    /// (main, then each angle is not repeated: profiles have no curves).
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from(
+            "structure,mode,velocity_m_s,velocity_km_h,delta,damping_ratio,frequency_hz\n",
+        );
+        let mut push = |label: &str, r: &StructureResult| {
+            for m in &r.modes {
+                let c = &m.curve;
+                for k in 0..c.velocity_m_s.len() {
+                    out.push_str(&format!(
+                        "{},{},{},{},{},{},{}\n",
+                        csv_field(label),
+                        csv_field(&m.name),
+                        c.velocity_m_s[k],
+                        km_h(c.velocity_m_s[k]),
+                        c.delta[k],
+                        c.damping_ratio[k],
+                        c.frequency_hz[k]
+                    ));
+                }
+            }
+        };
+        push("main", &self.main);
+        for s in self.stages.iter().flatten() {
+            push(&s.name, &s.result);
+        }
+        out
+    }
+}
+
+/// Quote a CSV field when it needs it (RFC 4180).
+pub fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}

@@ -1,0 +1,69 @@
+//! The pK-F determinant iteration (Namini et al. 1992, steps 6-12, eq. 19).
+
+use super::determinant::{flutter_determinant, Workspace};
+use super::{PointFailure, PointSolver};
+use crate::aero::FlutterSystem;
+use num_complex::Complex64;
+
+/// Secant iteration on the normalised flutter determinant, K = Im p updated at
+/// every step (step 11: "the next K1 corresponds to the previous Im(p2)").
+#[derive(Debug, Clone)]
+pub struct PkfSolver {
+    ws: Workspace,
+    /// Converged when |p_new − p_old| ≤ tol·|p_new|.
+    pub tol: f64,
+    pub max_iterations: usize,
+}
+
+impl PkfSolver {
+    pub fn new(m: usize) -> Self {
+        PkfSolver {
+            ws: Workspace::new(m),
+            tol: 1e-12,
+            max_iterations: 200,
+        }
+    }
+}
+
+impl PointSolver for PkfSolver {
+    fn solve(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        _mode: usize,
+        p1: Complex64,
+        p2: Complex64,
+    ) -> Result<Complex64, PointFailure> {
+        let (mut p1, mut p2) = (p1, p2);
+        let mut f1 = flutter_determinant(sys, u, p1, &mut self.ws);
+        let mut f2 = flutter_determinant(sys, u, p2, &mut self.ws);
+        for it in 0..self.max_iterations {
+            let den = f2 - f1;
+            if den.norm() == 0.0 || !den.is_finite() {
+                return if (p2 - p1).norm() <= 1e3 * self.tol * p2.norm() {
+                    Ok(p2)
+                } else {
+                    Err(PointFailure::NoConvergence { iterations: it })
+                };
+            }
+            // eq. 19: linear root predictor through (p1, F1) and (p2, F2)
+            let p3 = (p1 * f2 - p2 * f1) / den;
+            if !p3.is_finite() {
+                return Err(PointFailure::NoConvergence { iterations: it });
+            }
+            if p3.im <= 0.0 {
+                return Err(PointFailure::FrequencyCollapsed);
+            }
+            p1 = p2;
+            f1 = f2;
+            p2 = p3;
+            f2 = flutter_determinant(sys, u, p2, &mut self.ws);
+            if (p2 - p1).norm() <= self.tol * p2.norm() || f2.norm() == 0.0 {
+                return Ok(p2);
+            }
+        }
+        Err(PointFailure::NoConvergence {
+            iterations: self.max_iterations,
+        })
+    }
+}

@@ -1,0 +1,76 @@
+//! From a structure description to the generalized system of eq. 9:
+//! generalized masses, damping and stiffness (step 1) and the shape integrals
+//! behind the generalized aerodynamic matrices (step 2).
+
+pub mod frame;
+pub mod modal;
+pub mod section;
+
+use crate::aero::{AeroGroup, FlutterSystem, ModeProps, ShapeIntegrals};
+use crate::case::{Case, ModeHeader, Structure};
+
+/// Collects shape-integral contributions per (derivative set, width).
+pub struct GroupBuilder {
+    m: usize,
+    set_override: Option<usize>,
+    groups: Vec<AeroGroup>,
+}
+
+impl GroupBuilder {
+    pub fn new(m: usize, set_override: Option<usize>) -> Self {
+        GroupBuilder {
+            m,
+            set_override,
+            groups: Vec::new(),
+        }
+    }
+
+    /// The group for derivative set `set` and deck width `width`.
+    pub fn group(&mut self, set: usize, width: f64) -> &mut ShapeIntegrals {
+        let set = self.set_override.unwrap_or(set);
+        let pos = self
+            .groups
+            .iter()
+            .position(|g| g.set == set && g.width == width);
+        let idx = pos.unwrap_or_else(|| {
+            self.groups.push(AeroGroup {
+                set,
+                width,
+                integrals: ShapeIntegrals::zeros(self.m),
+            });
+            self.groups.len() - 1
+        });
+        &mut self.groups[idx].integrals
+    }
+
+    pub fn finish(self) -> Vec<AeroGroup> {
+        self.groups
+    }
+}
+
+fn props(h: &ModeHeader, generalized_mass: f64) -> ModeProps {
+    ModeProps {
+        name: h.name.clone(),
+        frequency_hz: h.frequency_hz,
+        damping_ratio: h.damping_ratio,
+        generalized_mass,
+    }
+}
+
+/// Build the generalized system of `structure` with the case's air and sets.
+/// `set_override` replaces every derivative set (one angle of incidence).
+pub fn build(case: &Case, structure: &Structure, set_override: Option<usize>) -> FlutterSystem {
+    let (modes, groups) = match structure {
+        Structure::Section(s) => section::build(s, case.deck_width, set_override),
+        Structure::Modal(m) => modal::build(m, set_override),
+        Structure::Frame(f) => frame::build(f, set_override),
+    };
+    FlutterSystem {
+        b: case.deck_width,
+        rho: case.air_density,
+        modes,
+        sets: case.sets.clone(),
+        set_names: case.set_names.clone(),
+        groups,
+    }
+}
