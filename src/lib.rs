@@ -17,10 +17,12 @@
 
 pub mod aero;
 pub mod analysis;
+pub mod api;
 pub mod case;
 pub mod criterion;
 pub mod derivatives;
 pub mod error;
+pub mod io;
 pub mod result;
 pub mod solver;
 pub mod structure;

@@ -1,0 +1,119 @@
+//! JSON-in, JSON-out entry points shared by the command-line program and the
+//! WebAssembly binding (which only converts JS values to and from these).
+
+use crate::case::parse::parse_table;
+use crate::case::parse_case;
+use crate::case::reader::{number_array, Problems, Range};
+use crate::criterion::scanlan::{self, Outcome};
+use crate::derivatives::{theodorsen, Convention, NAMES};
+use crate::error::{Error, ErrorCode, Problem};
+use crate::result::km_h;
+use crate::solver::sweep;
+use crate::structure;
+use serde_json::{json, Map, Value};
+
+pub use crate::analysis::analyze;
+
+/// Every problem of a case; empty when it is valid.
+pub fn validate(v: &Value) -> Vec<Problem> {
+    match parse_case(v) {
+        Ok(_) => Vec::new(),
+        Err(e) => e.problems,
+    }
+}
+
+fn convention_arg(s: &str, path: &str) -> Result<Convention, Error> {
+    Convention::parse(s).ok_or_else(|| {
+        Error::one(
+            ErrorCode::InvalidInput,
+            path,
+            format!("convention \"{s}\" is unknown; expected \"namini1992\" or \"simiu-scanlan\""),
+        )
+    })
+}
+
+/// Theodorsen flat-plate derivatives tabulated at the given reduced
+/// velocities U/(NB), as a case-format table in `convention`. In
+/// `namini1992` only the paper's nine derivatives exist, so H4* and A4* are
+/// left out there.
+pub fn theodorsen_table(reduced_velocities: &Value, convention: &str) -> Result<Value, Error> {
+    let conv = convention_arg(convention, "/convention")?;
+    let mut p = Problems::default();
+    let rv = number_array(
+        &mut p,
+        reduced_velocities,
+        "/reduced_velocities",
+        "reduced velocity U/(NB)",
+        Range::Between(1e-3, 1e4),
+    );
+    let Some(rv) = rv.filter(|_| p.is_empty()) else {
+        return Err(Error { problems: p.list });
+    };
+    let mut out = Map::new();
+    out.insert("reduced_velocity".into(), json!(rv));
+    for (idx, name) in NAMES.iter().enumerate() {
+        let col: Vec<f64> = rv
+            .iter()
+            .map(|vr| theodorsen::derivatives(2.0 * std::f64::consts::PI / vr).0[idx])
+            .map(|x| Convention::SimiuScanlan.convert(conv, x))
+            .collect();
+        if conv.defines(name) && col.iter().any(|x| *x != 0.0) {
+            out.insert((*name).into(), json!(col));
+        }
+    }
+    Ok(Value::Object(out))
+}
+
+/// Convert a case-format table between conventions. A derivative that the
+/// target convention lacks (H4*-H6*, P4*-P6*, A4*-A6* in `namini1992`) is an
+/// error when it is non-zero, never silently dropped.
+pub fn convert_table(table: &Value, from: &str, to: &str) -> Result<Value, Error> {
+    let from_c = convention_arg(from, "/from")?;
+    let to_c = convention_arg(to, "/to")?;
+    let mut p = Problems::default();
+    let t = parse_table(&mut p, table, "", from_c);
+    let Some(t) = t.filter(|_| p.is_empty()) else {
+        return Err(Error { problems: p.list });
+    };
+    let mut out = Map::new();
+    out.insert("reduced_velocity".into(), json!(t.reduced_velocity));
+    for (idx, name) in NAMES.iter().enumerate() {
+        let Some(col) = &t.columns[idx] else { continue };
+        if !to_c.defines(name) {
+            if col.iter().any(|x| *x != 0.0) {
+                return Err(Error::one(
+                    ErrorCode::InvalidInput,
+                    format!("/{name}"),
+                    format!("derivative {name} is non-zero but the {} convention has no {name}; keep the table in simiu-scanlan", to_c.as_str()),
+                ));
+            }
+            continue;
+        }
+        let v: Vec<f64> = col
+            .iter()
+            .map(|x| Convention::SimiuScanlan.convert(to_c, *x))
+            .collect();
+        out.insert((*name).into(), json!(v));
+    }
+    Ok(Value::Object(out))
+}
+
+/// Scanlan's single-mode criterion alone (no pK-F sweep), per mode of the
+/// main structure: `[{mode, velocity_m_s, velocity_km_h, frequency_hz} | null]`.
+pub fn scanlan_criterion(v: &Value) -> Result<Value, Error> {
+    let case = parse_case(v)?;
+    let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+    let sys = structure::build(&case, &case.structure, None);
+    let out: Vec<Value> = (0..sys.m())
+        .map(|i| match scanlan::single_mode(&sys, i, &speeds) {
+            Outcome::Flutter(s) => json!({
+                "mode": sys.modes[i].name,
+                "velocity_m_s": s.velocity,
+                "velocity_km_h": km_h(s.velocity),
+                "frequency_hz": s.frequency_hz,
+            }),
+            _ => Value::Null,
+        })
+        .collect();
+    Ok(Value::Array(out))
+}

@@ -1,0 +1,1332 @@
+//! Flutter-derivative tables as text: pasted from a spreadsheet (Excel,
+//! LibreOffice, Google Sheets copy tab-separated text) or read from a CSV/TSV
+//! file.
+//!
+//! [`parse_table`] turns such text into a [`ParsedTable`], whose
+//! [`ParsedTable::to_json`] is the table object of the case format,
+//! `{"reduced_velocity": [...], "H1": [...], "A2": [...], ...}`.
+//!
+//! # Format
+//!
+//! ```text
+//! # Deck section, wind tunnel 2024-03     <- comment lines are ignored
+//! U/NB    H1*     H4*     A2*     A3*     <- header row naming the columns
+//! 2       -0.52   0.10    -0.04   0.02    <- one row per reduced velocity
+//! 4       -1.60   0.21    -0.09   0.11
+//! 6       -2.90   0.40    -0.11   0.30
+//! ```
+//!
+//! * **Lines.** Blank lines and comment lines (first non-space characters
+//!   `#`, `//` or `%`) are ignored anywhere, also before the header. Lines
+//!   made only of delimiters (`;;;`, `,,,`, an empty spreadsheet row) count as
+//!   blank. A row that begins with a spreadsheet error value such as `#N/A`
+//!   or `#DIV/0!` is *not* taken for a comment: it is reported as an error. A
+//!   UTF-8 byte-order mark and `\n`, `\r\n` or `\r` line endings are accepted.
+//!   Line numbers in messages count every line of the text from 1, including
+//!   comments and blank lines.
+//! * **Header.** The first line that is neither blank nor a comment names the
+//!   columns, in any order. Names are case-insensitive and trimmed:
+//!   - reduced velocity U/(NB) (required, exactly once): `U/NB`, `U/(NB)`,
+//!     `U/(N B)`, `Ur`, `Vr`, `reduced velocity`, `reduced_velocity`,
+//!     `reduced-velocity`;
+//!   - derivatives H1..H6, P1..P6, A1..A6 (at least one; each at most once),
+//!     written `A2`, `A2*`, `a2*`, `A_2`, `A_2*`, `A2star`, `A2^*` or `A*2`.
+//!
+//!   Any other name, an empty name between named columns, or two columns
+//!   meaning the same quantity (`H1` and `H1*`) is an error.
+//! * **Delimiter**, decided from the header row: tab if it contains a tab,
+//!   else semicolon if it contains one, else comma if it contains one, else
+//!   runs of spaces. With runs of spaces, the two-word names `reduced
+//!   velocity` and `U/(N B)` are still recognised. With tab, semicolon or
+//!   comma, a cell may be wrapped in double quotes (CSV style, `""` inside
+//!   for a quote) and spaces around cells are ignored.
+//! * **Rows.** Every data row holds one number per header column. Empty
+//!   cells at the end of a row beyond the header's columns (trailing
+//!   delimiters) are ignored; an empty cell within the columns, or a row with
+//!   fewer or more cells, is an error. At least two data rows are needed.
+//!   The reduced velocity must be positive and strictly increasing down the
+//!   table (no duplicates).
+//! * **Numbers.** Decimal numbers with an optional sign (`+`, `-` or the
+//!   Unicode minus `−`) and exponent (`1e-3`, `2.5E+2`). NaN and infinities
+//!   are rejected. *Decimal comma* (`0,25`): with tab, semicolon or space
+//!   delimiters it is detected automatically (any cell like `0,25` switches
+//!   it on, and then a cell with a decimal point is an error because it is
+//!   ambiguous) or set with [`TableTextOptions::decimal_comma`]; with comma
+//!   delimiters it is impossible. Thousands separators (`1.234,5`,
+//!   `1,234.5`) are not supported and are reported as such.
+//!
+//! # Errors
+//!
+//! Every problem has code [`ErrorCode::InvalidTable`] and a JSON-pointer-like
+//! `path`: `/header/{c}` for a header cell (0-based column index c),
+//! `/header` for the header as a whole, `/rows/{r}` for a data row and
+//! `/rows/{r}/{c}` for a cell (0-based data-row index r, counting only data
+//! rows; c counts all header columns, the reduced-velocity column included),
+//! `/rows` for the row count and the empty path for the whole text. Messages
+//! name the line, the column header, the cell text and what was expected,
+//! e.g. `line 5, column "A2*": "0.1x" is not a number (...)`. Problems are
+//! collected rather than stopping at the first; at most [`MAX_PROBLEMS`] are
+//! listed (the last then says how many there were). Header problems are
+//! reported without reading the rows.
+
+use serde_json::{Map, Value};
+
+use crate::derivatives::index_of;
+use crate::error::{join, Error, ErrorCode, Problem};
+
+/// Most problems listed in one [`Error`]; if there are more, the last entry
+/// says how many there were in total.
+pub const MAX_PROBLEMS: usize = 20;
+
+/// Accepted column names, for messages.
+const ACCEPTED: &str = "U/NB, U/(NB), U/(N B), Ur, Vr or reduced velocity \
+     (also reduced_velocity, reduced-velocity) for the reduced velocity, and \
+     H1..H6, P1..P6, A1..A6 for the derivatives, also written H1*, H_1, H*1 or \
+     H1star; names are case-insensitive";
+
+/// Accepted spellings of the reduced-velocity column (lower case, inner
+/// whitespace collapsed to one space).
+const REDUCED_VELOCITY_NAMES: [&str; 8] = [
+    "u/nb",
+    "u/(nb)",
+    "u/(n b)",
+    "ur",
+    "vr",
+    "reduced velocity",
+    "reduced_velocity",
+    "reduced-velocity",
+];
+
+/// Canonical name of the reduced-velocity column.
+const REDUCED_VELOCITY: &str = "reduced_velocity";
+
+/// Spreadsheet error values that may begin a data row (and must not be taken
+/// for a `#` comment).
+const SPREADSHEET_ERRORS: [&str; 10] = [
+    "#N/A",
+    "#DIV/0!",
+    "#VALUE!",
+    "#REF!",
+    "#NAME?",
+    "#NUM!",
+    "#NULL!",
+    "#SPILL!",
+    "#CALC!",
+    "#GETTING_DATA",
+];
+
+/// How to read the text.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct TableTextOptions {
+    /// `Some(true)`: numbers use a decimal comma (`0,25`); `Some(false)`: a
+    /// decimal point; `None`: detect from the cells (decimal comma only when
+    /// columns are not comma-separated).
+    pub decimal_comma: Option<bool>,
+}
+
+/// A table read from text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParsedTable {
+    /// Reduced velocities U/(NB), positive and strictly increasing, two or
+    /// more.
+    pub reduced_velocity: Vec<f64>,
+    /// Derivative columns by canonical name (`"H1"`, `"A2"`, ...) in the order
+    /// of the header, each as long as `reduced_velocity`.
+    pub columns: Vec<(String, Vec<f64>)>,
+    /// The column delimiter found: `'\t'`, `';'`, `','`, or `' '` for runs of
+    /// spaces.
+    pub delimiter: char,
+    /// Whether numbers were read with a decimal comma.
+    pub decimal_comma: bool,
+    /// Things the user may want to know that did not prevent reading (decimal
+    /// comma detected, comment lines skipped inside the table).
+    pub warnings: Vec<String>,
+}
+
+impl ParsedTable {
+    /// The table object of the case format:
+    /// `{"reduced_velocity": [...], "H1": [...], ...}`.
+    pub fn to_json(&self) -> Value {
+        let mut map = Map::new();
+        map.insert(
+            REDUCED_VELOCITY.to_string(),
+            Value::from(self.reduced_velocity.clone()),
+        );
+        for (name, values) in &self.columns {
+            map.insert(name.clone(), Value::from(values.clone()));
+        }
+        Value::Object(map)
+    }
+}
+
+/// Canonical name of a column header: `"reduced_velocity"` for the
+/// reduced-velocity column (`U/NB`, `Ur`, `reduced velocity`, ...), `"A2"`
+/// for `A2`, `a2*`, `A_2`, `A2star`, `A*2`, ...; `None` if not recognised.
+pub fn canonical_name(header: &str) -> Option<String> {
+    let lower = header
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .to_lowercase();
+    if lower.is_empty() {
+        return None;
+    }
+    if REDUCED_VELOCITY_NAMES.contains(&lower.as_str()) {
+        return Some(REDUCED_VELOCITY.to_string());
+    }
+    derivative_name(&lower)
+}
+
+/// `"a2*"` → `"A2"` (input lower-cased and trimmed).
+fn derivative_name(lower: &str) -> Option<String> {
+    let mut chars = lower.chars();
+    let letter = match chars.next()? {
+        'h' => 'H',
+        'p' => 'P',
+        'a' => 'A',
+        _ => return None,
+    };
+    let rest = chars.as_str();
+    let (star_before, rest) = if let Some(r) = rest.strip_prefix('*') {
+        (true, r)
+    } else if let Some(r) = rest.strip_prefix('_') {
+        (false, r)
+    } else {
+        (false, rest)
+    };
+    let mut chars = rest.chars();
+    let digit = chars.next()?;
+    if !('1'..='6').contains(&digit) {
+        return None;
+    }
+    let suffix = chars.as_str();
+    let suffix_ok = if star_before {
+        suffix.is_empty()
+    } else {
+        matches!(suffix, "" | "*" | "star" | "^*")
+    };
+    if !suffix_ok {
+        return None;
+    }
+    let name = format!("{letter}{digit}");
+    index_of(&name).map(|_| name)
+}
+
+/// Read a flutter-derivative table from spreadsheet or CSV/TSV text (format
+/// in the module documentation).
+pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable, Error> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let lines = split_lines(text);
+
+    let Some(header_index) = lines.iter().position(|l| !is_blank(l) && !is_comment(l)) else {
+        return Err(Error::one(
+            ErrorCode::InvalidTable,
+            "",
+            "no table found: the text is empty or holds only blank and comment lines; \
+             expected a header row naming the columns (e.g. U/NB, H1*, A2*) followed by \
+             at least two rows of numbers",
+        ));
+    };
+    let header_line = header_index + 1;
+    let delimiter = detect_delimiter(lines[header_index]);
+    if options.decimal_comma == Some(true) && delimiter == ',' {
+        return Err(Error::one(
+            ErrorCode::InvalidTable,
+            "/header",
+            format!(
+                "line {header_line}: a decimal comma was requested, but commas separate the \
+                 columns of the header; separate the columns with tabs or semicolons, or \
+                 use decimal points"
+            ),
+        ));
+    }
+    let header = header_cells(lines[header_index], delimiter);
+    if header.iter().all(|h| looks_numeric(h)) {
+        return Err(Error::one(
+            ErrorCode::InvalidTable,
+            "/header",
+            format!(
+                "line {header_line} should be the header row naming the columns, but it holds \
+                 numbers (\"{}\"); add a first row naming the columns, e.g. U/NB, H1*, A2*",
+                header[0]
+            ),
+        ));
+    }
+
+    let mut problems = Problems::default();
+    let names = read_header(&header, header_line, &mut problems);
+    if problems.total > 0 {
+        return Err(problems.into_error());
+    }
+    let vr_col = names
+        .iter()
+        .position(|n| n == REDUCED_VELOCITY)
+        .expect("checked by read_header");
+    let ncols = header.len();
+
+    // Data rows.
+    let mut rows: Vec<Row> = Vec::new();
+    let mut skipped_comments: Vec<usize> = Vec::new();
+    for (i, line) in lines.iter().enumerate().skip(header_index + 1) {
+        if is_blank(line) {
+            continue;
+        }
+        if is_comment(line) && !starts_with_spreadsheet_error(line) {
+            skipped_comments.push(i + 1);
+            continue;
+        }
+        let mut cells = split_cells(line, delimiter);
+        while cells.len() > ncols && cells.last().is_some_and(|c| c.is_empty()) {
+            cells.pop();
+        }
+        rows.push(Row { line: i + 1, cells });
+    }
+
+    // Decimal separator.
+    let comma_example = if delimiter == ',' {
+        None
+    } else {
+        rows.iter().find_map(|r| {
+            r.cells
+                .iter()
+                .find(|c| c.contains(',') && !c.contains('.'))
+                .map(|c| (r.line, c.clone()))
+        })
+    };
+    let decimal_comma = options.decimal_comma.unwrap_or(comma_example.is_some());
+    let mut warnings = Vec::new();
+    if options.decimal_comma.is_none() && decimal_comma {
+        if let Some((line, cell)) = &comma_example {
+            warnings.push(format!(
+                "numbers were read with a decimal comma, as cells such as \"{cell}\" \
+                 (line {line}) use one"
+            ));
+        }
+    }
+    if !skipped_comments.is_empty() {
+        let list = skipped_comments
+            .iter()
+            .map(|l| l.to_string())
+            .collect::<Vec<_>>()
+            .join(", ");
+        let (noun, verb) = if skipped_comments.len() == 1 {
+            ("line", "is a comment")
+        } else {
+            ("lines", "are comments")
+        };
+        warnings.push(format!(
+            "{noun} {list} after the header {verb} and {} skipped",
+            if skipped_comments.len() == 1 {
+                "was"
+            } else {
+                "were"
+            }
+        ));
+    }
+    let format = NumberFormat {
+        decimal_comma,
+        delimiter,
+        forced: options.decimal_comma,
+        comma_example,
+    };
+
+    // Cells.
+    let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(rows.len()); ncols];
+    let mut previous_vr: Option<(f64, usize, String)> = None;
+    for (r, row) in rows.iter().enumerate() {
+        let row_path = join("/rows", r);
+        if row.cells.len() != ncols {
+            problems.push(
+                row_path,
+                format!(
+                    "line {}: the row has {} cell{} but the header (line {header_line}) has {} \
+                     columns ({}); every row needs one value per column",
+                    row.line,
+                    row.cells.len(),
+                    if row.cells.len() == 1 { "" } else { "s" },
+                    ncols,
+                    header.join(", ")
+                ),
+            );
+            continue;
+        }
+        for (c, cell) in row.cells.iter().enumerate() {
+            let path = join(&row_path, c);
+            let at = format!("line {}, column \"{}\"", row.line, header[c]);
+            let v = match parse_number(cell, &format) {
+                Ok(v) => v,
+                Err(why) => {
+                    problems.push(path, format!("{at}: {why}"));
+                    continue;
+                }
+            };
+            values[c].push(v);
+            if c != vr_col {
+                continue;
+            }
+            if v <= 0.0 {
+                problems.push(
+                    path,
+                    format!("{at}: reduced velocity \"{cell}\" must be positive"),
+                );
+            } else if let Some((pv, pline, ptext)) = &previous_vr {
+                if v == *pv {
+                    problems.push(
+                        path,
+                        format!(
+                            "{at}: reduced velocity \"{cell}\" repeats the value \"{ptext}\" of \
+                             line {pline}; reduced velocities must increase strictly from row to \
+                             row (no duplicates)"
+                        ),
+                    );
+                } else if v < *pv {
+                    problems.push(
+                        path,
+                        format!(
+                            "{at}: reduced velocity \"{cell}\" is less than \"{ptext}\" on line \
+                             {pline}; reduced velocities must increase strictly from row to row \
+                             (sort the table by reduced velocity)"
+                        ),
+                    );
+                }
+            }
+            previous_vr = Some((v, row.line, cell.clone()));
+        }
+    }
+    if rows.len() < 2 {
+        problems.push(
+            "/rows".to_string(),
+            format!(
+                "the table has {} data row{} after the header (line {header_line}); at least 2 \
+                 are needed",
+                rows.len(),
+                if rows.len() == 1 { "" } else { "s" }
+            ),
+        );
+    }
+    if problems.total > 0 {
+        return Err(problems.into_error());
+    }
+
+    let mut reduced_velocity = Vec::new();
+    let mut columns = Vec::new();
+    for (c, (name, column)) in names.into_iter().zip(values).enumerate() {
+        if c == vr_col {
+            reduced_velocity = column;
+        } else {
+            columns.push((name, column));
+        }
+    }
+    Ok(ParsedTable {
+        reduced_velocity,
+        columns,
+        delimiter,
+        decimal_comma,
+        warnings,
+    })
+}
+
+/// One data row: its 1-based line number and its cells (trimmed, unquoted).
+struct Row {
+    line: usize,
+    cells: Vec<String>,
+}
+
+/// Problems collected so far, and how many there were in all.
+#[derive(Default)]
+struct Problems {
+    list: Vec<Problem>,
+    total: usize,
+}
+
+impl Problems {
+    fn push(&mut self, path: String, message: String) {
+        self.total += 1;
+        if self.list.len() < MAX_PROBLEMS {
+            self.list
+                .push(Problem::new(ErrorCode::InvalidTable, path, message));
+        }
+    }
+
+    fn into_error(mut self) -> Error {
+        if self.total > self.list.len() {
+            self.list.truncate(MAX_PROBLEMS - 1);
+            let shown = self.list.len();
+            self.list.push(Problem::new(
+                ErrorCode::InvalidTable,
+                "",
+                format!(
+                    "{} problems in the table in all; only the first {shown} are listed",
+                    self.total
+                ),
+            ));
+        }
+        Error {
+            problems: self.list,
+        }
+    }
+}
+
+/// Canonical names of the header cells; problems for unknown, empty and
+/// duplicate names and for a missing reduced-velocity or derivative column.
+fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -> Vec<String> {
+    let mut names: Vec<String> = Vec::with_capacity(header.len());
+    for (c, h) in header.iter().enumerate() {
+        let path = join("/header", c);
+        let number = c + 1;
+        let name = if h.is_empty() {
+            problems.push(
+                path,
+                format!(
+                    "line {header_line}, column {number}: the header cell is empty; every \
+                     column needs a name ({ACCEPTED})"
+                ),
+            );
+            String::new()
+        } else if let Some(name) = canonical_name(h) {
+            if let Some(first) = names.iter().position(|n| *n == name) {
+                let what = if name == REDUCED_VELOCITY {
+                    "the reduced velocity".to_string()
+                } else {
+                    name.clone()
+                };
+                problems.push(
+                    path,
+                    format!(
+                        "line {header_line}, column {number} \"{h}\" repeats column {} \"{}\" \
+                         (both are {what}); each column may appear only once",
+                        first + 1,
+                        header[first]
+                    ),
+                );
+                String::new()
+            } else {
+                name
+            }
+        } else {
+            problems.push(
+                path,
+                format!(
+                    "line {header_line}, column {number} \"{h}\" is not a known column name; \
+                     accepted: {ACCEPTED}"
+                ),
+            );
+            String::new()
+        };
+        names.push(name);
+    }
+    let header_ok = problems.total == 0;
+    if !names.iter().any(|n| n == REDUCED_VELOCITY) {
+        problems.push(
+            "/header".to_string(),
+            format!(
+                "line {header_line}: the header has no reduced-velocity column; name one U/NB, \
+                 U/(NB), U/(N B), Ur, Vr or reduced velocity"
+            ),
+        );
+    }
+    if header_ok && !names.iter().any(|n| !n.is_empty() && n != REDUCED_VELOCITY) {
+        problems.push(
+            "/header".to_string(),
+            format!(
+                "line {header_line}: the header has no derivative column; add at least one of \
+                 H1..H6, P1..P6, A1..A6"
+            ),
+        );
+    }
+    names
+}
+
+/// How numbers are written in this table.
+struct NumberFormat {
+    decimal_comma: bool,
+    delimiter: char,
+    /// The caller's choice, if any.
+    forced: Option<bool>,
+    /// A cell with a decimal comma and its line, if any.
+    comma_example: Option<(usize, String)>,
+}
+
+impl NumberFormat {
+    fn expected(&self) -> &'static str {
+        if self.decimal_comma {
+            "a number such as 0,25 or -1,5e-3"
+        } else {
+            "a number such as 0.25 or -1.5e-3"
+        }
+    }
+}
+
+/// Read one cell; on failure, a phrase naming the cell and what was expected.
+fn parse_number(cell: &str, format: &NumberFormat) -> Result<f64, String> {
+    let t = cell.trim();
+    if t.is_empty() {
+        return Err(format!("the cell is empty; expected {}", format.expected()));
+    }
+    if t.starts_with('#') {
+        return Err(format!(
+            "\"{t}\" is not a number but a spreadsheet error value; expected {}",
+            format.expected()
+        ));
+    }
+    let s: String = t
+        .chars()
+        .map(|ch| if ch == '\u{2212}' { '-' } else { ch })
+        .collect();
+    let commas = s.matches(',').count();
+    let points = s.matches('.').count();
+    if commas > 0 && points > 0 {
+        let comma_last = s.rfind(',') > s.rfind('.');
+        let fixed = if comma_last {
+            t.replace('.', "")
+        } else {
+            t.replace(',', "")
+        };
+        return Err(format!(
+            "\"{t}\" looks like a number with a thousands separator, which is not supported; \
+             write it without one (\"{fixed}\")"
+        ));
+    }
+    let normalized = if commas > 0 {
+        if !format.decimal_comma {
+            let why = if format.delimiter == ',' {
+                "a decimal comma cannot be used when commas separate the columns; use a \
+                 decimal point, or separate the columns with tabs or semicolons"
+            } else {
+                "reading decimal commas is switched off; use a decimal point"
+            };
+            return Err(format!("\"{t}\" is not a number ({why})"));
+        }
+        if commas > 1 {
+            return Err(format!(
+                "\"{t}\" is not a number (more than one comma; thousands separators are not \
+                 supported); expected {}",
+                format.expected()
+            ));
+        }
+        s.replace(',', ".")
+    } else if points > 0 && format.decimal_comma {
+        let why = match (&format.forced, &format.comma_example) {
+            (None, Some((line, example))) => {
+                format!("other cells use a decimal comma (\"{example}\" on line {line})")
+            }
+            _ => "a decimal comma was requested".to_string(),
+        };
+        return Err(format!(
+            "\"{t}\" has a decimal point but {why}; use one decimal separator throughout the \
+             table (thousands separators are not supported)"
+        ));
+    } else {
+        s
+    };
+    match normalized.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!(
+            "\"{t}\" is not a finite number; expected {}",
+            format.expected()
+        )),
+        Err(_) => Err(format!(
+            "\"{t}\" is not a number (expected {})",
+            format.expected()
+        )),
+    }
+}
+
+/// Split on `\n`, `\r\n` or a lone `\r`.
+fn split_lines(text: &str) -> Vec<&str> {
+    let bytes = text.as_bytes();
+    let mut lines = Vec::new();
+    let mut start = 0;
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'\n' => {
+                lines.push(&text[start..i]);
+                i += 1;
+                start = i;
+            }
+            b'\r' => {
+                lines.push(&text[start..i]);
+                i += 1;
+                if bytes.get(i) == Some(&b'\n') {
+                    i += 1;
+                }
+                start = i;
+            }
+            _ => i += 1,
+        }
+    }
+    if start < bytes.len() {
+        lines.push(&text[start..]);
+    }
+    lines
+}
+
+/// Empty, spaces only, or delimiters only (an empty spreadsheet row).
+fn is_blank(line: &str) -> bool {
+    line.chars()
+        .all(|c| c.is_whitespace() || c == ',' || c == ';')
+}
+
+fn is_comment(line: &str) -> bool {
+    let t = line.trim_start();
+    t.starts_with('#') || t.starts_with("//") || t.starts_with('%')
+}
+
+fn starts_with_spreadsheet_error(line: &str) -> bool {
+    let t = line.trim_start().to_uppercase();
+    SPREADSHEET_ERRORS.iter().any(|e| t.starts_with(e))
+}
+
+/// Tab if the header has a tab, else semicolon, else comma, else `' '`
+/// (runs of spaces).
+fn detect_delimiter(header: &str) -> char {
+    ['\t', ';', ',']
+        .into_iter()
+        .find(|d| header.contains(*d))
+        .unwrap_or(' ')
+}
+
+/// Header cells without trailing empty ones; with space delimiters the
+/// two-word names (`reduced velocity`, `U/(N B)`) are joined again.
+fn header_cells(line: &str, delimiter: char) -> Vec<String> {
+    let mut cells = split_cells(line, delimiter);
+    while cells.len() > 1 && cells.last().is_some_and(|c| c.is_empty()) {
+        cells.pop();
+    }
+    if delimiter != ' ' {
+        return cells;
+    }
+    let mut joined = Vec::with_capacity(cells.len());
+    let mut i = 0;
+    while i < cells.len() {
+        if canonical_name(&cells[i]).is_none() && i + 1 < cells.len() {
+            let two = format!("{} {}", cells[i], cells[i + 1]);
+            if canonical_name(&two).is_some() {
+                joined.push(two);
+                i += 2;
+                continue;
+            }
+        }
+        joined.push(cells[i].clone());
+        i += 1;
+    }
+    joined
+}
+
+/// Cells of one line, trimmed; with a character delimiter, a cell may be
+/// quoted CSV-style (`"…"`, `""` for a quote inside).
+fn split_cells(line: &str, delimiter: char) -> Vec<String> {
+    if delimiter == ' ' {
+        return line
+            .split_whitespace()
+            .map(|c| {
+                c.strip_prefix('"')
+                    .and_then(|c| c.strip_suffix('"'))
+                    .unwrap_or(c)
+                    .to_string()
+            })
+            .collect();
+    }
+    let mut cells = Vec::new();
+    let mut current = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(ch) = chars.next() {
+        if quoted {
+            if ch == '"' {
+                if chars.peek() == Some(&'"') {
+                    current.push('"');
+                    chars.next();
+                } else {
+                    quoted = false;
+                }
+            } else {
+                current.push(ch);
+            }
+        } else if ch == '"' && current.trim().is_empty() {
+            current.clear();
+            quoted = true;
+        } else if ch == delimiter {
+            cells.push(current.trim().to_string());
+            current.clear();
+        } else {
+            current.push(ch);
+        }
+    }
+    cells.push(current.trim().to_string());
+    cells
+}
+
+/// Whether a header cell is really a number (the header row is missing).
+fn looks_numeric(cell: &str) -> bool {
+    let s: String = cell
+        .chars()
+        .map(|ch| match ch {
+            '\u{2212}' => '-',
+            ',' => '.',
+            c => c,
+        })
+        .collect();
+    s.parse::<f64>().is_ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<ParsedTable, Error> {
+        parse_table(text, &TableTextOptions::default())
+    }
+
+    fn parse_err(text: &str) -> Error {
+        match parse(text) {
+            Ok(t) => panic!("expected an error, got {t:?}"),
+            Err(e) => e,
+        }
+    }
+
+    fn column<'a>(t: &'a ParsedTable, name: &str) -> &'a [f64] {
+        &t.columns
+            .iter()
+            .find(|(n, _)| n == name)
+            .unwrap_or_else(|| panic!("no column {name}"))
+            .1
+    }
+
+    fn names(t: &ParsedTable) -> Vec<&str> {
+        t.columns.iter().map(|(n, _)| n.as_str()).collect()
+    }
+
+    /// The only problem of an error, checked for code.
+    fn only(e: &Error) -> &Problem {
+        assert_eq!(e.problems.len(), 1, "{e}");
+        let p = e.first();
+        assert_eq!(p.code, ErrorCode::InvalidTable);
+        p
+    }
+
+    fn has(p: &Problem, parts: &[&str]) {
+        for part in parts {
+            assert!(
+                p.message.contains(part),
+                "message {:?} lacks {:?}",
+                p.message,
+                part
+            );
+        }
+    }
+
+    // ----- reading -----
+
+    #[test]
+    fn excel_tsv_with_bom_crlf_and_trailing_tabs() {
+        let text = "\u{feff}U/NB\tH1*\tA2*\t\r\n2\t-0.52\t-0.04\t\r\n4\t-1.6\t-0.09\t\r\n6\t-2.9\t0.11\t\r\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.delimiter, '\t');
+        assert!(!t.decimal_comma);
+        assert_eq!(t.reduced_velocity, vec![2.0, 4.0, 6.0]);
+        assert_eq!(names(&t), vec!["H1", "A2"]);
+        assert_eq!(column(&t, "H1"), &[-0.52, -1.6, -2.9]);
+        assert_eq!(column(&t, "A2"), &[-0.04, -0.09, 0.11]);
+        assert!(t.warnings.is_empty(), "{:?}", t.warnings);
+    }
+
+    #[test]
+    fn csv_with_several_columns() {
+        let text = "reduced_velocity,H1,H4,A1,A2,A3,P1\n1.5,-0.2,0.01,0.1,-0.02,0.01,0\n3,-0.9,0.05,0.3,-0.05,0.04,0.1\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.delimiter, ',');
+        assert!(!t.decimal_comma);
+        assert_eq!(t.reduced_velocity, vec![1.5, 3.0]);
+        assert_eq!(names(&t), vec!["H1", "H4", "A1", "A2", "A3", "P1"]);
+        assert_eq!(column(&t, "P1"), &[0.0, 0.1]);
+    }
+
+    #[test]
+    fn csv_with_quotes_and_spaces() {
+        let text = "\"U/(N B)\", \"H1*\" , \"A2*\"\n\"1.0\", -0.1 , \"0.2\"\n2.0,-0.3,0.4\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+        assert_eq!(column(&t, "H1"), &[-0.1, -0.3]);
+        assert_eq!(column(&t, "A2"), &[0.2, 0.4]);
+    }
+
+    #[test]
+    fn semicolon_with_decimal_comma() {
+        let text = "U/(NB);H1*;A2*\n2,5;\u{2212}0,1;0,05\n5;-1,25;1,5E-2\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.delimiter, ';');
+        assert!(t.decimal_comma);
+        assert_eq!(t.reduced_velocity, vec![2.5, 5.0]);
+        assert_eq!(column(&t, "H1"), &[-0.1, -1.25]);
+        assert_eq!(column(&t, "A2"), &[0.05, 0.015]);
+        assert_eq!(t.warnings.len(), 1);
+        assert!(t.warnings[0].contains("decimal comma"), "{:?}", t.warnings);
+        assert!(t.warnings[0].contains("line 2"), "{:?}", t.warnings);
+    }
+
+    #[test]
+    fn tab_with_decimal_comma() {
+        let text = "Ur\tA2\n1\t0,5\n2\t0,75\n";
+        let t = parse(text).unwrap();
+        assert!(t.decimal_comma);
+        assert_eq!(column(&t, "A2"), &[0.5, 0.75]);
+    }
+
+    #[test]
+    fn semicolon_with_decimal_point_is_not_decimal_comma() {
+        let text = "U/NB;H1\n1.5;0.1\n2.5;0.2;;\n;;\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.delimiter, ';');
+        assert!(!t.decimal_comma);
+        assert_eq!(t.reduced_velocity, vec![1.5, 2.5]);
+        assert!(t.warnings.is_empty());
+    }
+
+    #[test]
+    fn whitespace_delimited_with_two_word_names() {
+        let text = "  reduced velocity   H1*   A2*\n  1.0   -0.1   0.01\n  2.0   -0.4   0.02\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.delimiter, ' ');
+        assert_eq!(names(&t), vec!["H1", "A2"]);
+        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+
+        let t = parse("U/(N B) H1\n1 0,5\n2 0,6\n").unwrap();
+        assert_eq!(t.delimiter, ' ');
+        assert!(t.decimal_comma);
+        assert_eq!(column(&t, "H1"), &[0.5, 0.6]);
+    }
+
+    #[test]
+    fn comments_and_blank_lines() {
+        let text = "# deck section A\n// measured 2024\n% matlab style\n\n   \nU/NB\tH1*\n\n1\t0.1\n# 1.5\t0.15  (suspect point)\n\n2\t0.2\n  // note\n3\t0.3\n\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.reduced_velocity, vec![1.0, 2.0, 3.0]);
+        assert_eq!(column(&t, "H1"), &[0.1, 0.2, 0.3]);
+        assert_eq!(t.warnings.len(), 1, "{:?}", t.warnings);
+        assert!(t.warnings[0].contains("lines 9, 12"), "{:?}", t.warnings);
+    }
+
+    #[test]
+    fn old_mac_line_endings() {
+        let t = parse("U/NB,H1\r1,0.1\r2,0.2\r").unwrap();
+        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+    }
+
+    #[test]
+    fn reduced_velocity_column_anywhere() {
+        let t = parse("A2*\tH1*\tVr\n0.1\t1\t2\n0.2\t2\t4\n").unwrap();
+        assert_eq!(names(&t), vec!["A2", "H1"]);
+        assert_eq!(t.reduced_velocity, vec![2.0, 4.0]);
+        assert_eq!(column(&t, "A2"), &[0.1, 0.2]);
+        assert_eq!(column(&t, "H1"), &[1.0, 2.0]);
+    }
+
+    #[test]
+    fn number_forms() {
+        let text = "U/NB\tH1\tH2\tH3\tH4\n+1\t1e-3\t1E+2\t\u{2212}0.5\t-.5\n2.\t+2.5e1\t-1e\u{2212}2\t0\t-0\n";
+        let t = parse(text).unwrap();
+        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+        assert_eq!(column(&t, "H1"), &[1e-3, 25.0]);
+        assert_eq!(column(&t, "H2"), &[100.0, -0.01]);
+        assert_eq!(column(&t, "H3"), &[-0.5, 0.0]);
+        assert_eq!(column(&t, "H4"), &[-0.5, 0.0]);
+    }
+
+    #[test]
+    fn to_json_is_the_case_table_object() {
+        let t = parse("U/NB\tH1*\tA2*\n2\t-0.5\t0.1\n4\t-1.5\t0.25\n").unwrap();
+        let j = t.to_json();
+        assert_eq!(
+            j,
+            serde_json::json!({
+                "reduced_velocity": [2.0, 4.0],
+                "H1": [-0.5, -1.5],
+                "A2": [0.1, 0.25],
+            })
+        );
+        assert_eq!(j.as_object().unwrap().len(), 3);
+    }
+
+    #[test]
+    fn forced_decimal_comma_options() {
+        let comma = TableTextOptions {
+            decimal_comma: Some(true),
+        };
+        let point = TableTextOptions {
+            decimal_comma: Some(false),
+        };
+        // Forced on, no commas in the cells.
+        let t = parse_table("U/NB\tH1\n1\t2\n2\t3\n", &comma).unwrap();
+        assert!(t.decimal_comma);
+        assert!(t.warnings.is_empty());
+        // Forced on: decimal point is an error.
+        let e = parse_table("U/NB\tH1\n1\t2.5\n2\t3\n", &comma).unwrap_err();
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/0/1");
+        has(
+            p,
+            &["line 2", "\"H1\"", "\"2.5\"", "decimal point", "requested"],
+        );
+        // Forced on with comma-separated columns.
+        let e = parse_table("U/NB,H1\n1,2\n2,3\n", &comma).unwrap_err();
+        let p = only(&e);
+        assert_eq!(p.path, "/header");
+        has(p, &["line 1", "decimal comma", "tabs or semicolons"]);
+        // Forced off: a decimal comma is an error.
+        let e = parse_table("U/NB\tH1\n1\t0,5\n2\t3\n", &point).unwrap_err();
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/0/1");
+        has(p, &["line 2", "\"0,5\"", "is not a number", "switched off"]);
+        // Forced off with decimal points: fine.
+        let t = parse_table("U/NB;H1\n1;0.5\n2;3\n", &point).unwrap();
+        assert!(!t.decimal_comma);
+    }
+
+    // ----- canonical names -----
+
+    #[test]
+    fn canonical_names() {
+        for h in [
+            "U/NB",
+            "u/nb",
+            "U/(NB)",
+            "U/(N B)",
+            "u/(n  b)",
+            " Ur ",
+            "VR",
+            "reduced velocity",
+            "Reduced  Velocity",
+            "reduced_velocity",
+            "Reduced-Velocity",
+        ] {
+            assert_eq!(
+                canonical_name(h).as_deref(),
+                Some("reduced_velocity"),
+                "{h}"
+            );
+        }
+        for (h, want) in [
+            ("H1", "H1"),
+            ("H1*", "H1"),
+            ("h1*", "H1"),
+            ("H_1", "H1"),
+            ("H_1*", "H1"),
+            ("H1star", "H1"),
+            ("H1STAR", "H1"),
+            ("H*1", "H1"),
+            ("H1^*", "H1"),
+            ("A2*", "A2"),
+            (" a6 ", "A6"),
+            ("P3*", "P3"),
+            ("p_5", "P5"),
+            ("A*4", "A4"),
+        ] {
+            assert_eq!(canonical_name(h).as_deref(), Some(want), "{h}");
+        }
+        for h in [
+            "", "  ", "H", "H0", "H7", "H12", "B1", "Q2*", "H1**", "H*1*", "H_*1", "H 1", "U/N",
+            "U", "velocity", "K", "H1 star", "A2x", "*A2",
+        ] {
+            assert_eq!(canonical_name(h), None, "{h:?}");
+        }
+    }
+
+    // ----- header errors -----
+
+    #[test]
+    fn unknown_column() {
+        let e = parse_err("U/NB\tH1*\tQ2*\n1\t0.1\t0.2\n2\t0.2\t0.3\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header/2");
+        has(
+            p,
+            &[
+                "line 1",
+                "column 3",
+                "\"Q2*\"",
+                "not a known column name",
+                "U/NB",
+                "A1..A6",
+                "H1*",
+            ],
+        );
+    }
+
+    #[test]
+    fn unknown_columns_are_all_reported_with_header_line() {
+        let e = parse_err("# comment\nU/NB;H7;X;A2\n1;2;3;4\n");
+        assert_eq!(e.problems.len(), 2, "{e}");
+        assert_eq!(e.problems[0].path, "/header/1");
+        has(&e.problems[0], &["line 2", "column 2", "\"H7\""]);
+        assert_eq!(e.problems[1].path, "/header/2");
+        has(&e.problems[1], &["column 3", "\"X\""]);
+    }
+
+    #[test]
+    fn duplicate_columns() {
+        let e = parse_err("U/NB,H1,A2,H1*\n1,2,3,4\n2,3,4,5\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header/3");
+        has(
+            p,
+            &["column 4", "\"H1*\"", "column 2", "\"H1\"", "only once"],
+        );
+
+        let e = parse_err("Ur\tH1\tVr\n1\t2\t3\n2\t3\t4\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header/2");
+        has(p, &["\"Vr\"", "\"Ur\"", "reduced velocity"]);
+    }
+
+    #[test]
+    fn missing_reduced_velocity() {
+        let e = parse_err("H1\tA2\n1\t2\n2\t3\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header");
+        has(p, &["line 1", "no reduced-velocity column", "U/NB"]);
+    }
+
+    #[test]
+    fn missing_derivatives() {
+        let e = parse_err("U/NB\n1\n2\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header");
+        has(p, &["no derivative column"]);
+    }
+
+    #[test]
+    fn empty_header_cell() {
+        let e = parse_err("U/NB\t\tA2\n1\t2\t3\n2\t3\t4\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header/1");
+        has(p, &["column 2", "empty"]);
+    }
+
+    #[test]
+    fn header_missing_numbers_first() {
+        let e = parse_err("1\t0.1\t0.2\n2\t0.2\t0.3\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header");
+        has(p, &["line 1", "header", "numbers", "\"1\""]);
+    }
+
+    #[test]
+    fn empty_text() {
+        for text in [
+            "",
+            "\n\n",
+            "# only a comment\n// another\n",
+            "\u{feff}",
+            ";;;\n",
+        ] {
+            let e = parse_err(text);
+            let p = only(&e);
+            assert_eq!(p.path, "");
+            has(p, &["no table found"]);
+        }
+    }
+
+    // ----- row and cell errors -----
+
+    #[test]
+    fn not_a_number() {
+        let text = "# test\n\nU/NB\tH1*\tA2*\n1\t0.1\t0.2\n2\t0.2\t0.1x\n";
+        let e = parse_err(text);
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/1/2");
+        has(
+            p,
+            &["line 5, column \"A2*\": \"0.1x\" is not a number", "0.25"],
+        );
+    }
+
+    #[test]
+    fn row_with_wrong_cell_count() {
+        let e = parse_err("U/NB,H1,A2\n1,2,3\n2,3\n3,4,5,6\n4,5,6,,\n");
+        assert_eq!(e.problems.len(), 2, "{e}");
+        assert_eq!(e.problems[0].path, "/rows/1");
+        has(
+            &e.problems[0],
+            &["line 3", "2 cells", "3 columns", "U/NB, H1, A2"],
+        );
+        assert_eq!(e.problems[1].path, "/rows/2");
+        has(&e.problems[1], &["line 4", "4 cells"]);
+    }
+
+    #[test]
+    fn empty_cell_in_the_middle() {
+        let e = parse_err("U/NB\tH1*\tA2*\n1\t\t0.2\n2\t0.2\t\n3\t0.3\t0.4\n");
+        assert_eq!(e.problems.len(), 2, "{e}");
+        assert_eq!(e.problems[0].path, "/rows/0/1");
+        has(
+            &e.problems[0],
+            &["line 2, column \"H1*\"", "empty", "expected a number"],
+        );
+        assert_eq!(e.problems[1].path, "/rows/1/2");
+        has(&e.problems[1], &["line 3, column \"A2*\"", "empty"]);
+    }
+
+    #[test]
+    fn fewer_than_two_rows() {
+        let e = parse_err("U/NB\tH1\n1\t0.1\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/rows");
+        has(p, &["1 data row ", "at least 2"]);
+
+        let e = parse_err("U/NB\tH1\n# nothing\n\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/rows");
+        has(p, &["0 data rows"]);
+    }
+
+    #[test]
+    fn reduced_velocity_positive() {
+        let e = parse_err("U/NB\tH1\n0\t0.1\n-1\t0.2\n1\t0.3\n");
+        // 0, then -1 (not positive), then 1: only the positivity problems.
+        assert_eq!(e.problems.len(), 2, "{e}");
+        assert_eq!(e.problems[0].path, "/rows/0/0");
+        has(
+            &e.problems[0],
+            &["line 2, column \"U/NB\"", "\"0\"", "positive"],
+        );
+        assert_eq!(e.problems[1].path, "/rows/1/0");
+        has(&e.problems[1], &["line 3", "\"-1\"", "positive"]);
+    }
+
+    #[test]
+    fn reduced_velocity_increasing() {
+        let e = parse_err("H1;U/NB\n0.1;1\n0.2;3\n0.3;2\n0.4;4\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/2/1");
+        has(
+            p,
+            &[
+                "line 4, column \"U/NB\"",
+                "\"2\"",
+                "less than \"3\" on line 3",
+                "increase strictly",
+            ],
+        );
+    }
+
+    #[test]
+    fn reduced_velocity_duplicate() {
+        let e = parse_err("U/NB\tH1\n1\t0.1\n\n2.5\t0.2\n2.50\t0.3\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/2/0");
+        has(
+            p,
+            &["line 5", "\"2.50\"", "repeats", "line 4", "duplicates"],
+        );
+    }
+
+    #[test]
+    fn non_finite_numbers() {
+        let e = parse_err("U/NB\tH1\tH2\tH3\n1\tNaN\tinf\t-Infinity\n2\t1e400\t0\t0\n");
+        assert_eq!(e.problems.len(), 4, "{e}");
+        let paths: Vec<&str> = e.problems.iter().map(|p| p.path.as_str()).collect();
+        assert_eq!(
+            paths,
+            vec!["/rows/0/1", "/rows/0/2", "/rows/0/3", "/rows/1/1"]
+        );
+        for p in &e.problems {
+            has(p, &["not a finite number"]);
+        }
+        has(&e.problems[0], &["line 2, column \"H1\": \"NaN\""]);
+        has(&e.problems[3], &["\"1e400\""]);
+    }
+
+    #[test]
+    fn thousands_separators() {
+        let e = parse_err("U/NB;H1\n1;1.234,5\n2;0,5\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/0/1");
+        has(
+            p,
+            &[
+                "line 2",
+                "\"1.234,5\"",
+                "thousands separator",
+                "not supported",
+                "\"1234,5\"",
+            ],
+        );
+
+        let e = parse_err("U/NB,H1\n1,\"1,234.5\"\n2,0.5\n");
+        let p = only(&e);
+        has(p, &["\"1,234.5\"", "thousands separator", "\"1234.5\""]);
+
+        let e = parse_err("U/NB\tH1\n1\t1,234,567\n2\t0,5\n");
+        let p = only(&e);
+        has(p, &["\"1,234,567\"", "thousands"]);
+    }
+
+    #[test]
+    fn decimal_comma_in_comma_separated_file() {
+        let e = parse_err("U/NB,H1\n1,\"0,5\"\n2,0.5\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/0/1");
+        has(
+            p,
+            &["\"0,5\" is not a number", "commas separate the columns"],
+        );
+    }
+
+    #[test]
+    fn mixed_decimal_separators() {
+        let e = parse_err("U/NB;H1\n1;0,5\n2;0.5\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/rows/1/1");
+        has(
+            p,
+            &["line 3", "\"0.5\"", "decimal point", "\"0,5\" on line 2"],
+        );
+    }
+
+    #[test]
+    fn spreadsheet_error_row_is_not_a_comment() {
+        let e = parse_err("U/NB\tH1\n#N/A\t0.1\n1\t#DIV/0!\n2\t0.2\n");
+        assert_eq!(e.problems.len(), 2, "{e}");
+        assert_eq!(e.problems[0].path, "/rows/0/0");
+        has(&e.problems[0], &["line 2", "\"#N/A\"", "spreadsheet error"]);
+        assert_eq!(e.problems[1].path, "/rows/1/1");
+        has(&e.problems[1], &["line 3", "\"#DIV/0!\""]);
+    }
+
+    #[test]
+    fn problems_are_collected_and_capped() {
+        let mut text = String::from("U/NB\tH1\n");
+        for i in 1..=30 {
+            text.push_str(&format!("{i}\tx{i}\n"));
+        }
+        let e = parse_err(&text);
+        assert_eq!(e.problems.len(), MAX_PROBLEMS);
+        assert_eq!(e.problems[0].path, "/rows/0/1");
+        assert_eq!(e.problems[MAX_PROBLEMS - 2].path, "/rows/18/1");
+        let last = e.problems.last().unwrap();
+        assert_eq!(last.code, ErrorCode::InvalidTable);
+        assert_eq!(last.path, "");
+        has(last, &["30 problems", "first 19"]);
+
+        // Exactly MAX_PROBLEMS: no summary.
+        let mut text = String::from("U/NB\tH1\n");
+        for i in 1..=MAX_PROBLEMS {
+            text.push_str(&format!("{i}\tx\n"));
+        }
+        let e = parse_err(&text);
+        assert_eq!(e.problems.len(), MAX_PROBLEMS);
+        assert!(e.problems.iter().all(|p| p.path.starts_with("/rows/")));
+    }
+
+    #[test]
+    fn different_problem_kinds_together() {
+        let e = parse_err("U/NB\tH1*\tA2*\n1\t0.1\t0.2\n1\tabc\t0.3\n2\t0.1\n");
+        let paths: Vec<&str> = e.problems.iter().map(|p| p.path.as_str()).collect();
+        assert_eq!(paths, vec!["/rows/1/0", "/rows/1/1", "/rows/2"], "{e}");
+        assert!(e
+            .to_string()
+            .starts_with("invalid_table at /rows/1/0: line 3"));
+    }
+}
