@@ -1,23 +1,365 @@
-//! Placeholder, replaced by the eigen-solver work.
+//! A second solver of the flutter equation (Namini et al. 1992, eq. 15): the
+//! quadratic eigenproblem in p at fixed reduced frequency K, iterated on
+//! K = Im p per mode (method-notes §4, "an eigenvalue form of the same
+//! equation").
+//!
+//! At speed U and fixed K the flutter matrix of eq. 15 is a matrix
+//! polynomial in p,
+//!
+//! ```text
+//! [ Mg (U/B)² p² + Dg (U/B) p + Kg − ½ρU² (Ags(K) + (iK/B) Agd(K)) ] x = 0,
+//! ```
+//!
+//! whose 2m eigenvalues are all the roots of F(p) = 0 at that K. The root of
+//! the mode being followed is picked by continuity (nearest to the previous
+//! estimate) and, when two roots are about equally near, by shape (largest MAC
+//! with the mode's eigenvector at its previous converged point). Then K is set
+//! to Im p and the step repeated until K no longer changes: at that point p is
+//! a root of eq. 15 with K = Im p, the same equation the secant iteration
+//! of [`super::pkf`] solves, but with no dependence on the secant's choice of
+//! branch near coalescence.
+
+use super::qep::{mac, quadratic_eigenvalues, quadratic_eigenvector};
 use super::{PointFailure, PointSolver};
-use crate::aero::FlutterSystem;
+use crate::aero::system::{AeroMatrices, FlutterSystem};
 use num_complex::Complex64;
 
-pub struct EigenSolver;
+/// Eigenvalue solver for one mode at one wind speed (see the module notes).
+#[derive(Debug, Clone)]
+pub struct EigenSolver {
+    aero: AeroMatrices,
+    a2: Vec<Complex64>,
+    a1: Vec<Complex64>,
+    a0: Vec<Complex64>,
+    /// Eigenvector x of each mode at its last converged point (shape memory
+    /// for the MAC test).
+    vectors: Vec<Option<Vec<Complex64>>>,
+    /// Converged when |ΔK| ≤ tol·K.
+    pub tol: f64,
+    pub max_iterations: usize,
+    /// Two roots are "similarly close" to the prediction, and the MAC decides,
+    /// when the second-nearest is within this factor of the nearest distance.
+    pub ambiguity_ratio: f64,
+}
+
 impl EigenSolver {
-    pub fn new(_m: usize) -> Self {
-        EigenSolver
+    pub fn new(m: usize) -> Self {
+        EigenSolver {
+            aero: AeroMatrices::zeros(m),
+            a2: vec![Complex64::new(0.0, 0.0); m * m],
+            a1: vec![Complex64::new(0.0, 0.0); m * m],
+            a0: vec![Complex64::new(0.0, 0.0); m * m],
+            vectors: vec![None; m],
+            tol: 1e-12,
+            max_iterations: 200,
+            ambiguity_ratio: 2.0,
+        }
+    }
+
+    /// Forget the stored mode shapes (e.g. before a new, unrelated sweep).
+    pub fn reset(&mut self) {
+        self.vectors.iter_mut().for_each(|v| *v = None);
+    }
+
+    /// The eigenvector stored for `mode` at its last converged point.
+    pub fn vector(&self, mode: usize) -> Option<&[Complex64]> {
+        self.vectors.get(mode).and_then(|v| v.as_deref())
+    }
+
+    fn ensure_size(&mut self, m: usize) {
+        if self.vectors.len() != m || self.a0.len() != m * m {
+            *self = EigenSolver {
+                tol: self.tol,
+                max_iterations: self.max_iterations,
+                ambiguity_ratio: self.ambiguity_ratio,
+                ..EigenSolver::new(m)
+            };
+        }
+    }
+
+    /// Coefficients of the quadratic in p at speed `u` and reduced frequency
+    /// `k` (eq. 15 with K fixed), each row i divided by Kg_i as in
+    /// [`super::determinant::fill_matrix`]:
+    /// A2 = Mg (U/B)², A1 = Dg (U/B), A0 = Kg − ½ρU² (Ags(K) + (iK/B) Agd(K)).
+    fn fill(&mut self, sys: &FlutterSystem, u: f64, k: f64) {
+        let m = sys.m();
+        sys.aero_into(k, &mut self.aero);
+        let s = u / sys.b;
+        let q = 0.5 * sys.rho * u * u;
+        let kb = k / sys.b;
+        for i in 0..m {
+            let mode = &sys.modes[i];
+            let inv = 1.0 / mode.kg();
+            for j in 0..m {
+                let idx = i * m + j;
+                let mut a0 = Complex64::new(-q * self.aero.qs[idx], -q * kb * self.aero.qd[idx]);
+                let (mut a1, mut a2) = (0.0, 0.0);
+                if i == j {
+                    a0 += mode.kg();
+                    a1 = mode.dg() * s;
+                    a2 = mode.generalized_mass * s * s;
+                }
+                self.a0[idx] = a0 * inv;
+                self.a1[idx] = Complex64::new(a1 * inv, 0.0);
+                self.a2[idx] = Complex64::new(a2 * inv, 0.0);
+            }
+        }
+    }
+
+    /// Pick the root of `mode` among `roots`: nearest to `target`; when the
+    /// second-nearest is within `ambiguity_ratio` of that distance and a shape
+    /// is stored, the one whose eigenvector has the larger MAC with it.
+    fn select(&self, roots: &[Complex64], target: Complex64, mode: usize, m: usize) -> Complex64 {
+        let mut order: Vec<(f64, Complex64)> =
+            roots.iter().map(|&r| ((r - target).norm(), r)).collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (d1, r1) = order[0];
+        let Some(&(d2, r2)) = order.get(1) else {
+            return r1;
+        };
+        let Some(shape) = self.vector(mode) else {
+            return r1;
+        };
+        if d2 > self.ambiguity_ratio * d1 {
+            return r1;
+        }
+        let x1 = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r1);
+        let x2 = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r2);
+        if mac(&x2, shape) > mac(&x1, shape) {
+            r2
+        } else {
+            r1
+        }
     }
 }
+
 impl PointSolver for EigenSolver {
+    /// Root p = K(δ + i) of eq. 15 for `mode` at speed `u`, starting from
+    /// `p1` (`p2` is not needed: the eigenproblem yields every root at once).
+    /// δ = Re p / Im p (eq. 16) and ω = (U/B) Im p (eq. 17) follow from it.
     fn solve(
         &mut self,
-        _: &FlutterSystem,
-        _: f64,
-        _: usize,
-        _: Complex64,
-        _: Complex64,
+        sys: &FlutterSystem,
+        u: f64,
+        mode: usize,
+        p1: Complex64,
+        _p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
-        Err(PointFailure::NoConvergence { iterations: 0 })
+        let m = sys.m();
+        self.ensure_size(m);
+        if !p1.is_finite() || p1.im <= 0.0 {
+            return Err(PointFailure::FrequencyCollapsed);
+        }
+        let mut k = p1.im;
+        let mut target = p1;
+        // previous (K, Im p(K) − K), for the secant safeguard
+        let mut prev: Option<(f64, f64)> = None;
+        for it in 0..self.max_iterations {
+            self.fill(sys, u, k);
+            let roots = quadratic_eigenvalues(&self.a2, &self.a1, &self.a0, m)
+                .map_err(|_| PointFailure::NoConvergence { iterations: it })?;
+            let p = self.select(&roots, target, mode, m);
+            if p.im.is_nan() || p.im <= 0.0 {
+                return Err(PointFailure::FrequencyCollapsed);
+            }
+            let g = p.im - k;
+            if g.abs() <= self.tol * p.im {
+                let x = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, p);
+                self.vectors[mode] = Some(x);
+                return Ok(p);
+            }
+            // fixed point K ← Im p; when that contracts slowly (or not at
+            // all), a secant step on g(K) = Im p(K) − K towards the same root
+            let mut k_next = p.im;
+            if let Some((k0, g0)) = prev {
+                if g.abs() > 0.5 * g0.abs() && g != g0 {
+                    let ks = k - g * (k - k0) / (g - g0);
+                    if ks.is_finite() && ks > 0.0 {
+                        k_next = ks;
+                    }
+                }
+            }
+            prev = Some((k, g));
+            k = k_next;
+            target = p;
+        }
+        Err(PointFailure::NoConvergence {
+            iterations: self.max_iterations,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::{AeroGroup, ModeProps, ShapeIntegrals};
+    use crate::derivatives::Source;
+    use crate::solver::determinant::{flutter_determinant, Workspace};
+    use crate::solver::flutter::{delta, frequency_hz};
+    use crate::solver::pkf::PkfSolver;
+    use crate::solver::sweep::initial_guesses;
+
+    /// Flat-plate section model (heave, torsion), per unit length.
+    fn section(b: f64, fh: f64, fa: f64, zeta: f64, mass: f64, inertia: f64) -> FlutterSystem {
+        let mut integrals = ShapeIntegrals::zeros(2);
+        integrals.add_point(1.0, &[[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]);
+        let mode = |name: &str, f: f64, mg: f64| ModeProps {
+            name: name.into(),
+            frequency_hz: f,
+            damping_ratio: zeta,
+            generalized_mass: mg,
+        };
+        FlutterSystem {
+            b,
+            rho: 1.225,
+            modes: vec![mode("heave", fh, mass), mode("torsion", fa, inertia)],
+            sets: vec![Source::Theodorsen],
+            set_names: vec!["plate".into()],
+            groups: vec![AeroGroup {
+                set: 0,
+                width: b,
+                integrals,
+            }],
+        }
+    }
+
+    fn bridge() -> FlutterSystem {
+        section(30.0, 0.2, 0.5, 0.005, 20_000.0, 20_000.0 * 81.0)
+    }
+
+    #[test]
+    fn converged_root_zeroes_the_flutter_determinant_and_matches_pkf() {
+        let sys = bridge();
+        let mut eig = EigenSolver::new(2);
+        let mut pkf = PkfSolver::new(2);
+        let mut ws = Workspace::new(2);
+        for &u in &[10.0, 40.0, 80.0, 110.0] {
+            let mut roots = [Complex64::new(0.0, 0.0); 2];
+            for (mode, root) in roots.iter_mut().enumerate() {
+                let (g1, g2) = initial_guesses(&sys, mode, u);
+                let pe = eig.solve(&sys, u, mode, g1, g2).unwrap();
+                let pp = pkf.solve(&sys, u, mode, g1, g2).unwrap();
+                let f = flutter_determinant(&sys, u, pe, &mut ws);
+                assert!(f.norm() < 1e-10, "U={u}, mode {mode}: |F| = {}", f.norm());
+                assert!(
+                    (pe - pp).norm() <= 1e-9 * pp.norm(),
+                    "U={u}, mode {mode}: eigen {pe} vs pK-F {pp}"
+                );
+                // the root belongs to the mode it was started on (torsion
+                // softens by about a quarter towards flutter)
+                let f_hz = frequency_hz(&sys, u, pe);
+                let fn_hz = sys.modes[mode].frequency_hz;
+                assert!(
+                    (f_hz - fn_hz).abs() < 0.3 * fn_hz,
+                    "U={u}, mode {mode}: {f_hz} Hz"
+                );
+                assert!(eig.vector(mode).is_some());
+                *root = pe;
+            }
+            assert!(
+                (roots[0] - roots[1]).norm() > 0.1 * roots[1].norm(),
+                "U={u}: {roots:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn uncoupled_still_air_root_is_the_damped_natural_frequency() {
+        // ρ = 0: p = K(δ + i) with ω = ωn√(1 − ζ²), δ = −ζ/√(1 − ζ²)
+        let mut sys = bridge();
+        sys.rho = 0.0;
+        let mut eig = EigenSolver::new(2);
+        let u = 25.0;
+        for mode in 0..2 {
+            let (g1, g2) = initial_guesses(&sys, mode, u);
+            let p = eig.solve(&sys, u, mode, g1, g2).unwrap();
+            let z = sys.modes[mode].damping_ratio;
+            let wd = sys.modes[mode].omega() * (1.0 - z * z).sqrt();
+            assert!(
+                (frequency_hz(&sys, u, p) * 2.0 * std::f64::consts::PI - wd).abs() < 1e-12 * wd
+            );
+            assert!((delta(p) + z / (1.0 - z * z).sqrt()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn follows_each_mode_through_a_sweep_to_flutter() {
+        // step the speed with prorated guesses (eqs. 20-21) and check that
+        // the torsion branch of the eigen solver crosses δ = 0 where pK-F does
+        let sys = bridge();
+        let mut eig = EigenSolver::new(2);
+        let mut pkf = PkfSolver::new(2);
+        let mut last = [None::<Complex64>; 2];
+        let mut last_p = [None::<Complex64>; 2];
+        let mut u_prev = 0.0;
+        let mut crossed = false;
+        for step in 0..60 {
+            let u = 5.0 + 2.5 * step as f64;
+            for mode in 0..2 {
+                let (g1, g2) = match last[mode] {
+                    Some(p) => (p * (u_prev / u), p * (u_prev / u) * 1.01),
+                    None => initial_guesses(&sys, mode, u),
+                };
+                let pe = eig.solve(&sys, u, mode, g1, g2).unwrap();
+                let (h1, h2) = match last_p[mode] {
+                    Some(p) => (p * (u_prev / u), p * (u_prev / u) * 1.01),
+                    None => initial_guesses(&sys, mode, u),
+                };
+                let pp = pkf.solve(&sys, u, mode, h1, h2).unwrap();
+                assert!(
+                    (pe - pp).norm() <= 1e-9 * pp.norm(),
+                    "U={u}, mode {mode}: {pe} vs {pp}"
+                );
+                if mode == 1 && delta(pe) > 0.0 {
+                    crossed = true;
+                }
+                last[mode] = Some(pe);
+                last_p[mode] = Some(pp);
+            }
+            u_prev = u;
+        }
+        assert!(crossed, "the flat-plate section flutters below 152.5 m/s");
+    }
+
+    #[test]
+    fn mac_keeps_the_mode_when_two_roots_are_about_equally_near() {
+        // still air, two uncoupled modes 0.1 % apart in frequency: started
+        // from a guess a little nearer the other mode's root, the solver
+        // keeps the mode whose shape it stored at the previous point
+        let mut sys = bridge();
+        sys.rho = 0.0;
+        sys.modes[0].frequency_hz = 0.5;
+        sys.modes[1].frequency_hz = 0.5005;
+        let u = 30.0;
+        let mut eig = EigenSolver::new(2);
+        let (g0, _) = initial_guesses(&sys, 0, u);
+        let (g1, _) = initial_guesses(&sys, 1, u);
+        let p0 = eig.solve(&sys, u, 0, g0, g0).unwrap();
+        let p1 = eig.solve(&sys, u, 1, g1, g1).unwrap();
+        assert!((p1 - p0).norm() > 1e-4 * p0.norm());
+        // 60 % of the way from p0 to p1: nearer p1, but within the ratio
+        let guess = p0 + (p1 - p0) * 0.6;
+        let again = eig.solve(&sys, u, 0, guess, guess).unwrap();
+        assert!((again - p0).norm() < 1e-12 * p0.norm(), "{again} vs {p0}");
+        let other = eig.solve(&sys, u, 1, p0 + (p1 - p0) * 0.4, guess).unwrap();
+        assert!((other - p1).norm() < 1e-12 * p1.norm(), "{other} vs {p1}");
+        // without a stored shape the nearest root wins
+        eig.reset();
+        let nearest = eig.solve(&sys, u, 0, guess, guess).unwrap();
+        assert!((nearest - p1).norm() < 1e-12 * p1.norm());
+    }
+
+    #[test]
+    fn collapsed_frequency_is_reported() {
+        let sys = bridge();
+        let mut eig = EigenSolver::new(2);
+        let r = eig.solve(
+            &sys,
+            20.0,
+            0,
+            Complex64::new(0.1, -0.2),
+            Complex64::new(0.0, 0.0),
+        );
+        assert_eq!(r, Err(PointFailure::FrequencyCollapsed));
     }
 }

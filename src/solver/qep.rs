@@ -231,7 +231,7 @@ fn hessenberg_qr(h: &mut [Complex64], n: usize) -> Result<Vec<Complex64>, QepErr
             return Err(QepError::NoConvergence);
         }
         // shift
-        let mu = if its % 10 == 0 {
+        let mu = if its.is_multiple_of(10) {
             // exceptional shift to break cycles
             h[hi * n + hi] + Complex64::new(0.75 * abs1(h[hi * n + hi - 1]), 0.0)
         } else {
@@ -775,7 +775,9 @@ mod tests {
                 a[((i + 1) % n) * n + i] = ONE;
             }
             let want: Vec<Complex64> = (0..n)
-                .map(|k| Complex64::from_polar(1.0, 2.0 * std::f64::consts::PI * k as f64 / n as f64))
+                .map(|k| {
+                    Complex64::from_polar(1.0, 2.0 * std::f64::consts::PI * k as f64 / n as f64)
+                })
                 .collect();
             assert_same_set(&eigenvalues(&a, n).unwrap(), &want, 1e-12);
         }

@@ -1,0 +1,44 @@
+//! Shared helpers for the integration tests.
+#![allow(dead_code)]
+
+use pkflutter::aero::FlutterSystem;
+use pkflutter::case::{parse_case, parse_case_text, Case};
+use pkflutter::result::Analysis;
+use pkflutter::solver::Method;
+use std::path::PathBuf;
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+pub fn load(rel: &str) -> serde_json::Value {
+    let text = std::fs::read_to_string(root().join(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{rel}: {e}"))
+}
+
+pub fn case(rel: &str) -> Case {
+    let text = std::fs::read_to_string(root().join(rel)).unwrap();
+    parse_case_text(&text).unwrap_or_else(|e| panic!("{rel}: {e}"))
+}
+
+pub fn case_with_method(v: &serde_json::Value, method: &str) -> Case {
+    let mut v = v.clone();
+    v["method"] = serde_json::json!(method);
+    parse_case(&v).unwrap()
+}
+
+pub fn system(c: &Case) -> FlutterSystem {
+    pkflutter::structure::build(c, &c.structure, None)
+}
+
+pub fn run(c: &Case) -> Analysis {
+    pkflutter::analyze_case(c).unwrap()
+}
+
+pub fn rel_err(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+pub fn method(c: &Case) -> Method {
+    c.method
+}
