@@ -1,0 +1,83 @@
+//! Every shipped example is also a test that asserts its headline number.
+//! The numbers are this program's own results, each cross-checked in
+//! tests/validation.rs against the exact oracle (to ~1e-13) and, for the
+//! flat plate, in tests/physics.rs against Selberg's formula (within 3 %).
+//! Tolerance 1e-6 relative: tight enough to catch any change of method.
+
+mod common;
+use common::*;
+
+fn flutter_km_h(rel: &str) -> f64 {
+    run(&case(rel))
+        .main
+        .flutter
+        .unwrap_or_else(|| panic!("{rel}: no flutter"))
+        .velocity_km_h
+}
+
+fn close(rel: &str, got: f64, want: f64) {
+    assert!(rel_err(got, want) < 1e-6, "{rel}: {got} vs {want}");
+}
+
+#[test]
+fn every_example_runs_without_error() {
+    let dir = root().join("examples");
+    let mut n = 0;
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "json") {
+            let rel = format!("examples/{}", p.file_name().unwrap().to_string_lossy());
+            run(&case(&rel));
+            n += 1;
+        }
+    }
+    assert!(n >= 4);
+}
+
+/// Theodorsen flat plate with section properties close to those quoted for
+/// the Great Belt East Bridge (e.g. Larsen & Walther 1998: B = 31 m,
+/// m = 22 740 kg/m, I = 2.47e6 kg·m²/m), frequencies rounded to 0.100 and
+/// 0.278 Hz; see the example's description.
+#[test]
+fn flat_plate_headline() {
+    let a = run(&case("examples/flat-plate-section.json"));
+    let f = a.main.flutter.unwrap();
+    close("flat plate", f.velocity_m_s, 76.687523);
+    close("flat plate", f.frequency_hz, 0.1930348);
+    assert_eq!(f.kind, "stiffness-driven");
+}
+
+#[test]
+fn table3_headline() {
+    close(
+        "table 3",
+        flutter_km_h("examples/table3-box-luling.json"),
+        985.788440,
+    );
+}
+
+#[test]
+fn luling_like_profile_headline() {
+    let a = run(&case("examples/luling-like-profile.json"));
+    let got: Vec<f64> = a
+        .profile
+        .unwrap()
+        .iter()
+        .map(|p| p.flutter.as_ref().unwrap().velocity_km_h)
+        .collect();
+    let want = [437.6, 408.1, 390.4, 349.0, 247.7, 139.4];
+    for (g, w) in got.iter().zip(want) {
+        assert!((g - w).abs() < 0.05, "profile {got:?}");
+    }
+    // at 6° the illustrative deck flutters below the 241 km/h design speed
+    assert!(a.margin.unwrap() < 1.0);
+}
+
+#[test]
+fn quasi_steady_headline() {
+    let f = run(&case("examples/quasi-steady-box.json"))
+        .main
+        .flutter
+        .unwrap();
+    close("quasi-steady", f.velocity_m_s, 48.903727);
+}
