@@ -81,3 +81,19 @@ fn quasi_steady_headline() {
         .unwrap();
     close("quasi-steady", f.velocity_m_s, 48.903727);
 }
+
+/// A 20-member frame with half-sine modes and generalized masses mL/2, IL/2
+/// is the Table 3 section model integrated along the span: same flutter
+/// speed (the trapezoid rule integrates sin² exactly here). The construction
+/// stage with a lower torsion frequency flutters earlier.
+#[test]
+fn frame_deck_with_stages_headline() {
+    let a = run(&case("examples/frame-deck-stages.json"));
+    let frame = a.main.flutter.unwrap().velocity_km_h;
+    close("frame vs section", frame, flutter_km_h("examples/table3-box-luling.json"));
+    let stages = a.stages.unwrap();
+    assert_eq!(stages.len(), 1);
+    let stage = stages[0].result.flutter.as_ref().unwrap().velocity_km_h;
+    close("stage", stage, 615.27672);
+    assert!(stage < frame);
+}
