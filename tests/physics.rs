@@ -303,3 +303,26 @@ fn integrals_equal_explicit_rotated_member_matrices() {
         }
     }
 }
+
+/// The order of a member's end nodes does not matter: the wind decides which
+/// edge is upwind (z' is taken downwind).
+#[test]
+fn reversed_members_give_the_same_matrices() {
+    let stations: Vec<f64> = (0..=12).map(|k| 25.0 * k as f64).collect();
+    let (_, frame) = straight_deck(&stations, &sample_shapes(&stations));
+    let mut reversed = frame.clone();
+    for m in reversed["structure"]["frame"]["members"]
+        .as_array_mut()
+        .unwrap()
+    {
+        let (i, j) = (m["i"].clone(), m["j"].clone());
+        m["i"] = j;
+        m["j"] = i;
+    }
+    let a = system(&pkflutter::case::parse_case(&frame).unwrap()).aero(0.7);
+    let b = system(&pkflutter::case::parse_case(&reversed).unwrap()).aero(0.7);
+    let scale = a.qs.iter().chain(&a.qd).fold(0.0f64, |m, x| m.max(x.abs()));
+    for (x, y) in a.qs.iter().chain(&a.qd).zip(b.qs.iter().chain(&b.qd)) {
+        assert!((x - y).abs() <= 1e-12 * scale, "{x} vs {y}");
+    }
+}

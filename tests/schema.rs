@@ -76,6 +76,11 @@ fn examples() -> Vec<(String, Value)> {
 /// The ```json blocks of a Markdown file that are whole cases (an object with
 /// "structure" and "wind").
 fn doc_cases(file: &str) -> Vec<(String, Value)> {
+    doc_blocks(file, &["structure", "wind"])
+}
+
+/// The ```json blocks of a Markdown file that are objects with all of `keys`.
+fn doc_blocks(file: &str, keys: &[&str]) -> Vec<(String, Value)> {
     let text = std::fs::read_to_string(root().join(file)).expect("doc exists");
     let mut out = Vec::new();
     let mut block: Option<(usize, String)> = None;
@@ -90,7 +95,7 @@ fn doc_cases(file: &str) -> Vec<(String, Value)> {
                     let v: Value = serde_json::from_str(body).unwrap_or_else(|e| {
                         panic!("{file}: the json block at line {start} is not JSON: {e}")
                     });
-                    if v.get("structure").is_some() && v.get("wind").is_some() {
+                    if keys.iter().all(|k| v.get(k).is_some()) {
                         out.push((format!("{file} (block at line {start})"), v));
                     }
                     block = None;
@@ -139,6 +144,38 @@ fn every_result_validates() {
     for (name, case) in all_cases() {
         let result = pkflutter::analyze(&case).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_valid(&schema, &result, &format!("the result of {name}"));
+        check_curves(&result, &name);
+    }
+}
+
+/// The four arrays of every curve have one entry per converged speed.
+fn check_curves(result: &Value, what: &str) {
+    let mut structures = vec![result];
+    structures.extend(result["stages"].as_array().into_iter().flatten());
+    for s in structures {
+        for m in s["modes"].as_array().expect("modes") {
+            let c = &m["curve"];
+            let n = c["velocity_m_s"].as_array().expect("velocities").len();
+            for key in ["delta", "damping_ratio", "frequency_hz"] {
+                assert_eq!(
+                    c[key].as_array().expect("curve array").len(),
+                    n,
+                    "{what}: curve {key} of mode {} has a different length",
+                    m["name"]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_result_examples_in_the_docs_validate() {
+    let schema = result_schema();
+    let blocks = doc_blocks("docs/results.md", &["version", "modes", "warnings"]);
+    assert!(!blocks.is_empty(), "docs/results.md shows a result");
+    for (name, doc) in blocks {
+        assert_valid(&schema, &doc, &name);
+        check_curves(&doc, &name);
     }
 }
 

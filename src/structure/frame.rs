@@ -1,8 +1,11 @@
 //! The space-frame deck (Namini et al. 1992, Figs. 1-2, eqs. 4-9).
 //!
 //! Global axes: x along the span, y vertical up, z lateral downwind (the
-//! paper's member DOFs 1-3 for a member along x). Member axes: x' from end i
-//! to end j, y' the part of global y normal to x', z' = x' × y'. In member
+//! paper's member DOFs 1-3 for a member along x). Member axes: x' along the
+//! member, y' the part of global y normal to x', z' = x' × y', with x' taken
+//! from end i to end j or the reverse so that z' points downwind (z'·z ≥ 0):
+//! the wind, not the order of the end nodes, decides which edge is upwind, so
+//! a member listed j→i gives the same loads as i→j. In member
 //! axes h = −q2, p = q3, α = q4, and the member matrices of eqs. 5-6 couple
 //! only those; projecting TᵀAT with the mode shapes is therefore the same as
 //! adding (L/2)·φᵃφᵇ at each end with the local (h, p, α) of each mode.
@@ -25,6 +28,10 @@ pub fn member_axes(a: [f64; 3], b: [f64; 3]) -> [[f64; 3]; 3] {
         x[2] * y[0] - x[0] * y[2],
         x[0] * y[1] - x[1] * y[0],
     ];
+    if z[2] < 0.0 {
+        // reversed member: flip x' and z' so that p is downwind and α nose-up
+        return [[-x[0], -x[1], -x[2]], y, [-z[0], -z[1], -z[2]]];
+    }
     [x, y, z]
 }
 
