@@ -26,6 +26,8 @@ pub mod io;
 pub mod result;
 pub mod solver;
 pub mod structure;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use analysis::{analyze, analyze_case};
 pub use error::{Error, ErrorCode, Problem};

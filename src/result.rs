@@ -104,7 +104,7 @@ pub struct Analysis {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     pub method: &'static str,
-    /// Convention the input tables were given in (null if no table).
+    /// `derivative_convention` as stated in the case (null when not stated).
     pub derivative_convention: Option<&'static str>,
     pub air_density: f64,
     pub deck_width: f64,

@@ -90,7 +90,11 @@ fn quasi_steady_headline() {
 fn frame_deck_with_stages_headline() {
     let a = run(&case("examples/frame-deck-stages.json"));
     let frame = a.main.flutter.unwrap().velocity_km_h;
-    close("frame vs section", frame, flutter_km_h("examples/table3-box-luling.json"));
+    close(
+        "frame vs section",
+        frame,
+        flutter_km_h("examples/table3-box-luling.json"),
+    );
     let stages = a.stages.unwrap();
     assert_eq!(stages.len(), 1);
     let stage = stages[0].result.flutter.as_ref().unwrap().velocity_km_h;

@@ -29,6 +29,8 @@ const TOP_KEYS: &[&str] = &[
 /// Parse case text (JSON). Invalid JSON gives `invalid_json` with the line
 /// and column.
 pub fn parse_case_text(text: &str) -> Result<Case, Error> {
+    // a UTF-8 byte-order mark (as some Windows editors write) is not content
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     if text.trim().is_empty() {
         return Err(Error::one(
             ErrorCode::InvalidJson,

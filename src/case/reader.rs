@@ -207,10 +207,16 @@ impl<'a> Obj<'a> {
     pub fn req(&self, p: &mut Problems, key: &str, what: &str) -> Option<&'a Value> {
         let v = self.get(key);
         if v.is_none() {
+            // null counts as absent (docs/case-format.md); say which it was
+            let found = if self.map.contains_key(key) {
+                "is null"
+            } else {
+                "is missing"
+            };
             p.push(
                 ErrorCode::MissingField,
                 self.path_of(key),
-                format!("{what} (\"{key}\") is required but missing"),
+                format!("{what} (\"{key}\") is required but {found}"),
             );
         }
         v

@@ -4,7 +4,10 @@
 use super::Values;
 
 /// Static coefficients referenced to the deck width B (moment to B²), slopes
-/// per radian of angle of attack, at the angle of incidence considered.
+/// per radian of angle of attack, at the angle of incidence considered, in the
+/// usual wind-tunnel sense: lift positive UPWARD, drag downwind, moment
+/// nose-up. (The self-excited lift L of eqs. 1-3 is positive downward; the
+/// formulas below carry that sign change, e.g. H3* = −CL′/K².)
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QuasiSteady {
     pub cl: f64,
