@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test of pkflutter, in the order a failure is cheapest to find:
-# format, lints, native Rust tests, then (added as they land) wasm, JS,
-# packaging and browser tests. Set-up first, so it works on a fresh machine.
+# format, lints, native Rust tests, the wasm package (typecheck, JS tests,
+# wasm-bindgen tests under Node, packaging test), then the browser tests. Set-up first, so it works on a fresh machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -14,3 +14,9 @@ step "cargo clippy -D warnings"
 cargo clippy --all-targets -- -D warnings
 step "Rust tests (native)"
 cargo test --release
+step "clippy -D warnings on the wasm binding"
+cargo clippy --target wasm32-unknown-unknown --lib --test wasm -- -D warnings
+step "JS package: build, typecheck, JS, wasm-bindgen (Node), packaging tests"
+npm test
+step "browser tests (Playwright, Debian chromium)"
+PKFLUTTER_SKIP_BUILD=1 npm run test:browser

@@ -1,0 +1,128 @@
+// A small typed program against the package's declarations; `npm run
+// typecheck` (tsc --noEmit) checks it, including that wrong calls are
+// rejected (the @ts-expect-error lines). It is compiled, never run.
+import init, {
+  analyze,
+  convertTable,
+  parseTable,
+  scanlanCriterion,
+  theodorsenTable,
+  validate,
+  version,
+  type AnalysisResult,
+  type Case,
+  type DerivativeTable,
+  type ErrorCode,
+  type ParsedTable,
+  type PkflutterError,
+  type Problem,
+  type Scanlan,
+} from "pkflutter/web";
+import * as nodeBuild from "pkflutter/node";
+
+const flatPlate: Case = {
+  name: "Flat plate section",
+  deck_width: 31.0,
+  derivatives: { plate: { theodorsen: {} } },
+  structure: {
+    section: {
+      mass: 22740,
+      inertia: 2470000,
+      derivatives: "plate",
+      modes: [
+        { name: "heave", dof: "heave", frequency_hz: 0.1, damping_ratio: 0.005 },
+        { name: "torsion", dof: "torsion", frequency_hz: 0.278, damping_ratio: 0.005 },
+      ],
+    },
+  },
+  wind: { u_min: 1, u_max: 80, u_step: 0.5, unit: "m/s" },
+};
+
+const measured: Case = {
+  deck_width: 31.0,
+  derivative_convention: "namini1992",
+  derivatives: {
+    deck: { table: { reduced_velocity: [2, 4, 8], H1: [-0.5, -1.1, -2.5], A2: [-0.04, -0.09, -0.3] } },
+    edge: { quasi_steady: { cl: 0, cd: 0.1, cm: 0, dcl_dalpha: 5, dcd_dalpha: 0, dcm_dalpha: 1.2 } },
+  },
+  structure: {
+    modal: {
+      stations: [0, 100, 200],
+      segments: [
+        { from: 0, to: 100, derivatives: "edge" },
+        { from: 100, to: 200, derivatives: "deck", width: 30 },
+      ],
+      mass_per_length: 15000,
+      inertia_per_length: [1.6e6, 1.7e6, 1.6e6],
+      modes: [{ name: "T1", frequency_hz: 0.3, damping_ratio: 0.005, torsion: [0, 1, 0] }],
+    },
+  },
+  incidence: [{ angle_deg: 0, derivatives: "deck" }],
+  stages: [{ name: "cantilever", structure: flatPlate.structure }],
+  design_speed: 250,
+  wind: { u_min: 5, u_max: 300, u_step: 5, unit: "km/h" },
+  method: "eigen",
+};
+
+export async function flutterSpeeds(): Promise<string[]> {
+  await init(); // in a browser: fetches pkflutter_bg.wasm next to the module
+  const lines: string[] = [`pkflutter ${version()}`];
+
+  const result: AnalysisResult = analyze(flatPlate);
+  if (result.flutter) {
+    const { velocity_m_s, velocity_km_h, mode, kind } = result.flutter;
+    lines.push(`${mode}: ${velocity_m_s.toFixed(1)} m/s (${velocity_km_h.toFixed(0)} km/h), ${kind}`);
+  }
+  for (const m of result.modes) lines.push(`${m.name}: ${m.curve.delta.length} points`);
+  for (const w of result.warnings) lines.push(`${w.code}: ${w.message} ${w.path ?? ""}`);
+  const [uMin, uMax] = result.wind_m_s;
+  lines.push(`swept ${uMin}..${uMax} m/s`);
+  result.profile?.forEach((p) => lines.push(`${p.angle_deg}°: ${p.flutter?.velocity_m_s ?? "none"} ${p.margin ?? ""}`));
+  result.stages?.forEach((s) => lines.push(`${s.name}: ${s.flutter?.velocity_m_s}`));
+
+  const problems: Problem[] = validate(measured);
+  problems.forEach((p) => lines.push(`${p.code} at ${p.path}: ${p.message}`));
+  const fromText: AnalysisResult = analyze(JSON.stringify(measured));
+  lines.push(String(fromText.margin));
+
+  try {
+    analyze({ ...flatPlate, wind: { u_min: 80, u_max: 1, u_step: 1 } });
+  } catch (e) {
+    const err = e as PkflutterError;
+    const code: ErrorCode = err.code;
+    lines.push(`${code} at ${err.path}: ${err.message} (${err.problems.length} problems)`);
+  }
+
+  const plate: DerivativeTable = theodorsenTable([2, 4, 8], "simiu-scanlan");
+  const { H4: _h4, A4: _a4, ...nine } = plate;
+  const paper: DerivativeTable = convertTable(nine, "simiu-scanlan", "namini1992");
+  lines.push(`A2* at U/NB = 8: ${paper.A2?.[2]}`);
+  const parsed: ParsedTable = parseTable("U/NB\tH1*\tA2*\n2\t-0.5\t-0.04\n4\t-1.1\t-0.09\n", { decimalComma: null });
+  lines.push(`delimiter ${JSON.stringify(parsed.delimiter)}, decimal comma ${parsed.decimalComma}, ${parsed.warnings.length} warnings`);
+  const csv: ParsedTable = parseTable("U/NB,H1\n2,-0.5\n4,-1.1\n"); // options may be left out
+  lines.push(csv.delimiter);
+  const pasted: Case = { ...flatPlate, derivative_convention: "simiu-scanlan", derivatives: { plate: { table: parsed.table } } };
+  const scanlan: (Scanlan | null)[] = scanlanCriterion(pasted);
+  lines.push(scanlan.map((s) => s?.velocity_m_s ?? "-").join(", "));
+
+  // The Node build has the same functions and types, without init.
+  const sameResult: AnalysisResult = nodeBuild.analyze(flatPlate);
+  lines.push(String(sameResult.flutter?.frequency_hz));
+  return lines;
+}
+
+export function rejectedAtCompileTime(): void {
+  // @ts-expect-error deck_width must be a number in m
+  analyze({ ...flatPlate, deck_width: "31 m" });
+  // @ts-expect-error structure needs section, modal or frame
+  validate({ ...flatPlate, structure: { beam: {} } });
+  // @ts-expect-error the convention is namini1992 or simiu-scanlan
+  theodorsenTable([2, 4], "scanlan");
+  // @ts-expect-error dof is heave, sway or torsion
+  const mode: Case["structure"] = { section: { mass: 1, inertia: 1, derivatives: "x", modes: [{ dof: "twist", frequency_hz: 1, damping_ratio: 0 }] } };
+  void mode;
+  // @ts-expect-error parseTable takes text
+  parseTable(42);
+  // @ts-expect-error the option is decimalComma
+  parseTable("U/NB,H1", { decimal_comma: true });
+}
