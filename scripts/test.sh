@@ -14,9 +14,9 @@ step "cargo clippy -D warnings"
 cargo clippy --all-targets -- -D warnings
 step "Rust tests (native)"
 cargo test --release
-step "clippy -D warnings on the wasm binding"
-cargo clippy --target wasm32-unknown-unknown --lib --test wasm -- -D warnings
 step "JS package: build, typecheck, JS, wasm-bindgen (Node), packaging tests"
 npm test
+step "clippy -D warnings on the wasm binding (after npm test wrote target/native-results.json)"
+cargo clippy --target wasm32-unknown-unknown --lib --test wasm -- -D warnings
 step "browser tests (Playwright, Debian chromium)"
 PKFLUTTER_SKIP_BUILD=1 npm run test:browser
