@@ -10,21 +10,44 @@ use crate::error::{join, Error, ErrorCode};
 use crate::result::*;
 use crate::solver::flutter::{self, Onset};
 use crate::solver::sweep::{self, Sweep};
-use crate::solver::{Method, PointFailure};
+use crate::solver::{Method, PointFailure, PointSolver};
 use crate::structure;
 use serde_json::Value;
 
 /// Analyse a case given as JSON; the result document as JSON.
 pub fn analyze(v: &Value) -> Result<Value, Error> {
     let case = parse_case(v)?;
-    analyze_case(&case).map(|a| a.to_json())
+    analyze_checked(&case, &|method, m| method.solver(m)).map(|(_, json)| json)
 }
 
 /// Analyse a parsed case.
 pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
+    analyze_checked(case, &|method, m| method.solver(m)).map(|(a, _)| a)
+}
+
+/// Analyse a parsed case with point solvers made by `make_solver(method, m)`
+/// for a structure of m modes (tests use it to inject a failing solver).
+pub fn analyze_case_with(case: &Case, make_solver: &MakeSolver) -> Result<Analysis, Error> {
+    analyze_checked(case, make_solver).map(|(a, _)| a)
+}
+
+/// Makes the point solver of a structure: `(method, number of modes)`.
+pub type MakeSolver = dyn Fn(Method, usize) -> Box<dyn PointSolver>;
+
+/// The analysis and its result document (built once: the finiteness check
+/// needs it anyway).
+fn analyze_checked(case: &Case, make_solver: &MakeSolver) -> Result<(Analysis, Value), Error> {
     let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
     let mut warnings = Vec::new();
-    let main = analyze_structure(case, &case.structure, None, &speeds, &mut warnings, "");
+    let main = analyze_structure(
+        case,
+        &case.structure,
+        None,
+        &speeds,
+        &mut warnings,
+        "",
+        make_solver,
+    );
     let profile = (!case.incidence.is_empty()).then(|| {
         case.incidence
             .iter()
@@ -39,6 +62,7 @@ pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
                     &speeds,
                     &mut w,
                     &label,
+                    make_solver,
                 );
                 for mut x in w {
                     x.path.get_or_insert_with(|| join("/incidence", i));
@@ -71,6 +95,7 @@ pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
                         &speeds,
                         &mut warnings,
                         &label,
+                        make_solver,
                     ),
                 }
             })
@@ -101,12 +126,23 @@ pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
         warnings,
         version: env!("CARGO_PKG_VERSION"),
     };
-    check_finite(&analysis)?;
-    Ok(analysis)
+    let json = check_finite(&analysis)?;
+    Ok((analysis, json))
 }
 
-/// Last line of defence: a result never carries NaN or infinity.
-fn check_finite(a: &Analysis) -> Result<(), Error> {
+/// Last line of defence: a result never carries NaN or infinity. Returns the
+/// result document.
+fn check_finite(a: &Analysis) -> Result<Value, Error> {
+    /// Whether some number is not finite; cheap (no path strings), so that
+    /// the path is only built, by `walk`, when there is one to report.
+    fn any_bad(v: &Value) -> bool {
+        match v {
+            Value::Number(n) => !n.as_f64().is_some_and(f64::is_finite),
+            Value::Array(a) => a.iter().any(any_bad),
+            Value::Object(o) => o.values().any(any_bad),
+            _ => false,
+        }
+    }
     fn walk(v: &Value, path: &str) -> Option<String> {
         match v {
             Value::Null => None,
@@ -129,7 +165,13 @@ fn check_finite(a: &Analysis) -> Result<(), Error> {
             .chain(&c.damping_ratio)
             .any(|x| !x.is_finite())
     });
-    match walk(&a.to_json(), "") {
+    let json = a.to_json();
+    let found = if any_bad(&json) {
+        walk(&json, "")
+    } else {
+        None
+    };
+    match found {
         Some(path) => Err(Error::one(
             ErrorCode::NoConvergence,
             path,
@@ -140,7 +182,7 @@ fn check_finite(a: &Analysis) -> Result<(), Error> {
             "/modes",
             "the computation produced a non-finite number; please report this case",
         )),
-        None => Ok(()),
+        None => Ok(json),
     }
 }
 
@@ -154,6 +196,7 @@ fn warn(code: &'static str, message: String) -> Warning {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn analyze_structure(
     case: &Case,
     structure_: &Structure,
@@ -161,11 +204,13 @@ fn analyze_structure(
     speeds: &[f64],
     warnings: &mut Vec<Warning>,
     label: &str,
+    make_solver: &MakeSolver,
 ) -> StructureResult {
     let sys = structure::build(case, structure_, set_override);
-    let mut solver = case.method.solver(sys.m());
+    let mut solver = make_solver(case.method, sys.m());
     let sw = sweep::run(&sys, speeds, solver.as_mut());
     let onset = flutter::locate(&sys, &sw, solver.as_mut());
+    let divergence = first_divergence(&sw, case.wind.u_min);
     let u_max = *speeds.last().unwrap_or(&case.wind.u_max);
     let flutter = match onset {
         Onset::Flutter(fp) => {
@@ -214,19 +259,63 @@ fn analyze_structure(
             None
         }
         Onset::Stable => {
-            let mut w = warn(
-                "no_flutter_in_range",
-                format!(
-                    "{label}no flutter in the range: every computed mode stays stable up to {u_max:.3} m/s ({:.2} km/h)",
-                    km_h(u_max)
-                ),
-            );
+            let converged: usize = sw.curves.iter().map(|c| c.p.len()).sum();
+            let (stable_to, message) = if let Some((mode, u, before)) = divergence {
+                let name = &sys.modes[mode].name;
+                (
+                    before,
+                    format!(
+                        "{label}no flutter in the range, but the frequency of mode \"{name}\" falls to zero at {u:.3} m/s (static divergence): the deck is stable only up to {before:.3} m/s ({:.2} km/h), the last speed before",
+                        km_h(before)
+                    ),
+                )
+            } else if converged == 0 {
+                (
+                    case.wind.u_min,
+                    format!("{label}no flutter found, but no point of the sweep converged ({} points did not converge): the result says nothing about stability", sw.failures.len()),
+                )
+            } else if !sw.failures.is_empty() {
+                (
+                    u_max,
+                    format!(
+                        "{label}no flutter found in the range: δ < 0 at every converged point up to {u_max:.3} m/s ({:.2} km/h), but {} points did not converge (see the other warnings)",
+                        km_h(u_max),
+                        sw.failures.len()
+                    ),
+                )
+            } else {
+                (
+                    u_max,
+                    format!(
+                        "{label}no flutter in the range: every computed mode stays stable up to {u_max:.3} m/s ({:.2} km/h)",
+                        km_h(u_max)
+                    ),
+                )
+            };
+            let mut w = warn("no_flutter_in_range", message);
             w.path = Some("/wind/u_max".into());
-            w.velocity_m_s = Some(u_max);
+            w.velocity_m_s = Some(stable_to);
             warnings.push(w);
             None
         }
     };
+    if let Some((mode, u, before)) = divergence {
+        let name = &sys.modes[mode].name;
+        let below = match &flutter {
+            Some(f) if f.velocity_m_s > u => format!(
+                ", below the flutter speed {:.3} m/s: divergence comes first",
+                f.velocity_m_s
+            ),
+            _ => String::new(),
+        };
+        let mut w = warn(
+            "static_divergence",
+            format!("{label}static divergence: the frequency of mode \"{name}\" falls to zero between {before:.3} and {u:.3} m/s ({:.2} km/h){below}; the aerodynamic stiffness (e.g. a large positive A3*) cancels the structural stiffness there", km_h(u)),
+        );
+        w.velocity_m_s = Some(u);
+        w.mode = Some(name.clone());
+        warnings.push(w);
+    }
     sweep_warnings(&sys, &sw, case.method, warnings, label);
     let modes = sys
         .modes
@@ -281,6 +370,23 @@ fn analyze_structure(
     }
 }
 
+/// The lowest speed at which some mode's frequency collapsed (static
+/// divergence): (mode, that speed, the mode's last converged speed before it).
+fn first_divergence(sw: &Sweep, u_min: f64) -> Option<(usize, f64, f64)> {
+    let f = sw
+        .failures
+        .iter()
+        .filter(|f| f.reason == PointFailure::FrequencyCollapsed)
+        .min_by(|a, b| a.velocity.total_cmp(&b.velocity))?;
+    let before = sw.curves[f.mode]
+        .velocity
+        .iter()
+        .copied()
+        .filter(|u| *u < f.velocity)
+        .fold(u_min, f64::max);
+    Some((f.mode, f.velocity, before))
+}
+
 /// Table sets extrapolated at reduced frequency K (per group width).
 fn extrapolated_sets(sys: &FlutterSystem, k: f64) -> Vec<usize> {
     let mut out: Vec<usize> = Vec::new();
@@ -294,6 +400,19 @@ fn extrapolated_sets(sys: &FlutterSystem, k: f64) -> Vec<usize> {
         }
     }
     out
+}
+
+/// Whether some table set is extrapolated at K: `!extrapolated_sets(..).is_empty()`
+/// without building the list (called at every point of every curve).
+fn any_extrapolated(sys: &FlutterSystem, k: f64) -> bool {
+    sys.groups.iter().any(|g| match &sys.sets[g.set] {
+        Source::Table(t) => {
+            let vr = 2.0 * std::f64::consts::PI / (k * g.width / sys.b);
+            let (lo, hi) = t.range();
+            vr < lo || vr > hi
+        }
+        _ => false,
+    })
 }
 
 fn sweep_warnings(
@@ -338,7 +457,7 @@ fn sweep_warnings(
     for c in &sw.curves {
         for (u, p) in c.velocity.iter().zip(&c.p) {
             total += 1;
-            if !extrapolated_sets(sys, p.im).is_empty() {
+            if any_extrapolated(sys, p.im) {
                 n_extra += 1;
                 lo = lo.min(*u);
                 hi = hi.max(*u);

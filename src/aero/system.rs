@@ -39,10 +39,19 @@ impl ModeProps {
 }
 
 /// ∫ φᵢᵃ φⱼᵇ dx for every pair of modes: `ab[a][b][i*m + j]`.
+///
+/// `support[a]` lists (increasing) the modes i that have a non-zero
+/// a-component at some point added with a non-zero weight; every entry
+/// `ab[a][b][i*m + j]` with i ∉ support[a] or j ∉ support[b] is exactly
+/// +0.0. Pure heave, sway or torsion modes make each `ab[a][b]` a block of
+/// about (m/3)² entries, and [`FlutterSystem::aero_into`] only visits the
+/// block. Skipping the zeros is exact: a +0.0 entry adds ±0.0, which leaves
+/// every sum as it was.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShapeIntegrals {
     pub m: usize,
     pub ab: [[Vec<f64>; 3]; 3],
+    pub support: [Vec<usize>; 3],
 }
 
 impl ShapeIntegrals {
@@ -51,22 +60,48 @@ impl ShapeIntegrals {
         ShapeIntegrals {
             m,
             ab: [[z(), z(), z()], [z(), z(), z()], [z(), z(), z()]],
+            support: [Vec::new(), Vec::new(), Vec::new()],
         }
     }
 
     /// Add w·(shape_i^a · shape_j^b) for one point with (h, p, α) values per mode.
+    ///
+    /// Only the modes with a non-zero component at this point are visited:
+    /// a zero factor would add ±0.0, which changes no sum (the sums start
+    /// at +0.0 and never become −0.0), so the result is bit for bit that of
+    /// the full double loop.
     pub fn add_point(&mut self, w: f64, shape: &[[f64; 3]]) {
         let m = self.m;
+        if w == 0.0 {
+            return;
+        }
+        // nz[a*m ..][..count[a]]: modes with a non-zero a-component here
+        let mut nz = vec![0usize; 3 * m];
+        let mut count = [0usize; 3];
+        for (a, c) in count.iter_mut().enumerate() {
+            for (i, s) in shape.iter().enumerate().take(m) {
+                if s[a] != 0.0 {
+                    nz[a * m + *c] = i;
+                    *c += 1;
+                    if let Err(pos) = self.support[a].binary_search(&i) {
+                        self.support[a].insert(pos, i);
+                    }
+                }
+            }
+        }
         for a in 0..3 {
+            let rows = &nz[a * m..a * m + count[a]];
             for b in 0..3 {
+                let cols = &nz[b * m..b * m + count[b]];
                 let dst = &mut self.ab[a][b];
-                for i in 0..m {
+                for &i in rows {
                     let si = w * shape[i][a];
                     if si == 0.0 {
                         continue;
                     }
-                    for j in 0..m {
-                        dst[i * m + j] += si * shape[j][b];
+                    let row = &mut dst[i * m..(i + 1) * m];
+                    for &j in cols {
+                        row[j] += si * shape[j][b];
                     }
                 }
             }
@@ -124,7 +159,12 @@ impl FlutterSystem {
 
     /// Generalized aerodynamic matrices at reduced frequency K = Bω/U
     /// (B = reference width); a group of width Bg sees K·Bg/B.
+    ///
+    /// Only the non-zero block of each shape integral is visited
+    /// ([`ShapeIntegrals::support`]); the sums are those of the dense loop,
+    /// bit for bit.
     pub fn aero_into(&self, k: f64, out: &mut AeroMatrices) {
+        let m = self.m();
         out.qs.iter_mut().for_each(|x| *x = 0.0);
         out.qd.iter_mut().for_each(|x| *x = 0.0);
         out.extrapolated = false;
@@ -133,6 +173,7 @@ impl FlutterSystem {
             let ev = self.sets[g.set].eval(kg);
             out.extrapolated |= ev.extrapolated;
             let (cs, cd) = per_length(&ev.values, kg, g.width);
+            let sup = &g.integrals.support;
             for a in 0..3 {
                 for b in 0..3 {
                     let (s, d) = (cs[a][b], cd[a][b]);
@@ -140,13 +181,50 @@ impl FlutterSystem {
                         continue;
                     }
                     let src = &g.integrals.ab[a][b];
-                    for ((qs, qd), x) in out.qs.iter_mut().zip(out.qd.iter_mut()).zip(src) {
-                        *qs += s * x;
-                        *qd += d * x;
+                    if sup[a].len() == m && sup[b].len() == m {
+                        for ((qs, qd), x) in out.qs.iter_mut().zip(out.qd.iter_mut()).zip(src) {
+                            *qs += s * x;
+                            *qd += d * x;
+                        }
+                        continue;
+                    }
+                    for &i in &sup[a] {
+                        let r = i * m;
+                        for &j in &sup[b] {
+                            let x = src[r + j];
+                            out.qs[r + j] += s * x;
+                            out.qd[r + j] += d * x;
+                        }
                     }
                 }
             }
         }
+    }
+
+    /// The diagonal entries (Qs_ii, Qd_ii) of [`Self::aero`] at K, equal bit
+    /// for bit to the full evaluation, in O(groups) instead of O(groups·m²)
+    /// and without allocating (Scanlan's criterion and the flutter kind need
+    /// only these).
+    pub fn aero_diagonal(&self, k: f64, i: usize) -> (f64, f64) {
+        let m = self.m();
+        let (mut qs, mut qd) = (0.0, 0.0);
+        for g in &self.groups {
+            let kg = k * g.width / self.b;
+            let ev = self.sets[g.set].eval(kg);
+            let (cs, cd) = per_length(&ev.values, kg, g.width);
+            for a in 0..3 {
+                for b in 0..3 {
+                    let (s, d) = (cs[a][b], cd[a][b]);
+                    if s == 0.0 && d == 0.0 {
+                        continue;
+                    }
+                    let x = g.integrals.ab[a][b][i * m + i];
+                    qs += s * x;
+                    qd += d * x;
+                }
+            }
+        }
+        (qs, qd)
     }
 
     pub fn aero(&self, k: f64) -> AeroMatrices {

@@ -25,6 +25,84 @@ pub mod limits {
     pub const MAX_SETS: usize = 64;
     pub const MAX_ANGLES: usize = 64;
     pub const MAX_STAGES: usize = 32;
+    /// Deck portions with distinct (derivative set, width) of one structure:
+    /// each is one aerodynamic group evaluated at every iteration.
+    pub const MAX_PORTIONS: usize = 256;
+    /// Largest estimated computing time of a whole run (every structure
+    /// analysed: main, each angle of incidence, each stage), in seconds on a
+    /// reference machine (see [`super::estimated_run_seconds`]).
+    pub const MAX_RUN_SECONDS: f64 = 60.0;
+}
+
+impl Structure {
+    /// Number of modes.
+    pub fn mode_count(&self) -> usize {
+        match self {
+            Structure::Section(s) => s.modes.len(),
+            Structure::Modal(m) => m.modes.len(),
+            Structure::Frame(f) => f.modes.len(),
+        }
+    }
+
+    /// Distinct deck portions (derivative set, width), i.e. aerodynamic
+    /// groups; with `one_set` every set is taken as the same (an angle of
+    /// incidence replaces them all).
+    pub fn portions(&self, one_set: bool) -> usize {
+        let pairs: Vec<(usize, f64)> = match self {
+            Structure::Section(_) => return 1,
+            Structure::Modal(m) => m
+                .interval_sets
+                .iter()
+                .copied()
+                .zip(m.interval_widths.iter().copied())
+                .collect(),
+            Structure::Frame(f) => f.members.iter().map(|b| (b.set, b.width)).collect(),
+        };
+        count_portions(
+            pairs
+                .into_iter()
+                .map(|(s, w)| (if one_set { 0 } else { s }, w)),
+        )
+    }
+}
+
+/// Number of distinct (set, width) pairs.
+pub fn count_portions(pairs: impl Iterator<Item = (usize, f64)>) -> usize {
+    let mut v: Vec<(usize, u64)> = pairs.map(|(s, w)| (s, w.to_bits())).collect();
+    v.sort_unstable();
+    v.dedup();
+    v.len()
+}
+
+/// Estimated computing time in seconds of one mode at one wind speed (point
+/// solve, its share of the flutter refinement and Scanlan's criterion) for a
+/// structure of `m` modes and `portions` aerodynamic groups; fitted to
+/// release-build timings (within a factor of about 2).
+pub fn point_seconds(method: Method, m: usize, portions: usize) -> f64 {
+    let (m, g) = (m as f64, portions as f64);
+    let micro = match method {
+        Method::Pkf => 8.0 + 2.2e-3 * m.powi(3) + 0.015 * g * m * (m + 12.0),
+        Method::Eigen => 40.0 + 0.12 * m.powi(3) + 0.05 * g * m * (m + 12.0),
+    };
+    micro * 1e-6
+}
+
+/// Estimated computing time in seconds of a whole case with `n_speeds`
+/// speeds: the main structure, once more per angle of incidence, and each
+/// stage.
+pub fn estimated_run_seconds(case_: &Case, n_speeds: usize) -> f64 {
+    let n = n_speeds as f64;
+    let per = |s: &Structure, one_set: bool| {
+        let m = s.mode_count();
+        n * m as f64 * point_seconds(case_.method, m, s.portions(one_set))
+    };
+    per(&case_.structure, false)
+        + case_.incidence.len() as f64 * per(&case_.structure, true)
+        + case_
+            .stages
+            .iter()
+            .map(|s| per(&s.structure, false))
+            .sum::<f64>()
 }
 
 /// Speed unit of the wind range (and of `design_speed`).

@@ -392,6 +392,16 @@ fn parse_modal(
     if !ok || interval_sets.contains(&usize::MAX) {
         return None;
     }
+    let portions = super::count_portions(
+        interval_sets
+            .iter()
+            .copied()
+            .zip(interval_widths.iter().copied()),
+    );
+    if portions > MAX_PORTIONS {
+        p.push(ErrorCode::TooLarge, o.path_of("segments"), format!("the segments give {portions} deck portions with different derivative sets or widths; at most {MAX_PORTIONS} are supported: round the widths or merge segments"));
+        return None;
+    }
     Some(Modal {
         stations,
         interval_sets,
@@ -644,6 +654,11 @@ fn parse_frame(
             continue;
         }
         members.push(Member { i, j, width, set });
+    }
+    let portions = super::count_portions(members.iter().map(|b| (b.set, b.width)));
+    if portions > MAX_PORTIONS {
+        p.push(ErrorCode::TooLarge, o.path_of("members"), format!("the members give {portions} deck portions with different derivative sets or widths; at most {MAX_PORTIONS} are supported: round the widths"));
+        return None;
     }
     let list = mode_list(p, &o)?;
     let mut modes = Vec::new();

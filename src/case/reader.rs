@@ -46,6 +46,15 @@ pub fn type_name(v: &Value) -> &'static str {
     }
 }
 
+/// A range bound for messages: plain up to a million, else `1e15`, `1e-6`.
+fn bound(x: f64) -> String {
+    if x != 0.0 && !(1e-4..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// What a number must satisfy.
 #[derive(Debug, Clone, Copy)]
 pub enum Range {
@@ -77,9 +86,13 @@ impl Range {
                 Range::Finite => format!("a number of magnitude at most {MAX_MAGNITUDE:e}"),
                 Range::Positive => "a positive number".into(),
                 Range::NonNegative => "a number zero or greater".into(),
-                Range::Between(lo, hi) => format!("a number from {lo} to {hi}"),
+                Range::Between(lo, hi) => format!("a number from {} to {}", bound(lo), bound(hi)),
                 Range::BetweenExclusiveHigh(lo, hi) => {
-                    format!("a number from {lo} up to (not including) {hi}")
+                    format!(
+                        "a number from {} up to (not including) {}",
+                        bound(lo),
+                        bound(hi)
+                    )
                 }
             })
         }

@@ -41,13 +41,12 @@ pub enum Outcome {
 /// K = Bω/U by fixed-point iteration from `start`. None when the stiffness
 /// vanishes.
 pub fn frequency(sys: &FlutterSystem, mode: usize, u: f64, start: f64) -> Option<f64> {
-    let m = sys.m();
     let md = &sys.modes[mode];
     let q = 0.5 * sys.rho * u * u;
     let mut w = start;
     for _ in 0..500 {
         let k = sys.b * w / u;
-        let qs = sys.aero(k).qs[mode * m + mode];
+        let qs = sys.aero_diagonal(k, mode).0;
         let w2 = (md.kg() - q * qs) / md.generalized_mass;
         if w2.is_nan() || w2 <= 0.0 {
             return None;
@@ -65,9 +64,8 @@ pub fn frequency(sys: &FlutterSystem, mode: usize, u: f64, start: f64) -> Option
 
 /// Net modal damping Dg − ½ρU·Agd_ii(K) at speed u and frequency ω.
 fn net_damping(sys: &FlutterSystem, mode: usize, u: f64, w: f64) -> f64 {
-    let m = sys.m();
     let k = sys.b * w / u;
-    sys.modes[mode].dg() - 0.5 * sys.rho * u * sys.aero(k).qd[mode * m + mode]
+    sys.modes[mode].dg() - 0.5 * sys.rho * u * sys.aero_diagonal(k, mode).1
 }
 
 /// The criterion for `mode` over `speeds` (m/s, increasing), the crossing

@@ -45,24 +45,35 @@ pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut W
     let kb = k / sys.b;
     ws.aero_at(sys, k);
     let aero = &ws.aero;
-    for i in 0..m {
+    // same operations as v = (−q·Qs_ij, −q·(K/B)·Qd_ij), v += diagonal term,
+    // F_ij = v / Kg_i, in row slices without a branch per entry
+    let (nq, nqkb) = (-q, -q * kb);
+    let rows = ws
+        .mat
+        .chunks_exact_mut(m)
+        .zip(aero.qs.chunks_exact(m).zip(aero.qd.chunks_exact(m)));
+    for (i, (row, (qs, qd))) in rows.enumerate() {
         let mode = &sys.modes[i];
         let inv = 1.0 / mode.kg();
-        for j in 0..m {
-            let idx = i * m + j;
-            let mut v = Complex64::new(-q * aero.qs[idx], -q * kb * aero.qd[idx]);
-            if i == j {
-                v += mode.generalized_mass * s * s * p * p + mode.dg() * s * p + mode.kg();
-            }
-            ws.mat[idx] = v * inv;
+        for ((x, &a), &b) in row.iter_mut().zip(qs).zip(qd) {
+            *x = Complex64::new(nq * a, nqkb * b) * inv;
         }
+        let mut v = Complex64::new(nq * qs[i], nqkb * qd[i]);
+        v += mode.generalized_mass * s * s * p * p + mode.dg() * s * p + mode.kg();
+        row[i] = v * inv;
     }
 }
 
 /// Determinant of the m×m complex matrix in `mat` (destroyed) by LU with
 /// partial pivoting.
+///
+/// The elimination works on row slices (no index arithmetic or bounds checks
+/// in the inner loop); the arithmetic, and so the result, is bit for bit that
+/// of the textbook triple loop.
 pub fn determinant_in_place(mat: &mut [Complex64], m: usize) -> Complex64 {
+    let zero = Complex64::new(0.0, 0.0);
     let mut det = Complex64::new(1.0, 0.0);
+    let mat = &mut mat[..m * m];
     for c in 0..m {
         let mut piv = c;
         let mut best = mat[c * m + c].norm_sqr();
@@ -74,25 +85,29 @@ pub fn determinant_in_place(mat: &mut [Complex64], m: usize) -> Complex64 {
             }
         }
         if best == 0.0 {
-            return Complex64::new(0.0, 0.0);
+            return zero;
         }
+        let (top, bottom) = mat.split_at_mut((c + 1) * m);
+        let prow = &mut top[c * m..];
         if piv != c {
-            for j in 0..m {
-                mat.swap(c * m + j, piv * m + j);
-            }
+            let other = &mut bottom[(piv - c - 1) * m..(piv - c) * m];
+            prow.swap_with_slice(other);
             det = -det;
         }
-        let d = mat[c * m + c];
+        let d = prow[c];
         det *= d;
+        if bottom.is_empty() {
+            break; // last column: no rows left to eliminate
+        }
         let inv = 1.0 / d;
-        for r in c + 1..m {
-            let f = mat[r * m + c] * inv;
-            if f == Complex64::new(0.0, 0.0) {
+        let pivot_tail = &prow[c + 1..];
+        for row in bottom.chunks_exact_mut(m) {
+            let f = row[c] * inv;
+            if f == zero {
                 continue;
             }
-            for j in c + 1..m {
-                let t = mat[c * m + j];
-                mat[r * m + j] -= f * t;
+            for (x, &t) in row[c + 1..].iter_mut().zip(pivot_tail) {
+                *x -= f * t;
             }
         }
     }

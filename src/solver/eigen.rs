@@ -118,7 +118,19 @@ impl EigenSolver {
             return r1;
         };
         let Some(shape) = self.vector(mode) else {
-            return r1;
+            // Before the mode's first converged point its shape in modal
+            // coordinates is its own unit vector (in still air the modes are
+            // uncoupled): among the roots near the guess, take the one whose
+            // eigenvector is most this mode's. This tells apart modes of equal
+            // natural frequency, which start from the same guess (eqs. 22-23).
+            let near = order.iter().filter(|(d, _)| *d <= 0.5 * target.norm());
+            let own = |r: Complex64| {
+                quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r)[mode].norm()
+            };
+            return near
+                .map(|&(_, r)| (own(r), r))
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+                .map_or(r1, |(_, r)| r);
         };
         if d2 > self.ambiguity_ratio * d1 {
             return r1;
@@ -343,10 +355,11 @@ mod tests {
         assert!((again - p0).norm() < 1e-12 * p0.norm(), "{again} vs {p0}");
         let other = eig.solve(&sys, u, 1, p0 + (p1 - p0) * 0.4, guess).unwrap();
         assert!((other - p1).norm() < 1e-12 * p1.norm(), "{other} vs {p1}");
-        // without a stored shape the nearest root wins
+        // without a stored shape the mode's own unit vector decides, so the
+        // guess nearer the other mode's root still gives this mode's root
         eig.reset();
-        let nearest = eig.solve(&sys, u, 0, guess, guess).unwrap();
-        assert!((nearest - p1).norm() < 1e-12 * p1.norm());
+        let first = eig.solve(&sys, u, 0, guess, guess).unwrap();
+        assert!((first - p0).norm() < 1e-12 * p0.norm(), "{first} vs {p0}");
     }
 
     #[test]

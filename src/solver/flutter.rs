@@ -56,10 +56,8 @@ pub struct FlutterPoint {
 /// own diagonal aerodynamic damping included, has zero or negative net damping
 /// Dg − ½ρU·Agd_cc(K) ≤ 0; otherwise the instability comes from coupling.
 pub fn classify(sys: &FlutterSystem, mode: usize, u: f64, k: f64) -> Kind {
-    let m = sys.m();
-    let aero = sys.aero(k);
     let mechanical = sys.modes[mode].dg();
-    let aerodynamic = 0.5 * sys.rho * u * aero.qd[mode * m + mode];
+    let aerodynamic = 0.5 * sys.rho * u * sys.aero_diagonal(k, mode).1;
     let own = mechanical - aerodynamic;
     // rounding allowance: an uncoupled mode sits at own = 0 to round-off
     if own <= 1e-6 * mechanical.abs().max(aerodynamic.abs()) {

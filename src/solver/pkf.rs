@@ -39,7 +39,8 @@ impl PointSolver for PkfSolver {
         let mut f2 = flutter_determinant(sys, u, p2, &mut self.ws);
         for it in 0..self.max_iterations {
             let den = f2 - f1;
-            if den.norm() == 0.0 || !den.is_finite() {
+            // |den| == 0 exactly when both parts are ±0 (no hypot needed)
+            if (den.re == 0.0 && den.im == 0.0) || !den.is_finite() {
                 return if (p2 - p1).norm() <= 1e3 * self.tol * p2.norm() {
                     Ok(p2)
                 } else {
@@ -58,7 +59,7 @@ impl PointSolver for PkfSolver {
             f1 = f2;
             p2 = p3;
             f2 = flutter_determinant(sys, u, p2, &mut self.ws);
-            if (p2 - p1).norm() <= self.tol * p2.norm() || f2.norm() == 0.0 {
+            if (p2 - p1).norm() <= self.tol * p2.norm() || (f2.re == 0.0 && f2.im == 0.0) {
                 return Ok(p2);
             }
         }

@@ -37,11 +37,63 @@ pub fn initial_guesses(sys: &FlutterSystem, mode: usize, u: f64) -> (Complex64, 
     (Complex64::new(-0.015 * s, s), Complex64::new(0.0, s))
 }
 
+/// Other starting values at the lowest speed, tried when those of eqs. 22-23
+/// converge to a root that another mode already holds (equal natural
+/// frequencies): the Strouhal number shifted by a few per cent and other
+/// damping levels.
+pub fn alternative_guesses(
+    sys: &FlutterSystem,
+    mode: usize,
+    u: f64,
+) -> impl Iterator<Item = (Complex64, Complex64)> {
+    let s = sys.modes[mode].omega() * sys.b / u;
+    [
+        (1.03, -0.015),
+        (0.97, -0.015),
+        (1.0, -0.2),
+        (1.0, 0.1),
+        (1.1, -0.05),
+        (0.9, -0.05),
+        (1.25, -0.015),
+        (0.8, -0.015),
+    ]
+    .into_iter()
+    .map(move |(f, d)| {
+        let p1 = Complex64::new(d * s * f, s * f);
+        (p1, Complex64::new(0.0, s * f * 1.01))
+    })
+}
+
 /// Starting values at the next speed by prorating (eqs. 20-21):
 /// p1 = p_c·U_cur/U_next, p2 = 1.01·p1.
 pub fn prorated_guesses(p_c: Complex64, u_cur: f64, u_next: f64) -> (Complex64, Complex64) {
     let p1 = p_c * (u_cur / u_next);
     (p1, p1 * 1.01)
+}
+
+/// Starting values at the next speed from the last two converged points
+/// (u0, p0), (u1, p1) of a mode: q = p·U (= B(ωδ + iω), which prorating
+/// holds constant) extrapolated linearly in U gives the first guess; the
+/// prorated value of eq. 20 is the second. Both lie close to the root, the
+/// first one O(ΔU²) close, so the secant needs fewer steps than from the
+/// prorated pair. When the two coincide (q does not change with U) the
+/// second is 1.01 times the first, as in eq. 21.
+pub fn extrapolated_guesses(
+    (u0, p0): (f64, Complex64),
+    (u1, p1): (f64, Complex64),
+    u_next: f64,
+) -> (Complex64, Complex64) {
+    let (q0, q1) = (p0 * u0, p1 * u1);
+    let q = q1 + (q1 - q0) * ((u_next - u1) / (u1 - u0));
+    let g1 = q / u_next;
+    let g2 = p1 * (u1 / u_next);
+    if !g1.is_finite() || g1.im <= 0.0 {
+        return prorated_guesses(p1, u1, u_next);
+    }
+    if (g2 - g1).norm() <= 1e-9 * g1.norm() {
+        return (g1, g1 * 1.01);
+    }
+    (g1, g2)
 }
 
 /// Speeds from `u_min` to `u_max` by `u_step`, the last one being `u_max`
@@ -66,13 +118,29 @@ pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) ->
         failures: Vec::new(),
     };
     for (k, &u) in speeds.iter().enumerate() {
+        let mut results = Vec::with_capacity(m);
+        let mut starts = Vec::with_capacity(m);
         for mode in 0..m {
-            let curve = &sweep.curves[mode];
-            let (p1, p2) = match (curve.velocity.last(), curve.p.last()) {
-                (Some(&u_prev), Some(&p_prev)) => prorated_guesses(p_prev, u_prev, u),
-                _ => initial_guesses(sys, mode, u),
+            let c = &sweep.curves[mode];
+            let n = c.p.len();
+            let (p1, p2) = if n >= 2 && c.index[n - 1] + 1 == k && c.index[n - 2] + 2 == k {
+                // two consecutive converged points just before this one
+                extrapolated_guesses(
+                    (c.velocity[n - 2], c.p[n - 2]),
+                    (c.velocity[n - 1], c.p[n - 1]),
+                    u,
+                )
+            } else if n >= 1 {
+                prorated_guesses(c.p[n - 1], c.velocity[n - 1], u)
+            } else {
+                initial_guesses(sys, mode, u)
             };
-            match solver.solve(sys, u, mode, p1, p2) {
+            starts.push((p1, p2));
+            results.push(solver.solve(sys, u, mode, p1, p2));
+        }
+        separate_first_roots(sys, u, solver, &sweep.curves, &starts, &mut results);
+        for (mode, result) in results.into_iter().enumerate() {
+            match result {
                 Ok(p) => {
                     let c = &mut sweep.curves[mode];
                     c.velocity.push(u);
@@ -88,4 +156,59 @@ pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) ->
         }
     }
     sweep
+}
+
+/// Two modes with (nearly) equal natural frequencies start from the same
+/// guesses (eqs. 22-23) and may land on the same root. Among modes at their
+/// first point, the one whose natural frequency is nearer the root's keeps it
+/// (a mode already on its curve always does), so that the outcome does not
+/// depend on the order of the modes; the others look for another root from
+/// [`alternative_guesses`], and keep the shared one if there is none.
+fn separate_first_roots(
+    sys: &FlutterSystem,
+    u: f64,
+    solver: &mut dyn PointSolver,
+    curves: &[ModeCurve],
+    starts: &[(Complex64, Complex64)],
+    results: &mut [Result<Complex64, PointFailure>],
+) {
+    let m = results.len();
+    let same = |a: Complex64, b: Complex64| (a - b).norm() <= 1e-6 * a.norm();
+    for mode in 0..m {
+        if !curves[mode].p.is_empty() {
+            continue;
+        }
+        let Ok(p) = results[mode] else { continue };
+        let w = p.im * u / sys.b;
+        let dist = |i: usize| (w - sys.modes[i].omega()).abs();
+        let loses = (0..m).any(|j| {
+            j != mode
+                && matches!(results[j], Ok(q) if same(p, q))
+                && (!curves[j].p.is_empty()
+                    || dist(j) < dist(mode)
+                    || (dist(j) == dist(mode) && j < mode))
+        });
+        if !loses {
+            continue;
+        }
+        let mut found = None;
+        for (g1, g2) in alternative_guesses(sys, mode, u) {
+            if let Ok(q) = solver.solve(sys, u, mode, g1, g2) {
+                let taken = (0..m).any(|j| j != mode && matches!(results[j], Ok(x) if same(q, x)));
+                if !taken {
+                    found = Some(q);
+                    break;
+                }
+            }
+        }
+        match found {
+            Some(q) => results[mode] = Ok(q),
+            None => {
+                // solve again from the usual start so that a solver with a
+                // memory (the eigen solver's shapes) keeps that root's
+                let (p1, p2) = starts[mode];
+                results[mode] = solver.solve(sys, u, mode, p1, p2);
+            }
+        }
+    }
 }
