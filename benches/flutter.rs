@@ -1,2 +1,286 @@
-//! Placeholder replaced by the benchmark work (issue: performance).
-fn main() {}
+//! Native benchmarks (criterion): `cargo bench --bench flutter`.
+//!
+//! Cases (benches/support/cases.rs, also written to target/bench-cases/ for the
+//! WebAssembly benchmark js/bench.mjs and for profiling the CLI):
+//! (a) Luling-like profile, (b) 18-mode modal, (c) 12-mode modal,
+//! (d) 2000-member frame (assembly alone and the whole run), (e) the exact
+//! oracle on (a). Each whole run is `pkflutter::api::analyze` on the case
+//! JSON (parse, build, sweep, refine, Scanlan), as the wasm `analyze` does.
+//!
+//! Extra modes (arguments after `--`):
+//! - `--write-cases`: only write target/bench-cases/*.json and exit;
+//! - `--scaling`: print the scaling table (median of repeated runs, not
+//!   criterion) and write target/bench-results/native-scaling.json.
+//!
+//! Times are CPU time of the benchmark thread (see `cpu_ns`), not wall time:
+//! the machine is shared. At the end the criterion medians are printed and written to
+//! target/bench-results/native.json, which js/bench.mjs reads for the
+//! wasm/native ratio. Runs are kept short (10 samples, ~4 s each).
+
+#[path = "support/cases.rs"]
+mod cases;
+
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use criterion::Criterion;
+use pkflutter::case::{parse_case, Case};
+use pkflutter::solver::oracle;
+use pkflutter::structure;
+use serde_json::{json, Value};
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+/// CPU time of this thread (Linux: /proc/thread-self/schedstat, in ns), so
+/// that the numbers hold on a shared machine where other jobs take turns on
+/// the cores; wall time where that file does not exist.
+fn cpu_ns() -> u64 {
+    static START: OnceLock<Instant> = OnceLock::new();
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse().ok())
+        .unwrap_or_else(|| START.get_or_init(Instant::now).elapsed().as_nanos() as u64)
+}
+
+/// Criterion measurement by [`cpu_ns`] (values in ns, shown as durations).
+struct CpuTime;
+
+impl Measurement for CpuTime {
+    type Intermediate = u64;
+    type Value = u64;
+    fn start(&self) -> u64 {
+        cpu_ns()
+    }
+    fn end(&self, i: u64) -> u64 {
+        cpu_ns().saturating_sub(i)
+    }
+    fn add(&self, a: &u64, b: &u64) -> u64 {
+        a + b
+    }
+    fn zero(&self) -> u64 {
+        0
+    }
+    fn to_f64(&self, v: &u64) -> f64 {
+        *v as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        static WALL: WallTime = WallTime;
+        WALL.formatter()
+    }
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"))
+}
+
+fn write_json(dir: &Path, stem: &str, v: &Value) {
+    std::fs::create_dir_all(dir).expect("create directory");
+    std::fs::write(
+        dir.join(format!("{stem}.json")),
+        serde_json::to_string(v).unwrap(),
+    )
+    .expect("write file");
+}
+
+fn write_cases() -> PathBuf {
+    let dir = target_dir().join("bench-cases");
+    for (stem, v) in cases::headline() {
+        write_json(&dir, stem, &v);
+    }
+    let list: Vec<Value> = cases::scaling()
+        .into_iter()
+        .map(|(stem, label, v)| {
+            write_json(&dir, &stem, &v);
+            json!({ "file": format!("{stem}.json"), "label": label })
+        })
+        .collect();
+    write_json(&dir, "scaling-index", &json!(list));
+    dir
+}
+
+fn parsed(v: &Value) -> Case {
+    parse_case(v).unwrap_or_else(|e| panic!("benchmark case is invalid: {e:?}"))
+}
+
+/// (e): the exact oracle on every angle of incidence of (a).
+fn oracle_profile(case: &Case) -> usize {
+    let (lo, hi) = (case.wind.u_min, case.wind.u_max);
+    case.incidence
+        .iter()
+        .filter(|inc| {
+            let sys = structure::build(case, &case.structure, Some(inc.set));
+            oracle::lowest(&sys, lo, hi).is_some()
+        })
+        .count()
+}
+
+fn analyze(v: &Value) -> Value {
+    pkflutter::api::analyze(v).expect("analysis runs")
+}
+
+fn benches(c: &mut Criterion<CpuTime>) {
+    let [(_, a), (_, b), (_, cc), (_, d)]: [(&str, Value); 4] =
+        cases::headline().try_into().unwrap();
+    let (a_case, d_case) = (parsed(&a), parsed(&d));
+
+    c.bench_function("a_luling_profile/analyze", |bn| {
+        bn.iter(|| analyze(black_box(&a)))
+    });
+    c.bench_function("b_modal_18/analyze", |bn| {
+        bn.iter(|| analyze(black_box(&b)))
+    });
+    c.bench_function("c_modal_12/analyze", |bn| {
+        bn.iter(|| analyze(black_box(&cc)))
+    });
+    c.bench_function("d_frame_2000/assembly", |bn| {
+        bn.iter(|| structure::build(black_box(&d_case), &d_case.structure, None))
+    });
+    c.bench_function("d_frame_2000/analyze", |bn| {
+        bn.iter(|| analyze(black_box(&d)))
+    });
+    c.bench_function("d_frame_2000/validate", |bn| {
+        bn.iter(|| pkflutter::api::validate(black_box(&d)))
+    });
+    // from JSON text, as the wasm binding does when given a string
+    let d_text = serde_json::to_string(&d).unwrap();
+    c.bench_function("d_frame_2000/validate_text", |bn| {
+        bn.iter(|| {
+            let v: Value = serde_json::from_str(black_box(&d_text)).unwrap();
+            pkflutter::api::validate(&v)
+        })
+    });
+    c.bench_function("d_frame_2000/analyze_text", |bn| {
+        bn.iter(|| analyze(&serde_json::from_str(black_box(&d_text)).unwrap()))
+    });
+    c.bench_function("e_oracle_profile/lowest", |bn| {
+        bn.iter(|| oracle_profile(black_box(&a_case)))
+    });
+}
+
+const NAMES: [&str; 9] = [
+    "a_luling_profile/analyze",
+    "b_modal_18/analyze",
+    "c_modal_12/analyze",
+    "d_frame_2000/assembly",
+    "d_frame_2000/analyze",
+    "d_frame_2000/validate",
+    "d_frame_2000/validate_text",
+    "d_frame_2000/analyze_text",
+    "e_oracle_profile/lowest",
+];
+
+/// Criterion's median point estimate in ms, from its saved estimates.
+fn median_ms(name: &str) -> Option<f64> {
+    let p = target_dir()
+        .join("criterion")
+        .join(name.replace('/', "_"))
+        .join("new")
+        .join("estimates.json");
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(p).ok()?).ok()?;
+    Some(v["median"]["point_estimate"].as_f64()? / 1e6)
+}
+
+fn summary() {
+    let mut out = serde_json::Map::new();
+    println!("\nmedians (ms):");
+    for name in NAMES {
+        if let Some(ms) = median_ms(name) {
+            println!("  {name:<34} {ms:>10.3}");
+            out.insert(name.into(), json!(ms));
+        }
+    }
+    out.insert("machine".into(), json!(machine()));
+    write_json(
+        &target_dir().join("bench-results"),
+        "native",
+        &Value::Object(out),
+    );
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_default();
+    let n = std::thread::available_parallelism().map_or(0, |n| n.get());
+    format!("{cpu}, {n} CPUs")
+}
+
+/// Median CPU time (ms, [`cpu_ns`]) of one call of `f`: at least 3 samples
+/// and `min_time`, each a batch of calls of ≥ 100 ms (the CPU clock may tick
+/// in steps of a few ms).
+fn median_of(mut f: impl FnMut(), min_time: Duration) -> f64 {
+    let w = Instant::now();
+    f(); // warm-up
+    let once = w.elapsed().as_secs_f64().max(1e-6);
+    let reps = (0.1 / once).ceil().max(1.0) as usize;
+    let mut t = Vec::new();
+    let start = Instant::now();
+    while t.len() < 3 || (start.elapsed() < min_time && t.len() < 50) {
+        let s = cpu_ns();
+        for _ in 0..reps {
+            f();
+        }
+        t.push((cpu_ns() - s) as f64 * 1e-6 / reps as f64);
+    }
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2]
+}
+
+fn scaling() {
+    let mut rows = Vec::new();
+    println!("| case | run (ms) | assembly (ms) | points | ms per mode-speed |");
+    println!("|---|---:|---:|---:|---:|");
+    for (stem, label, v) in cases::scaling() {
+        let case = parsed(&v);
+        let run = median_of(|| drop(black_box(analyze(&v))), Duration::from_secs(1));
+        let asm = median_of(
+            || drop(black_box(structure::build(&case, &case.structure, None))),
+            Duration::from_millis(300),
+        );
+        let m = structure::build(&case, &case.structure, None).m();
+        let n =
+            pkflutter::solver::sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step)
+                .len();
+        println!(
+            "| {label} | {run:.3} | {asm:.3} | {} | {:.5} |",
+            m * n,
+            run / (m * n) as f64
+        );
+        rows.push(json!({ "file": format!("{stem}.json"), "label": label, "run_ms": run, "assembly_ms": asm, "modes": m, "speeds": n }));
+    }
+    write_json(
+        &target_dir().join("bench-results"),
+        "native-scaling",
+        &json!(rows),
+    );
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let dir = write_cases();
+    if args.iter().any(|a| a == "--write-cases") {
+        println!("wrote {}", dir.display());
+        return;
+    }
+    if args.iter().any(|a| a == "--scaling") {
+        scaling();
+        return;
+    }
+    let mut c = Criterion::default()
+        .with_measurement(CpuTime)
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(4))
+        .output_directory(&target_dir().join("criterion"))
+        .configure_from_args();
+    benches(&mut c);
+    c.final_summary();
+    summary();
+}

@@ -13,6 +13,10 @@ pub struct PkfSolver {
     /// Converged when |p_new − p_old| ≤ tol·|p_new|.
     pub tol: f64,
     pub max_iterations: usize,
+    /// dF/dp (secant slope) at each mode's last converged root: from it the
+    /// second starting point is a Newton step from the first, one determinant
+    /// evaluation cheaper than the paper's p2 = 1.01·p1 and closer to the root.
+    slopes: Vec<Option<Complex64>>,
 }
 
 impl PkfSolver {
@@ -21,6 +25,7 @@ impl PkfSolver {
             ws: Workspace::new(m),
             tol: 1e-12,
             max_iterations: 200,
+            slopes: vec![None; m],
         }
     }
 }
@@ -30,12 +35,25 @@ impl PointSolver for PkfSolver {
         &mut self,
         sys: &FlutterSystem,
         u: f64,
-        _mode: usize,
+        mode: usize,
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
         let (mut p1, mut p2) = (p1, p2);
         let mut f1 = flutter_determinant(sys, u, p1, &mut self.ws);
+        if self.slopes.len() <= mode {
+            self.slopes.resize(mode + 1, None);
+        }
+        if let Some(slope) = self.slopes[mode] {
+            let step = f1 / slope;
+            if step.norm() <= self.tol * p1.norm() {
+                return Ok(p1);
+            }
+            let newton = p1 - step;
+            if newton.is_finite() && newton.im > 0.0 && step.norm() < 0.05 * p1.norm() {
+                p2 = newton;
+            }
+        }
         let mut f2 = flutter_determinant(sys, u, p2, &mut self.ws);
         for it in 0..self.max_iterations {
             let den = f2 - f1;
@@ -55,11 +73,18 @@ impl PointSolver for PkfSolver {
             if p3.im <= 0.0 {
                 return Err(PointFailure::FrequencyCollapsed);
             }
+            // converged: the secant step estimates the error of p2 and p3 is
+            // better still, so F(p3) need not be evaluated
+            if (p3 - p2).norm() <= self.tol * p3.norm() {
+                self.slopes[mode] = Some(den / (p2 - p1));
+                return Ok(p3);
+            }
             p1 = p2;
             f1 = f2;
             p2 = p3;
             f2 = flutter_determinant(sys, u, p2, &mut self.ws);
             if (p2 - p1).norm() <= self.tol * p2.norm() || (f2.re == 0.0 && f2.im == 0.0) {
+                self.slopes[mode] = None;
                 return Ok(p2);
             }
         }
