@@ -38,20 +38,24 @@ pub enum Outcome {
 }
 
 /// Frequency ω (rad/s) of mode i alone at speed u, solving eq. 28 with
-/// K = Bω/U by fixed-point iteration from `start`. None when the stiffness
-/// vanishes.
+/// K = Bω/U, i.e. the fixed point ω = φ(ω) = √((Kg − ½ρU²·Ags_ii(Bω/U))/Mg),
+/// from `start`: secant steps on φ(ω) − ω (a few evaluations from the
+/// previous speed's ω), falling back to the damped fixed-point iteration.
+/// None when the stiffness vanishes.
 pub fn frequency(sys: &FlutterSystem, mode: usize, u: f64, start: f64) -> Option<f64> {
     let md = &sys.modes[mode];
     let q = 0.5 * sys.rho * u * u;
+    let phi = |w: f64| -> Option<f64> {
+        let qs = sys.aero_diagonal(sys.b * w / u, mode).0;
+        let w2 = (md.kg() - q * qs) / md.generalized_mass;
+        (w2 > 0.0).then(|| w2.sqrt())
+    };
+    if let Some(w) = secant_fixed_point(&phi, start) {
+        return Some(w);
+    }
     let mut w = start;
     for _ in 0..500 {
-        let k = sys.b * w / u;
-        let qs = sys.aero_diagonal(k, mode).0;
-        let w2 = (md.kg() - q * qs) / md.generalized_mass;
-        if w2.is_nan() || w2 <= 0.0 {
-            return None;
-        }
-        let next = w2.sqrt();
+        let next = phi(w)?;
         // damped update keeps the iteration stable where Ags_ii varies fast
         let next = 0.5 * (w + next);
         if (next - w).abs() <= 1e-14 * next {
@@ -60,6 +64,30 @@ pub fn frequency(sys: &FlutterSystem, mode: usize, u: f64, start: f64) -> Option
         w = next;
     }
     Some(w)
+}
+
+/// Fixed point of φ by the secant method on φ(ω) − ω; None if it fails to
+/// settle in 50 steps or leaves the domain (the caller then falls back).
+fn secant_fixed_point(phi: &impl Fn(f64) -> Option<f64>, start: f64) -> Option<f64> {
+    let (mut w0, mut r0) = (start, phi(start)? - start);
+    let mut w1 = w0 + r0;
+    for _ in 0..50 {
+        if !(w1.is_finite() && w1 > 0.0) {
+            return None;
+        }
+        let r1 = phi(w1)? - w1;
+        if r1.abs() <= 1e-14 * w1 {
+            return Some(w1 + r1);
+        }
+        let d = r1 - r0;
+        let next = if d != 0.0 {
+            w1 - r1 * (w1 - w0) / d
+        } else {
+            w1 + r1
+        };
+        (w0, r0, w1) = (w1, r1, next);
+    }
+    None
 }
 
 /// Net modal damping Dg − ½ρU·Agd_ii(K) at speed u and frequency ω.

@@ -39,6 +39,8 @@ impl PointSolver for PkfSolver {
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
+        // squared moduli are compared: no hypot in the inner loop
+        let tol2 = self.tol * self.tol;
         let (mut p1, mut p2) = (p1, p2);
         let mut f1 = flutter_determinant(sys, u, p1, &mut self.ws);
         if self.slopes.len() <= mode {
@@ -46,11 +48,11 @@ impl PointSolver for PkfSolver {
         }
         if let Some(slope) = self.slopes[mode] {
             let step = f1 / slope;
-            if step.norm() <= self.tol * p1.norm() {
+            if step.norm_sqr() <= tol2 * p1.norm_sqr() {
                 return Ok(p1);
             }
             let newton = p1 - step;
-            if newton.is_finite() && newton.im > 0.0 && step.norm() < 0.05 * p1.norm() {
+            if newton.is_finite() && newton.im > 0.0 && step.norm_sqr() < 0.0025 * p1.norm_sqr() {
                 p2 = newton;
             }
         }
@@ -75,7 +77,7 @@ impl PointSolver for PkfSolver {
             }
             // converged: the secant step estimates the error of p2 and p3 is
             // better still, so F(p3) need not be evaluated
-            if (p3 - p2).norm() <= self.tol * p3.norm() {
+            if (p3 - p2).norm_sqr() <= tol2 * p3.norm_sqr() {
                 self.slopes[mode] = Some(den / (p2 - p1));
                 return Ok(p3);
             }
@@ -83,7 +85,7 @@ impl PointSolver for PkfSolver {
             f1 = f2;
             p2 = p3;
             f2 = flutter_determinant(sys, u, p2, &mut self.ws);
-            if (p2 - p1).norm() <= self.tol * p2.norm() || (f2.re == 0.0 && f2.im == 0.0) {
+            if (p2 - p1).norm_sqr() <= tol2 * p2.norm_sqr() || (f2.re == 0.0 && f2.im == 0.0) {
                 self.slopes[mode] = None;
                 return Ok(p2);
             }
