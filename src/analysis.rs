@@ -316,7 +316,10 @@ fn analyze_structure(
         w.mode = Some(name.clone());
         warnings.push(w);
     }
-    sweep_warnings(&sys, &sw, case.method, warnings, label);
+    // profile angles report no curves, so extrapolation along curves that are
+    // not shown is not reported (flutter_extrapolated still is)
+    let curves_shown = set_override.is_none();
+    sweep_warnings(&sys, &sw, case.method, warnings, label, curves_shown);
     let modes = sys
         .modes
         .iter()
@@ -389,30 +392,28 @@ fn first_divergence(sw: &Sweep, u_min: f64) -> Option<(usize, f64, f64)> {
 
 /// Table sets extrapolated at reduced frequency K (per group width).
 fn extrapolated_sets(sys: &FlutterSystem, k: f64) -> Vec<usize> {
-    let mut out: Vec<usize> = Vec::new();
+    let mut out = Vec::new();
+    note_extrapolated(sys, k, &mut out);
+    out
+}
+
+/// Whether some table set is extrapolated at K; adds each such set to `found`
+/// once (no allocation once they are all there: called at every curve point).
+fn note_extrapolated(sys: &FlutterSystem, k: f64, found: &mut Vec<usize>) -> bool {
+    let mut any = false;
     for g in &sys.groups {
         if let Source::Table(t) = &sys.sets[g.set] {
             let vr = 2.0 * std::f64::consts::PI / (k * g.width / sys.b);
             let (lo, hi) = t.range();
-            if (vr < lo || vr > hi) && !out.contains(&g.set) {
-                out.push(g.set);
+            if vr < lo || vr > hi {
+                any = true;
+                if !found.contains(&g.set) {
+                    found.push(g.set);
+                }
             }
         }
     }
-    out
-}
-
-/// Whether some table set is extrapolated at K: `!extrapolated_sets(..).is_empty()`
-/// without building the list (called at every point of every curve).
-fn any_extrapolated(sys: &FlutterSystem, k: f64) -> bool {
-    sys.groups.iter().any(|g| match &sys.sets[g.set] {
-        Source::Table(t) => {
-            let vr = 2.0 * std::f64::consts::PI / (k * g.width / sys.b);
-            let (lo, hi) = t.range();
-            vr < lo || vr > hi
-        }
-        _ => false,
-    })
+    any
 }
 
 fn sweep_warnings(
@@ -421,6 +422,7 @@ fn sweep_warnings(
     method: Method,
     warnings: &mut Vec<Warning>,
     label: &str,
+    curves_shown: bool,
 ) {
     const MAX_LISTED: usize = 10;
     for (n, f) in sw.failures.iter().enumerate() {
@@ -454,10 +456,11 @@ fn sweep_warnings(
     let mut n_extra = 0usize;
     let mut total = 0usize;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for c in &sw.curves {
+    let mut sets = Vec::new();
+    for c in sw.curves.iter().filter(|_| curves_shown) {
         for (u, p) in c.velocity.iter().zip(&c.p) {
             total += 1;
-            if any_extrapolated(sys, p.im) {
+            if note_extrapolated(sys, p.im, &mut sets) {
                 n_extra += 1;
                 lo = lo.min(*u);
                 hi = hi.max(*u);
@@ -465,10 +468,19 @@ fn sweep_warnings(
         }
     }
     if n_extra > 0 {
-        warnings.push(warn(
+        let names: Vec<String> = sets
+            .iter()
+            .map(|&s| format!("\"{}\"", sys.set_names[s]))
+            .collect();
+        let mut w = warn(
             "curve_extrapolated",
-            format!("{label}derivative tables were extrapolated linearly at {n_extra} of {total} computed points (speeds {lo:.2} to {hi:.2} m/s); the curves there rest on extrapolated derivatives"),
+            format!("{label}derivative tables ({}) were extrapolated linearly at {n_extra} of {total} computed points (speeds {lo:.2} to {hi:.2} m/s); the curves there rest on extrapolated derivatives", names.join(", ")),
+        );
+        w.path = Some(join(
+            &join("/derivatives", &sys.set_names[sets[0]]),
+            "table",
         ));
+        warnings.push(w);
     }
     // pK-F cannot tell modes apart once their roots coincide (paper, Table 3 case)
     if method == Method::Pkf {

@@ -1167,7 +1167,9 @@ function run() {
   setStatus('Running…');
   clearInterval(ticker);
   ticker = setInterval(() => { if (S.running) setStatus(`Running… ${((performance.now() - S.running.t0) / 1000).toFixed(1)} s (Cancel stops it)`); }, 250);
-  worker.postMessage({ id, case: JSON.parse(text) });
+  // the case goes to the worker as JSON text: parsing text inside wasm is
+  // faster than converting a large JS object value by value (BENCHMARKS.md)
+  worker.postMessage({ id, case: text });
 }
 
 function focusError() {
