@@ -630,7 +630,9 @@ const EXACT_INTEGERS: f64 = 9_007_199_254_740_992.0;
 /// Convert a JS value to JSON, strictly (see the module documentation).
 fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
     let bad = |what: String| Problem::new(ErrorCode::InvalidInput, path, what);
-    let at = subject(path);
+    // the subject of a message is built only when there is a message: this
+    // runs for every value of a case, mostly on success
+    let at = || subject(path);
     if v.is_null() {
         return Ok(Value::Null);
     }
@@ -640,7 +642,8 @@ fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
     if let Some(x) = v.as_f64() {
         return number(x).ok_or_else(|| {
             bad(format!(
-                "{at} is {}, which JSON cannot hold; give a finite number",
+                "{} is {}, which JSON cannot hold; give a finite number",
+                at(),
                 describe(v)
             ))
         });
@@ -650,12 +653,14 @@ fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
     }
     if v.is_undefined() {
         return Err(bad(format!(
-            "{at} is undefined; give a value (JSON has no undefined; use null where null is allowed, or leave the field out)"
+            "{} is undefined; give a value (JSON has no undefined; use null where null is allowed, or leave the field out)",
+            at()
         )));
     }
     if v.is_function() || v.is_symbol() || v.is_bigint() || !v.is_object() {
         return Err(bad(format!(
-            "{at} is {}; expected a JSON value (object, array, string, number, boolean or null)",
+            "{} is {}; expected a JSON value (object, array, string, number, boolean or null)",
+            at(),
             describe(v)
         )));
     }
@@ -664,7 +669,8 @@ fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
             ErrorCode::TooLarge,
             path,
             format!(
-                "{at} is nested more than {MAX_DEPTH} levels deep; is there a circular reference?"
+                "{} is nested more than {MAX_DEPTH} levels deep; is there a circular reference?",
+                at()
             ),
         ));
     }
@@ -672,6 +678,13 @@ fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
         let a = Array::from(v);
         let mut out = Vec::with_capacity(a.length() as usize);
         for (i, item) in a.iter().enumerate() {
+            // fast path for the bulk of a case (tables, shapes): finite numbers
+            if let Some(x) = item.as_f64() {
+                if let Some(n) = number(x) {
+                    out.push(n);
+                    continue;
+                }
+            }
             let p = join(path, i);
             if item.is_undefined() {
                 return Err(Problem::new(
@@ -689,7 +702,8 @@ fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
     }
     if let Some(kind) = unsupported_object(v) {
         return Err(bad(format!(
-            "{at} is {kind}; expected a plain object or array{}",
+            "{} is {kind}; expected a plain object or array{}",
+            at(),
             if kind == "a Map" {
                 " (convert it with Object.fromEntries(map))"
             } else {
