@@ -317,22 +317,12 @@ fn parse_set(
         "a derivative set",
         &["table", "theodorsen", "quasi_steady"],
     )?;
-    let kinds: Vec<&str> = ["table", "theodorsen", "quasi_steady"]
-        .into_iter()
-        .filter(|k| obj.has(k))
-        .collect();
-    if kinds.len() != 1 {
-        p.push(
-            ErrorCode::InvalidInput,
-            path,
-            format!(
-                "a derivative set needs exactly one of \"table\", \"theodorsen\" or \"quasi_steady\"; found {}",
-                if kinds.is_empty() { "none".to_string() } else { kinds.join(", ") }
-            ),
-        );
-        return None;
-    }
-    match kinds[0] {
+    let kind = obj.exactly_one(
+        p,
+        "a derivative set",
+        &["table", "theodorsen", "quasi_steady"],
+    )?;
+    match kind {
         "table" => {
             let Some(conv) = convention else {
                 if !convention_given {

@@ -17,28 +17,10 @@ pub fn parse_structure(
     deck_width: f64,
 ) -> Option<Structure> {
     let o = Obj::new(p, v, path, "the structure", &["section", "modal", "frame"])?;
-    let kinds: Vec<&str> = ["section", "modal", "frame"]
-        .into_iter()
-        .filter(|k| o.has(k))
-        .collect();
-    if kinds.len() != 1 {
-        p.push(
-            ErrorCode::InvalidInput,
-            path,
-            format!(
-                "the structure needs exactly one of \"section\", \"modal\" or \"frame\"; found {}",
-                if kinds.is_empty() {
-                    "none".to_string()
-                } else {
-                    kinds.join(", ")
-                }
-            ),
-        );
-        return None;
-    }
-    let inner = o.get(kinds[0])?;
-    let ipath = o.path_of(kinds[0]);
-    match kinds[0] {
+    let kind = o.exactly_one(p, "the structure", &["section", "modal", "frame"])?;
+    let inner = o.get(kind)?;
+    let ipath = o.path_of(kind);
+    match kind {
         "section" => parse_section(p, inner, &ipath, names).map(Structure::Section),
         "modal" => parse_modal(p, inner, &ipath, names, deck_width).map(Structure::Modal),
         _ => parse_frame(p, inner, &ipath, names, deck_width).map(Structure::Frame),

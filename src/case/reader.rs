@@ -204,6 +204,36 @@ impl<'a> Obj<'a> {
         })
     }
 
+    /// The one key of `keys` present (e.g. the kind of a structure), or a
+    /// problem "`what` needs exactly one of ...; found ..." at this object.
+    pub fn exactly_one(
+        &self,
+        p: &mut Problems,
+        what: &str,
+        keys: &[&'static str],
+    ) -> Option<&'static str> {
+        let found: Vec<&str> = keys.iter().copied().filter(|k| self.has(k)).collect();
+        if found.len() == 1 {
+            return Some(found[0]);
+        }
+        let quoted: Vec<String> = keys.iter().map(|k| format!("\"{k}\"")).collect();
+        let (last, rest) = quoted.split_last().expect("at least one key");
+        p.push(
+            ErrorCode::InvalidInput,
+            self.path.clone(),
+            format!(
+                "{what} needs exactly one of {} or {last}; found {}",
+                rest.join(", "),
+                if found.is_empty() {
+                    "none".to_string()
+                } else {
+                    found.join(", ")
+                }
+            ),
+        );
+        None
+    }
+
     pub fn path_of(&self, key: &str) -> String {
         join(&self.path, key)
     }
