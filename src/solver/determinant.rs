@@ -8,6 +8,10 @@ use num_complex::Complex64;
 pub struct Workspace {
     pub aero: AeroMatrices,
     pub mat: Vec<Complex64>,
+    /// Real and imaginary parts of `mat` in separate arrays for the LU, whose
+    /// row updates the compiler can then vectorize.
+    re: Vec<f64>,
+    im: Vec<f64>,
     /// K at which `aero` was last evaluated (NaN = never).
     aero_k: f64,
 }
@@ -17,6 +21,8 @@ impl Workspace {
         Workspace {
             aero: AeroMatrices::zeros(m),
             mat: vec![Complex64::new(0.0, 0.0); m * m],
+            re: vec![0.0; m * m],
+            im: vec![0.0; m * m],
             aero_k: f64::NAN,
         }
     }
@@ -71,14 +77,24 @@ pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut W
 /// in the inner loop); the arithmetic, and so the result, is bit for bit that
 /// of the textbook triple loop.
 pub fn determinant_in_place(mat: &mut [Complex64], m: usize) -> Complex64 {
+    let mut re: Vec<f64> = mat[..m * m].iter().map(|z| z.re).collect();
+    let mut im: Vec<f64> = mat[..m * m].iter().map(|z| z.im).collect();
+    determinant_split(&mut re, &mut im, m)
+}
+
+/// Determinant of the m×m complex matrix with real parts `re` and imaginary
+/// parts `im` (row-major, both destroyed), by LU with partial pivoting. The
+/// same operations in the same order as complex arithmetic
+/// ((a+bi)(c+di) = (ac − bd) + (ad + bc)i), on split arrays.
+pub fn determinant_split(re: &mut [f64], im: &mut [f64], m: usize) -> Complex64 {
     let zero = Complex64::new(0.0, 0.0);
     let mut det = Complex64::new(1.0, 0.0);
-    let mat = &mut mat[..m * m];
+    let (re, im) = (&mut re[..m * m], &mut im[..m * m]);
     for c in 0..m {
         let mut piv = c;
-        let mut best = mat[c * m + c].norm_sqr();
+        let mut best = re[c * m + c] * re[c * m + c] + im[c * m + c] * im[c * m + c];
         for r in c + 1..m {
-            let v = mat[r * m + c].norm_sqr();
+            let v = re[r * m + c] * re[r * m + c] + im[r * m + c] * im[r * m + c];
             if v > best {
                 best = v;
                 piv = r;
@@ -87,27 +103,36 @@ pub fn determinant_in_place(mat: &mut [Complex64], m: usize) -> Complex64 {
         if best == 0.0 {
             return zero;
         }
-        let (top, bottom) = mat.split_at_mut((c + 1) * m);
-        let prow = &mut top[c * m..];
+        let (rtop, rbot) = re.split_at_mut((c + 1) * m);
+        let (itop, ibot) = im.split_at_mut((c + 1) * m);
+        let (prow_r, prow_i) = (&mut rtop[c * m..], &mut itop[c * m..]);
         if piv != c {
-            let other = &mut bottom[(piv - c - 1) * m..(piv - c) * m];
-            prow.swap_with_slice(other);
+            let k = (piv - c - 1) * m;
+            prow_r.swap_with_slice(&mut rbot[k..k + m]);
+            prow_i.swap_with_slice(&mut ibot[k..k + m]);
             det = -det;
         }
-        let d = prow[c];
+        let d = Complex64::new(prow_r[c], prow_i[c]);
         det *= d;
-        if bottom.is_empty() {
+        if rbot.is_empty() {
             break; // last column: no rows left to eliminate
         }
         let inv = 1.0 / d;
-        let pivot_tail = &prow[c + 1..];
-        for row in bottom.chunks_exact_mut(m) {
-            let f = row[c] * inv;
+        let (tr, ti) = (&prow_r[c + 1..], &prow_i[c + 1..]);
+        for (xr, xi) in rbot.chunks_exact_mut(m).zip(ibot.chunks_exact_mut(m)) {
+            let f = Complex64::new(xr[c], xi[c]) * inv;
             if f == zero {
                 continue;
             }
-            for (x, &t) in row[c + 1..].iter_mut().zip(pivot_tail) {
-                *x -= f * t;
+            let (fr, fi) = (f.re, f.im);
+            for (((xr, xi), &tr), &ti) in xr[c + 1..]
+                .iter_mut()
+                .zip(xi[c + 1..].iter_mut())
+                .zip(tr)
+                .zip(ti)
+            {
+                *xr -= fr * tr - fi * ti;
+                *xi -= fr * ti + fi * tr;
             }
         }
     }
@@ -123,7 +148,10 @@ pub fn flutter_determinant(
 ) -> Complex64 {
     fill_matrix(sys, u, p, p.im, ws);
     let m = sys.m();
-    determinant_in_place(&mut ws.mat, m)
+    for ((z, r), i) in ws.mat.iter().zip(ws.re.iter_mut()).zip(ws.im.iter_mut()) {
+        (*r, *i) = (z.re, z.im);
+    }
+    determinant_split(&mut ws.re, &mut ws.im, m)
 }
 
 #[cfg(test)]
