@@ -2,8 +2,7 @@
 //! message naming the field on invalid input.
 
 mod common;
-use std::io::Write;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_pkflutter"))
@@ -38,25 +37,10 @@ fn prints_csv_curves() {
     assert!(lines.next().unwrap().starts_with("main,heave,1,3.6,"));
 }
 
+/// Exit status and standard error of the program run on `text` from stdin.
 fn run_stdin(text: &str) -> (i32, String) {
-    let mut child = bin()
-        .arg("-")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(text.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let (code, _, err) = common::run_cli_stdin(text);
+    (code.expect("exit status"), err)
 }
 
 #[test]

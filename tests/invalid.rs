@@ -11,9 +11,7 @@ use pkflutter::case::parse_case_text;
 use pkflutter::error::Problem;
 use serde_json::Value;
 use std::collections::BTreeSet;
-use std::io::Write;
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
 
 struct Entry {
     name: String,
@@ -153,30 +151,11 @@ fn catalogue_is_rejected_by_the_library_with_code_path_and_message() {
     );
 }
 
-fn run_stdin(text: &str) -> (Option<i32>, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pkflutter"))
-        .arg("-")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stdin = child.stdin.take().unwrap();
-    stdin.write_all(text.as_bytes()).unwrap();
-    drop(stdin);
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 #[test]
 fn catalogue_exits_2_from_the_program_naming_code_and_path() {
     let mut bad = Vec::new();
     for e in catalogue() {
-        let (status, stdout, stderr) = run_stdin(&e.text);
+        let (status, stdout, stderr) = common::run_cli_stdin(&e.text);
         if status != Some(2) {
             bad.push(format!("{}: exit status {status:?}, expected 2", e.name));
         }
@@ -286,7 +265,7 @@ fn byte_order_mark_is_accepted() {
     let with_bom = format!("\u{feff}{text}");
     let c = parse_case_text(&with_bom).unwrap();
     assert_eq!(c.deck_width, 31.0);
-    let (status, _, stderr) = run_stdin(&with_bom);
+    let (status, _, stderr) = common::run_cli_stdin(&with_bom);
     assert_eq!(status, Some(0), "{stderr}");
 }
 
