@@ -138,8 +138,6 @@ pub struct FlutterSystem {
 pub struct AeroMatrices {
     pub qs: Vec<f64>,
     pub qd: Vec<f64>,
-    /// True when some table was extrapolated at this K.
-    pub extrapolated: bool,
 }
 
 impl AeroMatrices {
@@ -147,7 +145,6 @@ impl AeroMatrices {
         AeroMatrices {
             qs: vec![0.0; m * m],
             qd: vec![0.0; m * m],
-            extrapolated: false,
         }
     }
 }
@@ -167,11 +164,9 @@ impl FlutterSystem {
         let m = self.m();
         out.qs.iter_mut().for_each(|x| *x = 0.0);
         out.qd.iter_mut().for_each(|x| *x = 0.0);
-        out.extrapolated = false;
         for g in &self.groups {
             let kg = k * g.width / self.b;
             let ev = self.sets[g.set].eval(kg);
-            out.extrapolated |= ev.extrapolated;
             let (cs, cd) = per_length(&ev.values, kg, g.width);
             let sup = &g.integrals.support;
             for a in 0..3 {

@@ -72,12 +72,4 @@ impl Source {
             },
         }
     }
-
-    /// Reduced-velocity range covered by data, if the source is a table.
-    pub fn table_range(&self) -> Option<(f64, f64)> {
-        match self {
-            Source::Table(t) => Some(t.range()),
-            _ => None,
-        }
-    }
 }

@@ -4,7 +4,6 @@
 use pkflutter::aero::FlutterSystem;
 use pkflutter::case::{parse_case, parse_case_text, Case};
 use pkflutter::result::Analysis;
-use pkflutter::solver::Method;
 use std::path::PathBuf;
 
 pub fn root() -> PathBuf {
@@ -37,10 +36,6 @@ pub fn run(c: &Case) -> Analysis {
 
 pub fn rel_err(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
-}
-
-pub fn method(c: &Case) -> Method {
-    c.method
 }
 
 /// Run the command-line program on `text` from standard input (`-`):
