@@ -367,6 +367,10 @@ impl PointSolver for FailOnce {
             self.inner.solve(sys, u, mode, p1, p2)
         }
     }
+
+    fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
+        self.inner.keep(mode, u, p);
+    }
 }
 
 #[test]

@@ -14,6 +14,7 @@ pub mod flutter;
 pub mod oracle;
 pub mod pkf;
 pub mod qep;
+pub mod real_linear;
 pub mod sweep;
 
 use num_complex::Complex64;
@@ -42,6 +43,11 @@ pub trait PointSolver {
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure>;
+
+    /// The sweep kept root `p` for `mode` at speed `u` (after the first
+    /// points were shared out between modes): a solver that remembers roots
+    /// keeps only those on the mode's curve. Nothing to do by default.
+    fn keep(&mut self, _mode: usize, _u: f64, _p: Complex64) {}
 }
 
 /// Which solver a case asks for.

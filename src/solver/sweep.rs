@@ -71,24 +71,31 @@ pub fn prorated_guesses(p_c: Complex64, u_cur: f64, u_next: f64) -> (Complex64, 
     (p1, p1 * 1.01)
 }
 
-/// Starting values at the next speed from the last two converged points
-/// (u0, p0), (u1, p1) of a mode: q = p·U (= B(ωδ + iω), which prorating
-/// holds constant) extrapolated linearly in U gives the first guess; the
-/// prorated value of eq. 20 is the second. Both lie close to the root, the
-/// first one O(ΔU²) close, so the secant needs fewer steps than from the
-/// prorated pair. When the two coincide (q does not change with U) the
-/// second is 1.01 times the first, as in eq. 21.
-pub fn extrapolated_guesses(
-    (u0, p0): (f64, Complex64),
-    (u1, p1): (f64, Complex64),
-    u_next: f64,
-) -> (Complex64, Complex64) {
-    let (q0, q1) = (p0 * u0, p1 * u1);
-    let q = q1 + (q1 - q0) * ((u_next - u1) / (u1 - u0));
+/// Starting values at the next speed from the last two or three converged
+/// points (u, p) of a mode, oldest first: q = p·U (= B(ωδ + iω), which
+/// prorating holds constant) extrapolated in U by the polynomial through
+/// them (a line through two, a parabola through three) gives the first
+/// guess; the prorated value of eq. 20 is the second. The first lies
+/// O(ΔU²) (two points) or O(ΔU³) (three) from the root, so the iteration
+/// needs fewer steps than from the prorated pair. When the two coincide (q
+/// does not change with U) the second is 1.01 times the first, as in eq. 21.
+pub fn extrapolated_guesses(points: &[(f64, Complex64)], u_next: f64) -> (Complex64, Complex64) {
+    let (u_last, p_last) = points[points.len() - 1];
+    // Lagrange form: q(u_next) = Σ q_i Π_{j≠i} (u_next − u_j)/(u_i − u_j)
+    let mut q = Complex64::new(0.0, 0.0);
+    for (i, &(ui, pi)) in points.iter().enumerate() {
+        let mut w = 1.0;
+        for (j, &(uj, _)) in points.iter().enumerate() {
+            if j != i {
+                w *= (u_next - uj) / (ui - uj);
+            }
+        }
+        q += pi * ui * w;
+    }
     let g1 = q / u_next;
-    let g2 = p1 * (u1 / u_next);
+    let g2 = p_last * (u_last / u_next);
     if !g1.is_finite() || g1.im <= 0.0 {
-        return prorated_guesses(p1, u1, u_next);
+        return prorated_guesses(p_last, u_last, u_next);
     }
     if (g2 - g1).norm() <= 1e-9 * g1.norm() {
         return (g1, g1 * 1.01);
@@ -109,6 +116,10 @@ pub fn speeds(u_min: f64, u_max: f64, u_step: f64) -> Vec<f64> {
     v
 }
 
+/// How many converged points at consecutive speeds the next starting value
+/// is extrapolated from (a parabola through three).
+const EXTRAPOLATION_POINTS: usize = 3;
+
 /// Run every mode across `speeds` (steps 4-15). After a failed point a mode
 /// restarts from its last converged root, prorated.
 pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) -> Sweep {
@@ -123,13 +134,14 @@ pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) ->
         for mode in 0..m {
             let c = &sweep.curves[mode];
             let n = c.p.len();
-            let (p1, p2) = if n >= 2 && c.index[n - 1] + 1 == k && c.index[n - 2] + 2 == k {
-                // two consecutive converged points just before this one
-                extrapolated_guesses(
-                    (c.velocity[n - 2], c.p[n - 2]),
-                    (c.velocity[n - 1], c.p[n - 1]),
-                    u,
-                )
+            // converged points at the speeds just before this one
+            let run = (1..=n.min(EXTRAPOLATION_POINTS))
+                .take_while(|&j| c.index[n - j] + j == k)
+                .count();
+            let (p1, p2) = if run >= 2 {
+                let points: Vec<(f64, Complex64)> =
+                    (n - run..n).map(|j| (c.velocity[j], c.p[j])).collect();
+                extrapolated_guesses(&points, u)
             } else if n >= 1 {
                 prorated_guesses(c.p[n - 1], c.velocity[n - 1], u)
             } else {
@@ -142,6 +154,7 @@ pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) ->
         for (mode, result) in results.into_iter().enumerate() {
             match result {
                 Ok(p) => {
+                    solver.keep(mode, u, p);
                     let c = &mut sweep.curves[mode];
                     c.velocity.push(u);
                     c.p.push(p);
