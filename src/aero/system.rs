@@ -161,9 +161,16 @@ impl FlutterSystem {
     /// ([`ShapeIntegrals::support`]); the sums are those of the dense loop,
     /// bit for bit.
     pub fn aero_into(&self, k: f64, out: &mut AeroMatrices) {
+        self.aero_into_slices(k, &mut out.qs, &mut out.qd);
+    }
+
+    /// [`Self::aero_into`] into any two m×m row-major buffers (the pK-F
+    /// determinant writes them straight into the arrays its LU works on).
+    pub fn aero_into_slices(&self, k: f64, qs: &mut [f64], qd: &mut [f64]) {
         let m = self.m();
-        out.qs.iter_mut().for_each(|x| *x = 0.0);
-        out.qd.iter_mut().for_each(|x| *x = 0.0);
+        let (qs, qd) = (&mut qs[..m * m], &mut qd[..m * m]);
+        qs.fill(0.0);
+        qd.fill(0.0);
         for g in &self.groups {
             let kg = k * g.width / self.b;
             let ev = self.sets[g.set].eval(kg);
@@ -177,7 +184,7 @@ impl FlutterSystem {
                     }
                     let src = &g.integrals.ab[a][b];
                     if sup[a].len() == m && sup[b].len() == m {
-                        for ((qs, qd), x) in out.qs.iter_mut().zip(out.qd.iter_mut()).zip(src) {
+                        for ((qs, qd), x) in qs.iter_mut().zip(qd.iter_mut()).zip(src) {
                             *qs += s * x;
                             *qd += d * x;
                         }
@@ -185,10 +192,11 @@ impl FlutterSystem {
                     }
                     for &i in &sup[a] {
                         let r = i * m;
+                        let (qs, qd, src) = (&mut qs[r..r + m], &mut qd[r..r + m], &src[r..r + m]);
                         for &j in &sup[b] {
-                            let x = src[r + j];
-                            out.qs[r + j] += s * x;
-                            out.qd[r + j] += d * x;
+                            let x = src[j];
+                            qs[j] += s * x;
+                            qd[j] += d * x;
                         }
                     }
                 }

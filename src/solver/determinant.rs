@@ -1,72 +1,56 @@
 //! The flutter matrix and its determinant (Namini et al. 1992, eq. 15).
 
-use crate::aero::system::{AeroMatrices, FlutterSystem};
+use crate::aero::system::FlutterSystem;
 use num_complex::Complex64;
 
 /// Reusable buffers for one solver thread: no allocation per iteration.
 #[derive(Debug, Clone)]
 pub struct Workspace {
-    pub aero: AeroMatrices,
-    pub mat: Vec<Complex64>,
-    /// Real and imaginary parts of `mat` in separate arrays for the LU, whose
-    /// row updates the compiler can then vectorize.
-    re: Vec<f64>,
-    im: Vec<f64>,
-    /// K at which `aero` was last evaluated (NaN = never).
-    aero_k: f64,
+    /// Real and imaginary parts of the flutter matrix, row-major, in
+    /// separate arrays: the aerodynamic sums are accumulated in them and the
+    /// LU works on them in place (its row updates then vectorize).
+    pub re: Vec<f64>,
+    pub im: Vec<f64>,
 }
 
 impl Workspace {
     pub fn new(m: usize) -> Self {
         Workspace {
-            aero: AeroMatrices::zeros(m),
-            mat: vec![Complex64::new(0.0, 0.0); m * m],
             re: vec![0.0; m * m],
             im: vec![0.0; m * m],
-            aero_k: f64::NAN,
         }
-    }
-
-    /// Generalized aerodynamic matrices at K, reusing the last evaluation.
-    pub fn aero_at(&mut self, sys: &FlutterSystem, k: f64) -> &AeroMatrices {
-        if self.aero_k != k {
-            sys.aero_into(k, &mut self.aero);
-            self.aero_k = k;
-        }
-        &self.aero
     }
 }
 
-/// Fill `ws.mat` with the flutter matrix of eq. 15 at speed `u` and complex
-/// reduced frequency `p`, the aerodynamic matrices taken at K = `k`:
+/// Fill `ws.re`, `ws.im` with the flutter matrix of eq. 15 at speed `u` and
+/// complex reduced frequency `p`, the aerodynamic matrices taken at K = `k`:
 ///
 /// F = Mg (U/B)² p² + Dg (U/B) p + Kg − ½ρU² (Ags(K) + (iK/B) Agd(K)),
 ///
 /// each row i divided by Kg_i so that F = I at U = 0, p = 0 and |det F| is
-/// scale-free (the paper's tolerance on |F| depended on units).
+/// scale-free (the paper's tolerance on |F| depended on units). Ags and Agd
+/// are summed in place, then scaled: no intermediate matrices.
 pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut Workspace) {
     let m = sys.m();
     let s = u / sys.b;
     let q = 0.5 * sys.rho * u * u;
     let kb = k / sys.b;
-    ws.aero_at(sys, k);
-    let aero = &ws.aero;
-    // same operations as v = (−q·Qs_ij, −q·(K/B)·Qd_ij), v += diagonal term,
-    // F_ij = v / Kg_i, in row slices without a branch per entry
+    sys.aero_into_slices(k, &mut ws.re, &mut ws.im);
+    // F_ij = (−q·Qs_ij, −q·(K/B)·Qd_ij) / Kg_i, plus the structural terms on
+    // the diagonal, row by row without a branch per entry
     let (nq, nqkb) = (-q, -q * kb);
-    let rows = ws
-        .mat
-        .chunks_exact_mut(m)
-        .zip(aero.qs.chunks_exact(m).zip(aero.qd.chunks_exact(m)));
-    for (i, (row, (qs, qd))) in rows.enumerate() {
+    let rows = ws.re.chunks_exact_mut(m).zip(ws.im.chunks_exact_mut(m));
+    for (i, (re, im)) in rows.enumerate() {
         let mode = &sys.modes[i];
         let inv = 1.0 / mode.kg();
-        for ((x, &a), &b) in row.iter_mut().zip(qs).zip(qd) {
-            *x = Complex64::new(nq * a, nqkb * b) * inv;
+        let mut v = Complex64::new(nq * re[i], nqkb * im[i]);
+        for (x, y) in re.iter_mut().zip(im.iter_mut()) {
+            *x = nq * *x * inv;
+            *y = nqkb * *y * inv;
         }
-        let mut v = Complex64::new(nq * qs[i], nqkb * qd[i]);
         v += mode.generalized_mass * s * s * p * p + mode.dg() * s * p + mode.kg();
-        row[i] = v * inv;
+        let d = v * inv;
+        (re[i], im[i]) = (d.re, d.im);
     }
 }
 
@@ -147,11 +131,7 @@ pub fn flutter_determinant(
     ws: &mut Workspace,
 ) -> Complex64 {
     fill_matrix(sys, u, p, p.im, ws);
-    let m = sys.m();
-    for ((z, r), i) in ws.mat.iter().zip(ws.re.iter_mut()).zip(ws.im.iter_mut()) {
-        (*r, *i) = (z.re, z.im);
-    }
-    determinant_split(&mut ws.re, &mut ws.im, m)
+    determinant_split(&mut ws.re, &mut ws.im, sys.m())
 }
 
 #[cfg(test)]
