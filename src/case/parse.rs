@@ -451,10 +451,7 @@ pub fn parse_table(
             columns[idx] = Some(col.iter().map(|x| x * factor).collect());
         }
     }
-    (p.list.len() == before).then_some(Table {
-        reduced_velocity: rv,
-        columns,
-    })
+    (p.list.len() == before).then(|| Table::new(rv, columns))
 }
 
 fn parse_quasi_steady(p: &mut Problems, v: &Value, path: &str) -> Option<QuasiSteady> {

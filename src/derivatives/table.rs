@@ -11,9 +11,33 @@ pub struct Table {
     pub reduced_velocity: Vec<f64>,
     /// One column per derivative (storage order of `NAMES`); `None` = zero.
     pub columns: [Option<Vec<f64>>; 18],
+    /// The same values row by row, absent columns as 0.0: what [`Self::eval`]
+    /// reads, two contiguous rows per call.
+    rows: Vec<[f64; 18]>,
 }
 
 impl Table {
+    /// A table from its reduced velocities and columns (each as long as
+    /// `reduced_velocity`, as the case reader checks).
+    pub fn new(reduced_velocity: Vec<f64>, columns: [Option<Vec<f64>>; 18]) -> Self {
+        let rows = (0..reduced_velocity.len())
+            .map(|r| {
+                let mut row = [0.0; 18];
+                for (x, col) in row.iter_mut().zip(&columns) {
+                    if let Some(c) = col {
+                        *x = c[r];
+                    }
+                }
+                row
+            })
+            .collect();
+        Table {
+            reduced_velocity,
+            columns,
+            rows,
+        }
+    }
+
     /// (lowest, highest) tabulated reduced velocity.
     pub fn range(&self) -> (f64, f64) {
         (
@@ -43,11 +67,11 @@ impl Table {
     pub fn eval(&self, k: f64) -> Evaluated {
         let vr = 2.0 * std::f64::consts::PI / k;
         let (i, t) = self.locate(vr);
+        // an absent column gives (1 − t)·0 + t·0 = +0.0, as if skipped
+        let (y0, y1) = (&self.rows[i], &self.rows[i + 1]);
         let mut values = [0.0; 18];
-        for (out, col) in values.iter_mut().zip(self.columns.iter()) {
-            if let Some(y) = col {
-                *out = (1.0 - t) * y[i] + t * y[i + 1];
-            }
+        for ((out, a), b) in values.iter_mut().zip(y0).zip(y1) {
+            *out = (1.0 - t) * a + t * b;
         }
         let (lo, hi) = self.range();
         Evaluated {

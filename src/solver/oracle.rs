@@ -533,10 +533,7 @@ mod tests {
         for &(i, v) in cols {
             columns[i] = Some(v.to_vec());
         }
-        Source::Table(Box::new(Table {
-            reduced_velocity: vr.to_vec(),
-            columns,
-        }))
+        Source::Table(Box::new(Table::new(vr.to_vec(), columns)))
     }
 
     #[test]
