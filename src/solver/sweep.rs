@@ -71,14 +71,14 @@ pub fn prorated_guesses(p_c: Complex64, u_cur: f64, u_next: f64) -> (Complex64, 
     (p1, p1 * 1.01)
 }
 
-/// Starting values at the next speed from the last two or three converged
-/// points (u, p) of a mode, oldest first: q = p·U (= B(ωδ + iω), which
-/// prorating holds constant) extrapolated in U by the polynomial through
-/// them (a line through two, a parabola through three) gives the first
-/// guess; the prorated value of eq. 20 is the second. The first lies
-/// O(ΔU²) (two points) or O(ΔU³) (three) from the root, so the iteration
-/// needs fewer steps than from the prorated pair. When the two coincide (q
-/// does not change with U) the second is 1.01 times the first, as in eq. 21.
+/// Starting values at the next speed from the last n ≥ 2 converged points
+/// (u, p) of a mode, oldest first: q = p·U (= B(ωδ + iω), which prorating
+/// holds constant) extrapolated in U by the polynomial through them (a line
+/// through two, a cubic through four) gives the first guess; the prorated
+/// value of eq. 20 is the second. The first lies O(ΔUⁿ) from the root, so
+/// the iteration needs fewer steps than from the prorated pair. When the two
+/// coincide (q does not change with U) the second is 1.01 times the first,
+/// as in eq. 21.
 pub fn extrapolated_guesses(points: &[(f64, Complex64)], u_next: f64) -> (Complex64, Complex64) {
     let (u_last, p_last) = points[points.len() - 1];
     // Lagrange form: q(u_next) = Σ q_i Π_{j≠i} (u_next − u_j)/(u_i − u_j)
@@ -117,8 +117,10 @@ pub fn speeds(u_min: f64, u_max: f64, u_step: f64) -> Vec<f64> {
 }
 
 /// How many converged points at consecutive speeds the next starting value
-/// is extrapolated from (a parabola through three).
-const EXTRAPOLATION_POINTS: usize = 3;
+/// is extrapolated from: a cubic through four. Determinant evaluations in
+/// benchmark (b) with 2, 3, 4, 5, 6 points: 20 871, 16 286, 13 736, 13 652,
+/// 14 508 (higher degrees amplify the roots' own round-off).
+const EXTRAPOLATION_POINTS: usize = 4;
 
 /// Run every mode across `speeds` (steps 4-15). After a failed point a mode
 /// restarts from its last converged root, prorated.
