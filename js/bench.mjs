@@ -133,7 +133,7 @@ function loadHarness() {
       { cwd: root, env: { ...process.env, CARGO_TARGET_DIR: dir }, stdio: ["ignore", "ignore", "inherit"] },
     );
     const wasmOpt = join(root, "node_modules", ".bin", "wasm-opt");
-    if (existsSync(wasmOpt)) execFileSync(wasmOpt, ["-O", "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext", "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue", built, "-o", opt]);
+    if (existsSync(wasmOpt)) execFileSync(wasmOpt, ["-O", "--enable-simd", "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext", "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue", built, "-o", opt]);
   } catch (e) {
     console.log(`(benches/wasm-harness did not build: ${e.message.split("\n")[0]}; core rows left out)`);
     return null;

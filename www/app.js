@@ -78,7 +78,20 @@ function fatal(e) {
   console.error(e);
   const box = $('#error');
   box.hidden = false;
-  clear(box).appendChild(h('p', null, `The page could not start: ${e && e.message ? e.message : e}. Is the WebAssembly package built (npm start builds it)?`));
+  const why = wasmSimdSupported()
+    ? 'Is the WebAssembly package built (npm start builds it)?'
+    : 'This browser does not support WebAssembly SIMD, which pkflutter needs (Chrome and Edge 91 or later, Firefox 89 or later, Safari 16.4 or later).';
+  clear(box).appendChild(h('p', null, `The page could not start: ${e && e.message ? e.message : e}. ${why}`));
+}
+
+// A module of one function using a v128 (the test of the wasm-feature-detect
+// project): valid exactly when the engine supports WebAssembly SIMD.
+function wasmSimdSupported() {
+  try {
+    return WebAssembly.validate(new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]));
+  } catch {
+    return false;
+  }
 }
 
 async function loadExampleList() {

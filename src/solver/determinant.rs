@@ -108,19 +108,51 @@ pub fn determinant_split(re: &mut [f64], im: &mut [f64], m: usize) -> Complex64 
             if f == zero {
                 continue;
             }
-            let (fr, fi) = (f.re, f.im);
-            for (((xr, xi), &tr), &ti) in xr[c + 1..]
-                .iter_mut()
-                .zip(xi[c + 1..].iter_mut())
-                .zip(tr)
-                .zip(ti)
-            {
-                *xr -= fr * tr - fi * ti;
-                *xi -= fr * ti + fi * tr;
-            }
+            row_update(&mut xr[c + 1..], &mut xi[c + 1..], tr, ti, f.re, f.im);
         }
     }
     det
+}
+
+/// x ← x − f·t on split arrays: xr −= fr·tr − fi·ti, xi −= fr·ti + fi·tr.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+fn row_update(xr: &mut [f64], xi: &mut [f64], tr: &[f64], ti: &[f64], fr: f64, fi: f64) {
+    for (((xr, xi), &tr), &ti) in xr.iter_mut().zip(xi.iter_mut()).zip(tr).zip(ti) {
+        *xr -= fr * tr - fi * ti;
+        *xi -= fr * ti + fi * tr;
+    }
+}
+
+/// The same with wasm SIMD, two columns at a time: the same operations in the
+/// same order (wasm has no fused multiply-add), so the same bits.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn row_update(xr: &mut [f64], xi: &mut [f64], tr: &[f64], ti: &[f64], fr: f64, fi: f64) {
+    use core::arch::wasm32::*;
+    let n = xr.len().min(xi.len()).min(tr.len()).min(ti.len());
+    let pairs = n / 2 * 2;
+    let (vfr, vfi) = (f64x2_splat(fr), f64x2_splat(fi));
+    let mut j = 0;
+    while j < pairs {
+        // SAFETY: j + 1 < n ≤ the length of each slice, and wasm loads and
+        // stores need no alignment
+        unsafe {
+            let a = v128_load(tr.as_ptr().add(j) as *const v128);
+            let b = v128_load(ti.as_ptr().add(j) as *const v128);
+            let pr = xr.as_mut_ptr().add(j) as *mut v128;
+            let pi = xi.as_mut_ptr().add(j) as *mut v128;
+            let re = f64x2_sub(f64x2_mul(vfr, a), f64x2_mul(vfi, b));
+            let im = f64x2_add(f64x2_mul(vfr, b), f64x2_mul(vfi, a));
+            v128_store(pr, f64x2_sub(v128_load(pr), re));
+            v128_store(pi, f64x2_sub(v128_load(pi), im));
+        }
+        j += 2;
+    }
+    if pairs < n {
+        xr[j] -= fr * tr[j] - fi * ti[j];
+        xi[j] -= fr * ti[j] + fi * tr[j];
+    }
 }
 
 /// The normalised flutter determinant F(p) at speed `u` with K = Im p (eq. 15).
