@@ -676,6 +676,9 @@ fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
     }
     if Array::is_array(v) {
         let a = Array::from(v);
+        if let Some(numbers) = numeric_array(&a, depth) {
+            return Ok(numbers);
+        }
         let mut out = Vec::with_capacity(a.length() as usize);
         for (i, item) in a.iter().enumerate() {
             // fast path for the bulk of a case (tables, shapes): finite numbers
@@ -749,6 +752,45 @@ fn js_to_json(v: &JsValue, path: &str, depth: usize) -> Result<Value, Problem> {
         out.insert(k, js_to_json(&item, &p, depth + 1)?);
     }
     Ok(Value::Object(out))
+}
+
+/// Shortest array worth [`numeric_array`]'s one `JSON.stringify` call.
+const NUMERIC_ARRAY_MIN: u32 = 16;
+
+/// An array of finite numbers, or of arrays of them to any depth (mode
+/// shapes, derivative columns: the bulk of a large case), read with one
+/// `JSON.stringify` call and serde_json instead of two or three calls into JS
+/// per element. None (the caller then reads element by element, which names
+/// any bad element) when it holds anything else: JSON.stringify turns NaN,
+/// ±Infinity, undefined, holes and functions into `null` and typed arrays
+/// into objects, all of which fail the check that every leaf is a number;
+/// circular arrays and BigInts make it throw. Each number goes through
+/// [`number`], as element by element, so both read the same values.
+fn numeric_array(a: &Array, depth: usize) -> Option<Value> {
+    if a.length() < NUMERIC_ARRAY_MIN {
+        return None;
+    }
+    let first = a.get(0);
+    if first.as_f64().is_none() && !Array::is_array(&first) {
+        return None;
+    }
+    let text = js_sys::JSON::stringify(a).ok()?.as_string()?;
+    let parsed: Value = serde_json::from_str(&text).ok()?;
+    renumber(parsed, depth)
+}
+
+/// `v` with every number mapped through [`number`], if it is an array whose
+/// leaves are all numbers and it nests no deeper than [`MAX_DEPTH`].
+fn renumber(v: Value, depth: usize) -> Option<Value> {
+    match v {
+        Value::Number(n) => number(n.as_f64()?),
+        Value::Array(items) if depth < MAX_DEPTH => items
+            .into_iter()
+            .map(|x| renumber(x, depth + 1))
+            .collect::<Option<Vec<_>>>()
+            .map(Value::Array),
+        _ => None,
+    }
 }
 
 /// What a path names, for messages: `"u_min"`, `element 3 of "stations"`,
