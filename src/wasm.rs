@@ -34,7 +34,6 @@ use crate::api;
 use crate::error::{join, Error, ErrorCode, Problem};
 use crate::io::table_text::{self, TableTextOptions};
 use js_sys::{Array, Object, Reflect};
-use serde::Serialize;
 use serde_json::{Map, Value};
 use std::sync::Once;
 use wasm_bindgen::prelude::*;
@@ -888,8 +887,12 @@ fn describe(v: &JsValue) -> String {
 }
 
 /// A result as plain JS objects and arrays.
+/// A JSON value as plain JS objects and arrays: its text, made by serde_json
+/// and read by the engine's own `JSON.parse` (one call into JS; building the
+/// objects value by value from Rust made one call per value).
 fn to_js(v: &Value) -> Result<JsValue, JsValue> {
-    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+    let text = serde_json::to_string(v).map_err(|e| e.to_string());
+    text.and_then(|t| js_sys::JSON::parse(&t).map_err(|e| format!("{e:?}")))
         .map_err(|e| {
             js_error(&Error::one(
                 ErrorCode::InvalidInput,
