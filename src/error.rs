@@ -122,11 +122,21 @@ impl fmt::Display for Error {
 impl std::error::Error for Error {}
 
 /// Escape one JSON-pointer reference token (RFC 6901: `~` → `~0`, `/` → `~1`).
-pub fn escape_token(token: &str) -> String {
-    token.replace('~', "~0").replace('/', "~1")
+pub fn escape_token(token: &str) -> std::borrow::Cow<'_, str> {
+    if token.contains(['~', '/']) {
+        token.replace('~', "~0").replace('/', "~1").into()
+    } else {
+        token.into()
+    }
 }
 
 /// Append a reference token to a JSON pointer.
 pub fn join(path: &str, token: impl fmt::Display) -> String {
-    format!("{path}/{}", escape_token(&token.to_string()))
+    let token = token.to_string();
+    let token = escape_token(&token);
+    let mut out = String::with_capacity(path.len() + 1 + token.len());
+    out.push_str(path);
+    out.push('/');
+    out.push_str(&token);
+    out
 }

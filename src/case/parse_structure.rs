@@ -500,8 +500,10 @@ fn parse_frame(
     let mut ok = true;
     let mut ids: HashMap<String, usize> = HashMap::new();
     let mut nodes = Vec::new();
+    let nodes_path = o.path_of("nodes");
+    let coordinate = ["x", "y", "z"].map(|k| (k, format!("node coordinate {k} in m")));
     for (i, nv) in nodes_v.iter().enumerate() {
-        let np = join(&o.path_of("nodes"), i);
+        let np = join(&nodes_path, i);
         let Some(no) = Obj::new(p, nv, &np, "a node", &["id", "x", "y", "z"]) else {
             ok = false;
             continue;
@@ -525,9 +527,9 @@ fn parse_frame(
                 }
             },
         };
-        let c: Vec<Option<f64>> = ["x", "y", "z"]
+        let c: Vec<Option<f64>> = coordinate
             .iter()
-            .map(|k| no.req_number(p, k, &format!("node coordinate {k} in m"), Range::Finite))
+            .map(|(k, what)| no.req_number(p, k, what, Range::Finite))
             .collect();
         if ids.insert(id.clone(), nodes.len()).is_some() {
             p.push(
@@ -566,8 +568,9 @@ fn parse_frame(
         return None;
     }
     let mut members = Vec::new();
+    let members_path = o.path_of("members");
     for (k, mv) in members_v.iter().enumerate() {
-        let mp = join(&o.path_of("members"), k);
+        let mp = join(&members_path, k);
         let Some(mo) = Obj::new(
             p,
             mv,
@@ -579,7 +582,12 @@ fn parse_frame(
             continue;
         };
         let mut end = |key: &str| -> Option<usize> {
-            let ev = mo.req(p, key, &format!("member end node {key}"))?;
+            let what = if key == "i" {
+                "member end node i"
+            } else {
+                "member end node j"
+            };
+            let ev = mo.req(p, key, what)?;
             let found = node_key(ev).and_then(|id| ids.get(&id).copied());
             if found.is_none() {
                 p.push(

@@ -150,12 +150,24 @@ pub fn number_array(
         return None;
     };
     let before = p.list.len();
+    // the element's path and description are built only for a message: this
+    // loop reads every number of a mode shape
     let out: Vec<f64> = items
         .iter()
         .enumerate()
-        .map(|(i, x)| number(p, x, &join(path, i), &format!("{what}[{i}]"), range).unwrap_or(0.0))
+        .map(|(i, x)| match in_range(x, range) {
+            Some(v) => v,
+            None => number(p, x, &join(path, i), &format!("{what}[{i}]"), range).unwrap_or(0.0),
+        })
         .collect();
     (p.list.len() == before).then_some(out)
+}
+
+/// `v` as a number if it is one and within `range` ([`number`] without the
+/// message, for the common case).
+fn in_range(v: &Value, range: Range) -> Option<f64> {
+    let x = v.as_f64().filter(|_| v.is_number())?;
+    range.check(x).ok().map(|()| x)
 }
 
 /// A JSON object being read, with its pointer.
@@ -267,7 +279,7 @@ impl<'a> Obj<'a> {
 
     pub fn req_number(&self, p: &mut Problems, key: &str, what: &str, range: Range) -> Option<f64> {
         let v = self.req(p, key, what)?;
-        number(p, v, &self.path_of(key), what, range)
+        in_range(v, range).or_else(|| number(p, v, &self.path_of(key), what, range))
     }
 
     /// An optional number with a default.
@@ -281,7 +293,7 @@ impl<'a> Obj<'a> {
     ) -> Option<f64> {
         match self.get(key) {
             None => Some(default),
-            Some(v) => number(p, v, &self.path_of(key), what, range),
+            Some(v) => in_range(v, range).or_else(|| number(p, v, &self.path_of(key), what, range)),
         }
     }
 
