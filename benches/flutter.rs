@@ -10,7 +10,9 @@
 //! Extra modes (arguments after `--`):
 //! - `--write-cases`: only write target/bench-cases/*.json and exit;
 //! - `--scaling`: print the scaling table (median of repeated runs, not
-//!   criterion) and write target/bench-results/native-scaling.json.
+//!   criterion) and write target/bench-results/native-scaling.json;
+//! - `--counts`: print the point solves and flutter-determinant evaluations
+//!   of each headline case (exact counts, independent of the machine).
 //!
 //! Times are CPU time of the benchmark thread (see `cpu_ns`), not wall time:
 //! the machine is shared. At the end the criterion medians are printed and written to
@@ -22,12 +24,18 @@ mod cases;
 
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::Criterion;
+use num_complex::Complex64;
+use pkflutter::aero::FlutterSystem;
+use pkflutter::analysis::analyze_case_with;
 use pkflutter::case::{parse_case, Case};
-use pkflutter::solver::oracle;
+use pkflutter::solver::pkf::PkfSolver;
+use pkflutter::solver::{oracle, Method, PointFailure, PointSolver};
 use pkflutter::structure;
 use serde_json::{json, Value};
+use std::cell::Cell;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
+use std::rc::Rc;
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
@@ -262,6 +270,60 @@ fn scaling() {
     );
 }
 
+/// A pK-F solver that adds its point solves and determinant evaluations to
+/// shared counters.
+struct Counting {
+    inner: PkfSolver,
+    totals: Rc<Cell<(u64, u64)>>,
+}
+
+impl PointSolver for Counting {
+    fn solve(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        mode: usize,
+        p1: Complex64,
+        p2: Complex64,
+    ) -> Result<Complex64, PointFailure> {
+        let before = self.inner.evaluations;
+        let r = self.inner.solve(sys, u, mode, p1, p2);
+        let (solves, evals) = self.totals.get();
+        self.totals
+            .set((solves + 1, evals + self.inner.evaluations - before));
+        r
+    }
+
+    fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
+        self.inner.keep(mode, u, p);
+    }
+}
+
+fn counts() {
+    println!("| case | point solves | determinant evaluations | per solve |");
+    println!("|---|---:|---:|---:|");
+    for (stem, v) in cases::headline() {
+        let case = parse_case(&v).expect("benchmark cases are valid");
+        let totals = Rc::new(Cell::new((0, 0)));
+        let t = totals.clone();
+        let make = move |method: Method, m: usize| -> Box<dyn PointSolver> {
+            match method {
+                Method::Pkf => Box::new(Counting {
+                    inner: PkfSolver::new(m),
+                    totals: t.clone(),
+                }),
+                other => other.solver(m),
+            }
+        };
+        analyze_case_with(&case, &make).expect("benchmark cases run");
+        let (solves, evals) = totals.get();
+        println!(
+            "| {stem} | {solves} | {evals} | {:.2} |",
+            evals as f64 / solves.max(1) as f64
+        );
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let dir = write_cases();
@@ -271,6 +333,10 @@ fn main() {
     }
     if args.iter().any(|a| a == "--scaling") {
         scaling();
+        return;
+    }
+    if args.iter().any(|a| a == "--counts") {
+        counts();
         return;
     }
     let mut c = Criterion::default()

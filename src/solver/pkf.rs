@@ -23,6 +23,9 @@ pub struct PkfSolver {
     /// Converged when |p_new − p_old| ≤ tol·|p_new|.
     pub tol: f64,
     pub max_iterations: usize,
+    /// Determinant evaluations so far (benchmarks count them: `cargo bench
+    /// --bench flutter -- --counts`).
+    pub evaluations: u64,
     /// The models at each mode's last roots: from them (extrapolated in U)
     /// the second starting point is a Newton step from the first, one
     /// determinant evaluation cheaper than the paper's p2 = 1.01·p1 and much
@@ -40,8 +43,14 @@ impl PkfSolver {
             ws: Workspace::new(m),
             tol: 1e-12,
             max_iterations: 200,
+            evaluations: 0,
             memory: vec![RootMemory::default(); m],
         }
+    }
+
+    fn determinant(&mut self, sys: &FlutterSystem, u: f64, p: Complex64) -> Complex64 {
+        self.evaluations += 1;
+        flutter_determinant(sys, u, p, &mut self.ws)
     }
 
     /// One point solve: `broyden` false is the paper's secant throughout.
@@ -56,7 +65,7 @@ impl PkfSolver {
         // squared moduli are compared: no hypot in the inner loop
         let tol2 = self.tol * self.tol;
         let (mut p1, mut p2) = (p1, p2);
-        let mut f1 = flutter_determinant(sys, u, p1, &mut self.ws);
+        let mut f1 = self.determinant(sys, u, p1);
         let mut jac = None;
         let expected = self.memory[mode].expected_at(u).filter(|_| broyden);
         if let Some(stored) = expected {
@@ -75,7 +84,7 @@ impl PkfSolver {
                 }
             }
         }
-        let mut f2 = flutter_determinant(sys, u, p2, &mut self.ws);
+        let mut f2 = self.determinant(sys, u, p2);
         // Broyden's iteration is fast near the root but can wander from far
         // away: after a few steps the paper's secant takes over (solve)
         let limit = if broyden {
@@ -117,7 +126,7 @@ impl PkfSolver {
             p1 = p2;
             f1 = f2;
             p2 = p3;
-            f2 = flutter_determinant(sys, u, p2, &mut self.ws);
+            f2 = self.determinant(sys, u, p2);
             if f2.re == 0.0 && f2.im == 0.0 {
                 return Ok(p2);
             }
