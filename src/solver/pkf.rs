@@ -33,9 +33,12 @@ pub struct PkfSolver {
     memory: Vec<RootMemory>,
 }
 
-/// Steps of the Broyden iteration before the point is solved again by the
-/// secant. Near the root it needs 1-4; (b) of BENCHMARKS.md never more than 10.
+/// Broyden steps before the point is solved again by the secant alone. Near
+/// the root one to four are needed.
 const BROYDEN_ITERATIONS: usize = 12;
+
+/// Relative step below which the Broyden update replaces the secant.
+const BROYDEN_FROM: f64 = 1e-3;
 
 impl PkfSolver {
     pub fn new(m: usize) -> Self {
@@ -85,14 +88,10 @@ impl PkfSolver {
             }
         }
         let mut f2 = self.determinant(sys, u, p2);
-        // Broyden's iteration is fast near the root but can wander from far
-        // away: after a few steps the paper's secant takes over (solve)
-        let limit = if broyden {
-            BROYDEN_ITERATIONS.min(self.max_iterations)
-        } else {
-            self.max_iterations
-        };
-        for it in 0..limit {
+        // Broyden's steps are fast near the root but can wander: after too
+        // many of them the point is solved by the paper's secant alone (solve)
+        let mut broyden_steps = 0;
+        for it in 0..self.max_iterations {
             let (dp, df) = (p2 - p1, f2 - f1);
             // |df| == 0 exactly when both parts are ±0 (no hypot needed)
             if (df.re == 0.0 && df.im == 0.0) || !df.is_finite() {
@@ -102,8 +101,15 @@ impl PkfSolver {
                     Err(PointFailure::NoConvergence { iterations: it })
                 };
             }
+            // far from the root (steps over 1e-3 |p|, e.g. from the guesses of
+            // eqs. 22-23) the paper's secant is the more robust of the two
+            let near = dp.norm_sqr() <= BROYDEN_FROM * BROYDEN_FROM * p2.norm_sqr();
             let model = match jac.as_mut() {
-                Some(j) if broyden => {
+                Some(j) if broyden && near => {
+                    broyden_steps += 1;
+                    if broyden_steps > BROYDEN_ITERATIONS {
+                        return Err(PointFailure::NoConvergence { iterations: it });
+                    }
                     j.update(dp, df);
                     *j
                 }
@@ -131,7 +137,9 @@ impl PkfSolver {
                 return Ok(p2);
             }
         }
-        Err(PointFailure::NoConvergence { iterations: limit })
+        Err(PointFailure::NoConvergence {
+            iterations: self.max_iterations,
+        })
     }
 }
 
@@ -156,6 +164,58 @@ impl PointSolver for PkfSolver {
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
         if let Some(m) = self.memory.get_mut(mode) {
             m.keep(u, p);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::parse_case_text;
+    use crate::solver::sweep;
+
+    /// The Table 3 box (stiffness-driven, strong aerodynamic coupling) swept
+    /// twice: with the Broyden steps and with the paper's secant alone.
+    #[test]
+    fn broyden_steps_find_the_secants_roots_in_fewer_evaluations() {
+        let text = include_str!("../../examples/table3-box-luling.json");
+        let case = parse_case_text(text).unwrap();
+        let sys = crate::structure::build(&case, &case.structure, None);
+        let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+        let mut fast = PkfSolver::new(sys.m());
+        let mut plain = Secant(PkfSolver::new(sys.m()));
+        let a = sweep::run(&sys, &speeds, &mut fast);
+        let b = sweep::run(&sys, &speeds, &mut plain);
+        assert!(a.failures.is_empty() && b.failures.is_empty());
+        for (ca, cb) in a.curves.iter().zip(&b.curves) {
+            assert_eq!(ca.velocity, cb.velocity);
+            for (pa, pb) in ca.p.iter().zip(&cb.p) {
+                // both converged to |Δp| ≤ 1e-12 |p|
+                assert!((pa - pb).norm() <= 1e-10 * pb.norm(), "{pa} vs {pb}");
+            }
+        }
+        // 917 against 1758 when written; the secant alone also gets the
+        // sweep's cubic starting values, so this is the Broyden steps' share
+        assert!(
+            10 * fast.evaluations < 6 * plain.0.evaluations,
+            "{} vs {}",
+            fast.evaluations,
+            plain.0.evaluations
+        );
+    }
+
+    struct Secant(PkfSolver);
+
+    impl PointSolver for Secant {
+        fn solve(
+            &mut self,
+            sys: &FlutterSystem,
+            u: f64,
+            mode: usize,
+            p1: Complex64,
+            p2: Complex64,
+        ) -> Result<Complex64, PointFailure> {
+            self.0.iterate(sys, u, mode, (p1, p2), false)
         }
     }
 }

@@ -365,6 +365,9 @@ test('a long run can be cancelled and the page stays responsive', { timeout: 120
   const c = JSON.parse(await caseJson(page));
   const unit = (c.wind && c.wind.unit) || 'm/s';
   c.wind.u_step = (c.wind.u_max - c.wind.u_min) / 19000;
+  // the eigen solver: the pK-F sweep became fast enough (under a second here)
+  // to finish before the click on Cancel
+  c.method = 'eigen';
   await page.fill('[data-testid="case-json"]', JSON.stringify(c));
   await page.click('[data-testid="json-apply"]');
   await page.click('[data-testid="run"]');
