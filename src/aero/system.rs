@@ -52,6 +52,42 @@ pub struct ShapeIntegrals {
     pub m: usize,
     pub ab: [[Vec<f64>; 3]; 3],
     pub support: [Vec<usize>; 3],
+    /// [`OneTermPlan`], made on first use after the last [`Self::add_point`].
+    plan: std::cell::OnceCell<Option<OneTermPlan>>,
+}
+
+/// When every entry (i, j) has at most one non-zero ∫φᵢᵃφⱼᵇ over the nine
+/// (a, b) (each mode moves in one degree of freedom: pure heave, sway or
+/// torsion modes), the entry's pair `ab = 3a + b` (9: none) and its value:
+/// [`FlutterSystem::aero_into_slices`] then makes one flat pass over the m×m
+/// entries instead of nine block loops. Same terms, in the same order.
+#[derive(Debug, Clone, PartialEq)]
+struct OneTermPlan {
+    ab: Vec<u8>,
+    value: Vec<f64>,
+}
+
+impl OneTermPlan {
+    fn of(ab: &[[Vec<f64>; 3]; 3], m: usize) -> Option<Self> {
+        let mut plan = OneTermPlan {
+            ab: vec![9; m * m],
+            value: vec![0.0; m * m],
+        };
+        for (a, row) in ab.iter().enumerate() {
+            for (b, vals) in row.iter().enumerate() {
+                for (e, &x) in vals.iter().enumerate() {
+                    if x != 0.0 {
+                        if plan.ab[e] != 9 {
+                            return None;
+                        }
+                        plan.ab[e] = (3 * a + b) as u8;
+                        plan.value[e] = x;
+                    }
+                }
+            }
+        }
+        Some(plan)
+    }
 }
 
 impl ShapeIntegrals {
@@ -61,7 +97,14 @@ impl ShapeIntegrals {
             m,
             ab: [[z(), z(), z()], [z(), z(), z()], [z(), z(), z()]],
             support: [Vec::new(), Vec::new(), Vec::new()],
+            plan: std::cell::OnceCell::new(),
         }
+    }
+
+    fn one_term_plan(&self) -> Option<&OneTermPlan> {
+        self.plan
+            .get_or_init(|| OneTermPlan::of(&self.ab, self.m))
+            .as_ref()
     }
 
     /// Add w·(shape_i^a · shape_j^b) for one point with (h, p, α) values per mode.
@@ -75,6 +118,7 @@ impl ShapeIntegrals {
         if w == 0.0 {
             return;
         }
+        self.plan.take();
         // nz[a*m ..][..count[a]]: modes with a non-zero a-component here
         let mut nz = vec![0usize; 3 * m];
         let mut count = [0usize; 3];
@@ -175,6 +219,23 @@ impl FlutterSystem {
             let kg = k * g.width / self.b;
             let ev = self.sets[g.set].eval(kg);
             let (cs, cd) = per_length(&ev.values, kg, g.width);
+            if let Some(plan) = g.integrals.one_term_plan() {
+                // coefficient of pair 3a + b; slot 9 (no term) adds +0.0·0.0,
+                // which changes no sum; indices masked to the table's 16
+                let (mut s16, mut d16) = ([0.0; 16], [0.0; 16]);
+                for a in 0..3 {
+                    for b in 0..3 {
+                        (s16[3 * a + b], d16[3 * a + b]) = (cs[a][b], cd[a][b]);
+                    }
+                }
+                let entries = qs.iter_mut().zip(qd.iter_mut());
+                for ((qs, qd), (&k, &x)) in entries.zip(plan.ab.iter().zip(&plan.value)) {
+                    let k = (k & 15) as usize;
+                    *qs += s16[k] * x;
+                    *qd += d16[k] * x;
+                }
+                continue;
+            }
             let sup = &g.integrals.support;
             for a in 0..3 {
                 for b in 0..3 {
