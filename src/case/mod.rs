@@ -77,11 +77,13 @@ pub fn count_portions(pairs: impl Iterator<Item = (usize, f64)>) -> usize {
 /// Estimated computing time in seconds of one mode at one wind speed (point
 /// solve, its share of the flutter refinement and Scanlan's criterion) for a
 /// structure of `m` modes and `portions` aerodynamic groups; fitted to
-/// release-build timings (within a factor of about 2).
+/// release-build timings (within a factor of about 2). `pkf` refitted on
+/// 2026-12-15 to the native scaling series of BENCHMARKS.md (1.2-9.2 µs per
+/// point at 2-24 modes), 1.0-1.5× above it, about what wasm takes.
 pub fn point_seconds(method: Method, m: usize, portions: usize) -> f64 {
     let (m, g) = (m as f64, portions as f64);
     let micro = match method {
-        Method::Pkf => 8.0 + 2.2e-3 * m.powi(3) + 0.015 * g * m * (m + 12.0),
+        Method::Pkf => 1.0 + 4.0e-4 * m.powi(3) + 0.004 * g * m * (m + 12.0),
         Method::Eigen => 40.0 + 0.12 * m.powi(3) + 0.05 * g * m * (m + 12.0),
     };
     micro * 1e-6
