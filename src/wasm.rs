@@ -886,7 +886,6 @@ fn describe(v: &JsValue) -> String {
     }
 }
 
-/// A result as plain JS objects and arrays.
 /// A JSON value as plain JS objects and arrays: its text, made by serde_json
 /// and read by the engine's own `JSON.parse` (one call into JS; building the
 /// objects value by value from Rust made one call per value).

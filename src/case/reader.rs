@@ -279,6 +279,19 @@ impl<'a> Obj<'a> {
 
     pub fn req_number(&self, p: &mut Problems, key: &str, what: &str, range: Range) -> Option<f64> {
         let v = self.req(p, key, what)?;
+        self.number_of(p, key, v, what, range)
+    }
+
+    /// Field `key`'s value `v` as a number in `range`; its path is built
+    /// only for a message.
+    fn number_of(
+        &self,
+        p: &mut Problems,
+        key: &str,
+        v: &Value,
+        what: &str,
+        range: Range,
+    ) -> Option<f64> {
         in_range(v, range).or_else(|| number(p, v, &self.path_of(key), what, range))
     }
 
@@ -293,7 +306,7 @@ impl<'a> Obj<'a> {
     ) -> Option<f64> {
         match self.get(key) {
             None => Some(default),
-            Some(v) => in_range(v, range).or_else(|| number(p, v, &self.path_of(key), what, range)),
+            Some(v) => self.number_of(p, key, v, what, range),
         }
     }
 

@@ -9,8 +9,8 @@ pub struct Workspace {
     /// Real and imaginary parts of the flutter matrix, row-major, in
     /// separate arrays: the aerodynamic sums are accumulated in them and the
     /// LU works on them in place (its row updates then vectorize).
-    pub re: Vec<f64>,
-    pub im: Vec<f64>,
+    re: Vec<f64>,
+    im: Vec<f64>,
 }
 
 impl Workspace {

@@ -141,9 +141,12 @@ pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) ->
                 .take_while(|&j| c.index[n - j] + j == k)
                 .count();
             let (p1, p2) = if run >= 2 {
-                let points: Vec<(f64, Complex64)> =
-                    (n - run..n).map(|j| (c.velocity[j], c.p[j])).collect();
-                extrapolated_guesses(&points, u)
+                // a fixed buffer: this runs for every mode at every speed
+                let mut points = [(0.0, Complex64::new(0.0, 0.0)); EXTRAPOLATION_POINTS];
+                for (slot, j) in points.iter_mut().zip(n - run..n) {
+                    *slot = (c.velocity[j], c.p[j]);
+                }
+                extrapolated_guesses(&points[..run], u)
             } else if n >= 1 {
                 prorated_guesses(c.p[n - 1], c.velocity[n - 1], u)
             } else {
