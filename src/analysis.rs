@@ -209,7 +209,14 @@ fn analyze_structure(
     let sys = structure::build(case, structure_, set_override);
     let mut solver = make_solver(case.method, sys.m());
     let sw = sweep::run(&sys, speeds, solver.as_mut());
-    let onset = flutter::locate(&sys, &sw, solver.as_mut());
+    let (onset, crossings) = flutter::locate_with_crossings(&sys, &sw, solver.as_mut());
+    // profile angles report no modes, so their other modes are not refined
+    let curves_shown = set_override.is_none();
+    let crossings = if curves_shown {
+        flutter::mode_onsets(&sys, &sw, solver.as_mut(), crossings)
+    } else {
+        crossings
+    };
     let divergence = first_divergence(&sw, case.wind.u_min);
     let u_max = *speeds.last().unwrap_or(&case.wind.u_max);
     let flutter = match onset {
@@ -318,17 +325,22 @@ fn analyze_structure(
     }
     // profile angles report no curves, so extrapolation along curves that are
     // not shown is not reported (flutter_extrapolated still is)
-    let curves_shown = set_override.is_none();
     sweep_warnings(&sys, &sw, case.method, warnings, label, curves_shown);
     let modes = sys
         .modes
         .iter()
         .zip(&sw.curves)
-        .map(|(md, c)| ModeResult {
+        .zip(&crossings)
+        .map(|((md, c), crossing)| ModeResult {
             name: md.name.clone(),
             natural_frequency_hz: md.frequency_hz,
             mechanical_damping_ratio: md.damping_ratio,
             generalized_mass: md.generalized_mass,
+            onset: crossing.map(|(u, p)| ModeOnset {
+                velocity_m_s: u,
+                velocity_km_h: km_h(u),
+                frequency_hz: flutter::frequency_hz(&sys, u, p),
+            }),
             curve: Curve {
                 velocity_m_s: c.velocity.clone(),
                 delta: c.p.iter().map(|p| flutter::delta(*p)).collect(),

@@ -13,7 +13,9 @@
 //! [`case`] (reading and validating input) → [`structure`] (section, modal,
 //! frame → generalized system) → [`aero`] (eqs. 1-9) → [`solver`] (pK-F,
 //! eigen, oracle) and [`criterion`] (Scanlan, Selberg) → [`analysis`] →
-//! [`result`].
+//! [`result`] → [`export`] (CSV). [`io`] reads pasted text (derivative
+//! tables, mode shapes); [`api`] is the JSON-level API, [`api::text`] its
+//! JSON-text form that the WebAssembly binding calls.
 
 pub mod aero;
 pub mod analysis;
@@ -22,6 +24,7 @@ pub mod case;
 pub mod criterion;
 pub mod derivatives;
 pub mod error;
+pub mod export;
 pub mod io;
 pub mod result;
 pub mod solver;

@@ -36,6 +36,15 @@ pub struct Curve {
     pub frequency_hz: Vec<f64>,
 }
 
+/// Where one mode's δ first crosses zero in the range (eq. 18b), refined
+/// as the flutter point is; the critical mode's onset is the flutter point.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ModeOnset {
+    pub velocity_m_s: f64,
+    pub velocity_km_h: f64,
+    pub frequency_hz: f64,
+}
+
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ModeResult {
     pub name: String,
@@ -43,6 +52,9 @@ pub struct ModeResult {
     /// Mechanical damping ratio as given.
     pub mechanical_damping_ratio: f64,
     pub generalized_mass: f64,
+    /// Null when the mode's δ never goes from negative to ≥ 0 in the range
+    /// (or is ≥ 0 from the first speed on).
+    pub onset: Option<ModeOnset>,
     pub curve: Curve,
 }
 
@@ -131,42 +143,17 @@ impl Analysis {
         serde_json::to_value(self).expect("result holds only finite numbers and strings")
     }
 
-    /// The curves as CSV: one row per mode and speed, grouped by structure
-    /// (main, then each angle is not repeated: profiles have no curves).
+    /// The curves as CSV ([`crate::export::curves_csv`] of this document:
+    /// the page and the command-line program share that function).
     pub fn to_csv(&self) -> String {
-        let mut out = String::from(
-            "structure,mode,velocity_m_s,velocity_km_h,delta,damping_ratio,frequency_hz\n",
-        );
-        let mut push = |label: &str, r: &StructureResult| {
-            for m in &r.modes {
-                let c = &m.curve;
-                for k in 0..c.velocity_m_s.len() {
-                    out.push_str(&format!(
-                        "{},{},{},{},{},{},{}\n",
-                        csv_field(label),
-                        csv_field(&m.name),
-                        c.velocity_m_s[k],
-                        km_h(c.velocity_m_s[k]),
-                        c.delta[k],
-                        c.damping_ratio[k],
-                        c.frequency_hz[k]
-                    ));
-                }
-            }
-        };
-        push("main", &self.main);
-        for s in self.stages.iter().flatten() {
-            push(&s.name, &s.result);
-        }
-        out
+        crate::export::curves_csv(&self.to_json()).expect("a result document is readable")
+    }
+
+    /// The summary per structure and mode as CSV
+    /// ([`crate::export::summary_csv`] of this document).
+    pub fn to_summary_csv(&self) -> String {
+        crate::export::summary_csv(&self.to_json()).expect("a result document is readable")
     }
 }
 
-/// Quote a CSV field when it needs it (RFC 4180).
-pub fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
+pub use crate::export::csv_field;

@@ -64,3 +64,27 @@ fn text_that_is_not_json_exits_2() {
         "{err}"
     );
 }
+
+#[test]
+fn prints_the_summary_csv_and_refuses_two_formats() {
+    let file = common::root().join("examples/flat-plate-section.json");
+    let out = bin().arg("--summary-csv").arg(&file).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = text.lines();
+    assert!(lines
+        .next()
+        .unwrap()
+        .starts_with("structure,angle_deg,derivatives,mode,pkf_velocity_m_s,"));
+    assert!(lines.next().unwrap().starts_with("main,,,heave,"));
+    assert!(lines.next().unwrap().starts_with("main,,,torsion,76.6875"));
+    let out = bin()
+        .args(["--csv", "--summary-csv"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("one of --csv and --summary-csv"));
+    let help = bin().arg("--help").output().unwrap();
+    assert!(String::from_utf8_lossy(&help.stdout).contains("--summary-csv"));
+}

@@ -1,5 +1,6 @@
 //! The WebAssembly build computes the same numbers as the native one, through
-//! the JS binding (`pkflutter::wasm`), to 1e-12 relative.
+//! the raw exports (`pkflutter::wasm`, JSON text in and out), to 1e-12
+//! relative.
 //!
 //! Run: `npm run test:wasm`, which is
 //!
@@ -22,9 +23,8 @@
 //! does. Natively this file compiles to nothing (`cargo test` skips it).
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Array, Reflect, JSON};
 use serde_json::Value;
-use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen::JsValue;
 use wasm_bindgen_test::{console_log, wasm_bindgen_test};
 
 /// Written by `node js/native-results.mjs` just before this test is built.
@@ -46,13 +46,6 @@ fn entries() -> Vec<Value> {
     let list = dump["entries"].as_array().expect("entries").clone();
     assert!(!list.is_empty(), "the native dump holds no case");
     list
-}
-
-/// A returned JS value as JSON text, parsed back: also proves that the value
-/// is plain JSON (a `Map` or a class handle would stringify to `{}`).
-fn plain(v: &JsValue) -> Value {
-    let text: String = JSON::stringify(v).expect("stringify").into();
-    serde_json::from_str(&text).expect("the result is JSON")
 }
 
 /// Compare two documents; numbers to [`RELATIVE`]. Returns the worst
@@ -115,26 +108,27 @@ fn compare_scaled(
     }
 }
 
-fn prop(v: &JsValue, key: &str) -> JsValue {
-    Reflect::get(v, &key.into()).expect("property")
-}
-
-fn prop_str(v: &JsValue, key: &str) -> String {
-    prop(v, key)
-        .as_string()
-        .unwrap_or_else(|| panic!("{key} is not a string"))
-}
-
-/// `[(code, path, message)]` of a thrown error's `problems`.
+/// `[(code, path, message)]` of a thrown error: the JS string holding the
+/// JSON array of problems.
 fn problems(err: &JsValue) -> Vec<(String, String, String)> {
-    Array::from(&prop(err, "problems"))
+    let text = err.as_string().expect("the raw exports throw a string");
+    problem_list(&text)
+}
+
+/// `[(code, path, message)]` of a JSON array of problems (never empty when
+/// thrown).
+fn problem_list(text: &str) -> Vec<(String, String, String)> {
+    let list: Value = serde_json::from_str(text).expect("the problems are JSON");
+    list.as_array()
+        .expect("an array of problems")
         .iter()
         .map(|p| {
-            (
-                prop_str(&p, "code"),
-                prop_str(&p, "path"),
-                prop_str(&p, "message"),
-            )
+            let field = |k: &str| {
+                p[k].as_str()
+                    .unwrap_or_else(|| panic!("{k} in {p}"))
+                    .to_string()
+            };
+            (field("code"), field("path"), field("message"))
         })
         .collect()
 }
@@ -161,30 +155,29 @@ fn every_case_gives_the_native_result() {
     for e in entries() {
         let file = e["file"].as_str().unwrap();
         let text = e["case"].as_str().unwrap();
-        let object = JSON::parse(text).expect("case JSON");
-        for (how, input) in [("object", object), ("JSON text", JsValue::from_str(text))] {
-            let got = pkflutter::wasm::analyze(input);
+        // as given (a string passes through the JS layer unchanged) and as
+        // the JS layer serialises an object (compact JSON.stringify)
+        let compact = serde_json::to_string(&serde_json::from_str::<Value>(text).unwrap()).unwrap();
+        for (how, input) in [
+            ("file text", text.to_string()),
+            ("serialised object", compact),
+        ] {
+            let got = pkflutter::wasm::analyze_text(Some(input));
             match (&e["result"], &e["error"]) {
                 (want @ Value::Object(_), _) => {
-                    let got = got.unwrap_or_else(|err| {
-                        panic!("{file} ({how}): wasm threw {}", prop_str(&err, "message"))
-                    });
-                    if let Err(msg) = compare(&plain(&got), want, "", &mut worst) {
+                    let got =
+                        got.unwrap_or_else(|err| panic!("{file} ({how}): wasm threw {err:?}"));
+                    let got: Value = serde_json::from_str(&got).expect("the result is JSON text");
+                    if let Err(msg) = compare(&got, want, "", &mut worst) {
                         panic!("{file} ({how}): {msg}");
                     }
                     analysed += 1;
                 }
                 (_, Value::String(stderr)) => {
                     let err = got.expect_err("native rejects this case, wasm must too");
-                    assert!(
-                        err.is_instance_of::<js_sys::Error>(),
-                        "{file}: not an Error"
-                    );
                     let want = cli_problems(stderr);
                     assert!(!want.is_empty(), "{file}: no problem in {stderr}");
                     assert_eq!(problems(&err), want, "{file} ({how})");
-                    assert_eq!(prop_str(&err, "code"), want[0].0);
-                    assert_eq!(prop_str(&err, "path"), want[0].1);
                 }
                 _ => panic!("{file}: the dump has neither result nor error"),
             }
@@ -197,48 +190,248 @@ fn every_case_gives_the_native_result() {
 #[wasm_bindgen_test]
 fn validate_agrees_with_analyze() {
     for e in entries() {
-        let object = JSON::parse(e["case"].as_str().unwrap()).unwrap();
-        let list = Array::from(&pkflutter::wasm::validate(object));
+        let list = problem_list(&pkflutter::wasm::validate_text(Some(
+            e["case"].as_str().unwrap().to_string(),
+        )));
         let valid = e["result"].is_object();
-        assert_eq!(list.length() == 0, valid, "{}", e["file"]);
+        assert_eq!(list.is_empty(), valid, "{}", e["file"]);
+        if let Value::String(stderr) = &e["error"] {
+            assert_eq!(list, cli_problems(stderr), "{}", e["file"]);
+        }
     }
 }
 
 #[wasm_bindgen_test]
 fn bad_arguments_throw_structured_errors() {
-    let cases: Vec<(JsValue, &str, &str)> = vec![
-        (JsValue::UNDEFINED, "invalid_input", ""),
-        (JsValue::NULL, "invalid_input", ""),
-        (JsValue::from_f64(3.0), "invalid_input", ""),
-        (JsValue::from_str("{\"deck_width\": "), "invalid_json", ""),
-        (JsValue::from_str(""), "invalid_json", ""),
-        (Array::new().into(), "invalid_input", ""),
-        (
-            JSON::parse("{\"deck_width\": 1}").unwrap(),
-            "missing_field",
-            "/derivatives",
-        ),
+    // (JSON text of the JS argument, or None for undefined; code; path)
+    let cases: Vec<(Option<&str>, &str, &str)> = vec![
+        (None, "invalid_input", ""),
+        (Some("null"), "invalid_input", ""),
+        (Some("3"), "invalid_input", ""),
+        (Some("{\"deck_width\": "), "invalid_json", ""),
+        (Some(""), "invalid_json", ""),
+        (Some("[]"), "invalid_input", ""),
+        (Some("{\"deck_width\": 1}"), "missing_field", "/derivatives"),
     ];
     for (input, code, path) in cases {
-        let shown = format!("{input:?}");
-        let err = pkflutter::wasm::analyze(input).expect_err(&shown);
-        let err: &js_sys::Error = err.dyn_ref().expect("an Error object");
-        let err: &JsValue = err.as_ref();
-        assert_eq!(prop_str(err, "code"), code, "{shown}");
-        assert_eq!(prop_str(err, "path"), path, "{shown}");
-        assert!(!prop_str(err, "message").is_empty());
-        let all = problems(err);
-        assert_eq!((all[0].0.as_str(), all[0].1.as_str()), (code, path));
+        let err = pkflutter::wasm::analyze_text(input.map(str::to_string))
+            .expect_err(&format!("{input:?}"));
+        let all = problems(&err);
+        assert_eq!(
+            (all[0].0.as_str(), all[0].1.as_str()),
+            (code, path),
+            "{input:?}"
+        );
+        assert!(!all[0].2.is_empty());
+        // validate reports the same first problem instead of throwing
+        let listed = problem_list(&pkflutter::wasm::validate_text(input.map(str::to_string)));
+        assert_eq!(listed[0], all[0], "{input:?}");
     }
+    let err = pkflutter::wasm::analyze_text(Some("{\n \"a\": }".into())).unwrap_err();
+    assert!(
+        problems(&err)[0].2.contains("line 2 column"),
+        "{:?}",
+        problems(&err)
+    );
 }
 
 #[wasm_bindgen_test]
-fn a_nan_inside_the_case_is_named_by_its_path() {
+fn every_raw_export_reads_and_writes_text() {
+    use pkflutter::wasm::*;
+    let s = |x: &str| Some(x.to_string());
+    let table = theodorsen_table_text(s("[2, 4, 8]"), s("\"namini1992\"")).expect("table");
+    let t: Value = serde_json::from_str(&table).unwrap();
+    let rv: Vec<f64> = serde_json::from_value(t["reduced_velocity"].clone()).unwrap();
+    assert_eq!(rv, [2.0, 4.0, 8.0]);
+    let back = convert_table_text(
+        Some(table.clone()),
+        s("\"namini1992\""),
+        s("\"simiu-scanlan\""),
+    );
+    let back: Value = serde_json::from_str(&back.expect("converted")).unwrap();
+    let a2 = |v: &Value| v["A2"][1].as_f64().unwrap();
+    assert!((a2(&back) - 2.0 * a2(&t)).abs() < 1e-12 * a2(&back).abs());
+    let parsed = parse_table_text(s("\"U/NB\\tH1*\\n2\\t-1\\n4\\t-2\\n\""), None).expect("parsed");
+    let parsed: Value = serde_json::from_str(&parsed).unwrap();
+    assert_eq!(parsed["table"]["H1"], serde_json::json!([-1.0, -2.0]));
+    assert_eq!(parsed["delimiter"], "\t");
+    // (argument, expected path)
+    let bad: Vec<(Result<String, JsValue>, &str)> = vec![
+        (
+            theodorsen_table_text(None, s("\"namini1992\"")),
+            "/reduced_velocities",
+        ),
+        (
+            theodorsen_table_text(s("[2, 4"), s("\"namini1992\"")),
+            "/reduced_velocities",
+        ),
+        (theodorsen_table_text(s("[2, 4]"), s("1992")), "/convention"),
+        (theodorsen_table_text(s("[2, 4]"), None), "/convention"),
+        (
+            convert_table_text(Some(table.clone()), s("\"simiu\""), s("\"namini1992\"")),
+            "/from",
+        ),
+        (
+            convert_table_text(Some(table), s("\"namini1992\""), s("null")),
+            "/to",
+        ),
+        (parse_table_text(s("5"), None), "/text"),
+        (parse_table_text(None, None), "/text"),
+        (parse_table_text(s("\"x\""), s("[]")), "/options"),
+        (
+            parse_table_text(s("\"x\""), s("{\"decimalComma\": \"yes\"}")),
+            "/options/decimalComma",
+        ),
+        (
+            parse_table_text(s("\"x\""), s("{\"decimal_comma\": true}")),
+            "/options/decimal_comma",
+        ),
+    ];
+    for (i, (got, path)) in bad.into_iter().enumerate() {
+        let err = got.expect_err(path);
+        assert_eq!(problems(&err)[0].1, path, "case {i}");
+    }
     let e = &entries()[0];
-    let case = JSON::parse(e["case"].as_str().unwrap()).unwrap();
-    let wind = prop(&case, "wind");
-    Reflect::set(&wind, &"u_step".into(), &JsValue::from_f64(f64::NAN)).unwrap();
-    let err = pkflutter::wasm::analyze(case).expect_err("NaN");
-    assert_eq!(prop_str(&err, "code"), "invalid_input");
-    assert_eq!(prop_str(&err, "path"), "/wind/u_step");
+    let case = e["case"].as_str().unwrap().to_string();
+    let scanlan: Value =
+        serde_json::from_str(&scanlan_criterion_text(Some(case)).expect("scanlan")).unwrap();
+    if let Value::Object(result) = &e["result"] {
+        assert_eq!(
+            scanlan.as_array().map(Vec::len),
+            result["scanlan"].as_array().map(Vec::len)
+        );
+    }
+    assert_eq!(version(), env!("CARGO_PKG_VERSION"));
+}
+
+/// The numbers of a CSV row after the first `text_columns` cells.
+fn row_numbers(line: &str, text_columns: usize) -> Vec<f64> {
+    line.split(',')
+        .skip(text_columns)
+        .map(|c| c.parse().unwrap_or_else(|_| panic!("{c} in {line}")))
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn csv_exports_of_the_native_results_read_back_exactly() {
+    let mut files = 0;
+    for e in entries() {
+        let Value::Object(_) = &e["result"] else {
+            continue;
+        };
+        let result = serde_json::to_string(&e["result"]).unwrap();
+        let csv = pkflutter::wasm::curves_csv_text(Some(result.clone())).expect("curves CSV");
+        let mut lines = csv.lines();
+        assert_eq!(
+            lines.next(),
+            Some("structure,mode,velocity_m_s,velocity_km_h,delta,damping_ratio,frequency_hz")
+        );
+        // the main structure's rows come first, mode by mode, point by point
+        let mut rows = lines.filter(|l| l.starts_with("main,"));
+        for m in e["result"]["modes"].as_array().unwrap() {
+            let c = &m["curve"];
+            for k in 0..c["velocity_m_s"].as_array().unwrap().len() {
+                let got = row_numbers(rows.next().expect("a row per point"), 2);
+                let want: Vec<f64> = ["velocity_m_s", "delta", "damping_ratio", "frequency_hz"]
+                    .iter()
+                    .map(|key| c[key][k].as_f64().unwrap())
+                    .collect();
+                assert_eq!([got[0], got[2], got[3], got[4]], want[..], "{}", e["file"]);
+                assert_eq!(got[1], want[0] * 3.6);
+            }
+        }
+        let summary = pkflutter::wasm::summary_csv_text(Some(result)).expect("summary CSV");
+        let modes = e["result"]["modes"].as_array().unwrap().len();
+        let angles = e["result"]["profile"].as_array().map_or(0, Vec::len);
+        assert!(
+            summary.lines().count() > modes * (1 + angles),
+            "{}",
+            e["file"]
+        );
+        if let Some(u) = e["result"]["flutter"]["velocity_m_s"].as_f64() {
+            let critical = summary
+                .lines()
+                .find(|l| l.starts_with("main,") && !l.split(',').nth(4).unwrap().is_empty())
+                .expect("the critical mode's row");
+            assert_eq!(
+                critical.split(',').nth(4).unwrap().parse::<f64>().unwrap(),
+                u
+            );
+        }
+        files += 1;
+    }
+    assert!(files > 0);
+    let err = pkflutter::wasm::curves_csv_text(Some("{\"modes\": 3}".into())).unwrap_err();
+    assert_eq!(problems(&err)[0].1, "/modes");
+}
+
+#[wasm_bindgen_test]
+fn derivative_curves_shapes_and_frames_through_the_raw_exports() {
+    use pkflutter::wasm::*;
+    let mut sets = 0;
+    for e in entries() {
+        let Value::Object(_) = &e["result"] else {
+            continue;
+        };
+        let case: Value = serde_json::from_str(e["case"].as_str().unwrap()).unwrap();
+        let out = derivative_curves_text(Some(e["case"].as_str().unwrap().into()), None)
+            .unwrap_or_else(|err| panic!("{}: {err:?}", e["file"]));
+        let out: Value = serde_json::from_str(&out).unwrap();
+        let names: Vec<&String> = case["derivatives"].as_object().unwrap().keys().collect();
+        let got: Vec<&str> = out["sets"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["set"].as_str().unwrap())
+            .collect();
+        assert_eq!(got, names, "{}", e["file"]);
+        for s in out["sets"].as_array().unwrap() {
+            let n = s["reduced_velocity"].as_array().unwrap().len();
+            assert!(n >= 100);
+            for d in s["derivatives"].as_array().unwrap() {
+                assert_eq!(d["values"].as_array().unwrap().len(), n);
+            }
+            sets += 1;
+        }
+        assert!(
+            out["reached"].is_array(),
+            "{}: a valid case reaches a range",
+            e["file"]
+        );
+    }
+    assert!(sets > 0);
+    let err = derivative_curves_text(
+        Some("{\"derivatives\": {}}".into()),
+        Some("{\"set\": \"x\"}".into()),
+    )
+    .unwrap_err();
+    assert_eq!(
+        problems(&err)[0],
+        (
+            "unknown_reference".into(),
+            "/options/set".into(),
+            problems(&err)[0].2.clone()
+        )
+    );
+
+    let shapes = parse_shapes_text(
+        Some("\"x;m:heave;m:torsion\\n0;0;0\\n1;0,5;\u{2212}0,25\\n\"".into()),
+        None,
+    )
+    .expect("shapes");
+    let shapes: Value = serde_json::from_str(&shapes).unwrap();
+    assert_eq!(shapes["modes"][0]["torsion"][1].as_f64(), Some(-0.25));
+    assert_eq!(shapes["decimalComma"], true);
+    let err = parse_shapes_text(Some("\"x;m:bend\\n0;0\\n1;1\\n\"".into()), None).unwrap_err();
+    assert_eq!(problems(&err)[0].1, "/header/1");
+    let err = parse_shapes_text(Some("[]".into()), None).unwrap_err();
+    assert_eq!(problems(&err)[0].1, "/text");
+
+    let frame = import_frame_text(Some(
+        "\"{\\\"structure\\\": {\\\"frame\\\": {\\\"nodes\\\": []}}}\"".into(),
+    ))
+    .expect("frame");
+    assert_eq!(frame, "{\"frame\":{\"nodes\":[]}}");
+    let err = import_frame_text(Some("\"{\\\"nodes\\\": \"".into())).unwrap_err();
+    assert_eq!(problems(&err)[0].0, "invalid_json");
 }

@@ -1,5 +1,6 @@
 //! `pkflutter CASE.json` (or `-` for standard input) prints the result JSON;
-//! `--csv` prints the pre- and postflutter curves instead.
+//! `--csv` prints the pre- and postflutter curves instead, `--summary-csv`
+//! the summary per structure and mode (both: `src/export`).
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
@@ -7,18 +8,42 @@ use std::io::Read;
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: pkflutter [--csv] CASE.json   (use - to read the case from standard input)
+    "usage: pkflutter [--csv | --summary-csv] CASE.json   (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
-and Scanlan's single-mode criterion. The case format is described in
-docs/case-format.md; examples are in examples/.";
+and Scanlan's single-mode criterion, and prints the result document (JSON).
+  --csv          print the pre- and postflutter curves as CSV instead
+                 (structure, mode, speed, delta, damping ratio, frequency)
+  --summary-csv  print the summary as CSV instead: per structure and mode, the
+                 pK-F flutter point, Scanlan's criterion and the margin
+The case format is described in docs/case-format.md, the results in
+docs/results.md; examples are in examples/.";
+
+/// What to print.
+#[derive(Clone, Copy, PartialEq)]
+enum Output {
+    Json,
+    CurvesCsv,
+    SummaryCsv,
+}
 
 fn main() -> ExitCode {
-    let mut csv = false;
+    let mut output = Output::Json;
     let mut file: Option<String> = None;
     for arg in std::env::args().skip(1) {
         match arg.as_str() {
-            "--csv" => csv = true,
+            "--csv" | "--summary-csv" => {
+                let wanted = if arg == "--csv" {
+                    Output::CurvesCsv
+                } else {
+                    Output::SummaryCsv
+                };
+                if output != Output::Json && output != wanted {
+                    eprintln!("pkflutter: give one of --csv and --summary-csv\n{USAGE}");
+                    return ExitCode::from(2);
+                }
+                output = wanted;
+            }
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return ExitCode::SUCCESS;
@@ -69,8 +94,12 @@ fn main() -> ExitCode {
         }
     };
     match pkflutter::analyze_case(&case) {
-        Ok(a) if csv => {
+        Ok(a) if output == Output::CurvesCsv => {
             print!("{}", a.to_csv());
+            ExitCode::SUCCESS
+        }
+        Ok(a) if output == Output::SummaryCsv => {
+            print!("{}", a.to_summary_csv());
             ExitCode::SUCCESS
         }
         Ok(a) => {

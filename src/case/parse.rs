@@ -10,6 +10,9 @@ use crate::error::{join, Error, ErrorCode};
 use crate::solver::Method;
 use serde_json::Value;
 
+/// Accepted deck widths B, m.
+pub(crate) const DECK_WIDTH_M: Range = Range::Between(1e-3, 1e4);
+
 const TOP_KEYS: &[&str] = &[
     "$schema",
     "name",
@@ -168,34 +171,8 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
         Range::Between(0.01, 10.0),
         1.25,
     );
-    let deck_width = top.req_number(
-        p,
-        "deck_width",
-        "deck width B in m",
-        Range::Between(1e-3, 1e4),
-    );
-    let convention = match top.get("derivative_convention") {
-        None => None,
-        Some(Value::String(s)) => match Convention::parse(s) {
-            Some(c) => Some(c),
-            None => {
-                p.push(
-                    ErrorCode::InvalidInput,
-                    "/derivative_convention",
-                    format!("derivative convention \"{s}\" is unknown; expected \"namini1992\" (½ρU²(2B), the paper's 9 derivatives) or \"simiu-scanlan\" (½ρU²B, 18 derivatives)"),
-                );
-                None
-            }
-        },
-        Some(other) => {
-            p.push(
-                ErrorCode::InvalidInput,
-                "/derivative_convention",
-                format!("derivative convention is {} ({}), expected \"namini1992\" or \"simiu-scanlan\"", show(other), type_name(other)),
-            );
-            None
-        }
-    };
+    let deck_width = top.req_number(p, "deck_width", "deck width B in m", DECK_WIDTH_M);
+    let convention = parse_convention(p, top.get("derivative_convention"));
     let (set_names, sets) = parse_sets(p, &top, convention, top.has("derivative_convention"));
     let names = SetNames { names: &set_names };
     let structure = top
@@ -251,6 +228,33 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
     })
 }
 
+/// `derivative_convention` (`None` when absent or invalid; an invalid one is
+/// a problem at `/derivative_convention`).
+pub(crate) fn parse_convention(p: &mut Problems, v: Option<&Value>) -> Option<Convention> {
+    match v {
+        None => None,
+        Some(Value::String(s)) => match Convention::parse(s) {
+            Some(c) => Some(c),
+            None => {
+                p.push(
+                    ErrorCode::InvalidInput,
+                    "/derivative_convention",
+                    format!("derivative convention \"{s}\" is unknown; expected \"namini1992\" (½ρU²(2B), the paper's 9 derivatives) or \"simiu-scanlan\" (½ρU²B, 18 derivatives)"),
+                );
+                None
+            }
+        },
+        Some(other) => {
+            p.push(
+                ErrorCode::InvalidInput,
+                "/derivative_convention",
+                format!("derivative convention is {} ({}), expected \"namini1992\" or \"simiu-scanlan\"", show(other), type_name(other)),
+            );
+            None
+        }
+    }
+}
+
 fn parse_sets(
     p: &mut Problems,
     top: &Obj,
@@ -303,7 +307,10 @@ fn parse_sets(
     (names, ok.then_some(sets))
 }
 
-fn parse_set(
+/// One derivative set at `path` (`convention_given`: whether the case
+/// states a convention at all, valid or not; a table without one is a
+/// problem only when it is not stated).
+pub(crate) fn parse_set(
     p: &mut Problems,
     v: &Value,
     path: &str,
@@ -505,7 +512,8 @@ fn parse_quasi_steady(p: &mut Problems, v: &Value, path: &str) -> Option<QuasiSt
     })
 }
 
-fn parse_wind(p: &mut Problems, v: &Value) -> Option<Wind> {
+/// The wind range at `/wind`, in m/s.
+pub(crate) fn parse_wind(p: &mut Problems, v: &Value) -> Option<Wind> {
     let o = Obj::new(
         p,
         v,

@@ -27,18 +27,16 @@ pub fn parse_structure(
     }
 }
 
+/// Accepted natural frequencies of a mode, Hz.
+pub(crate) const FREQUENCY_HZ: Range = Range::Between(1e-4, 1e3);
+
 /// name, frequency_hz, damping_ratio of a mode object.
 fn parse_header(p: &mut Problems, o: &Obj, index: usize) -> Option<ModeHeader> {
     let name = o
         .opt_str(p, "name", "mode name")?
         .map(str::to_string)
         .unwrap_or_else(|| format!("mode {}", index + 1));
-    let f = o.req_number(
-        p,
-        "frequency_hz",
-        "natural frequency in Hz",
-        Range::Between(1e-4, 1e3),
-    );
+    let f = o.req_number(p, "frequency_hz", "natural frequency in Hz", FREQUENCY_HZ);
     let z = o.req_number(
         p,
         "damping_ratio",

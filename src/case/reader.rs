@@ -71,7 +71,7 @@ pub enum Range {
 }
 
 impl Range {
-    fn check(self, x: f64) -> Result<(), String> {
+    pub fn check(self, x: f64) -> Result<(), String> {
         let ok = match self {
             Range::Finite => true,
             Range::Positive => x > 0.0,

@@ -72,4 +72,14 @@ impl Source {
             },
         }
     }
+
+    /// [`Self::eval`] at reduced velocity U/(NB) = 2π/K (K = Bω/U; Namini
+    /// et al. 1992, step 7): a table is read at exactly `vr`, so its
+    /// tabulated points come back exactly.
+    pub fn eval_reduced_velocity(&self, vr: f64) -> Evaluated {
+        match self {
+            Source::Table(t) => t.eval_reduced_velocity(vr),
+            _ => self.eval(2.0 * std::f64::consts::PI / vr),
+        }
+    }
 }

@@ -65,7 +65,13 @@ impl Table {
 
     /// All derivatives at reduced frequency K (`simiu-scanlan`).
     pub fn eval(&self, k: f64) -> Evaluated {
-        let vr = 2.0 * std::f64::consts::PI / k;
+        self.eval_reduced_velocity(2.0 * std::f64::consts::PI / k)
+    }
+
+    /// All derivatives at reduced velocity U/(NB) = 2π/K (`simiu-scanlan`):
+    /// linear in U/(NB) between rows, the end segments extended beyond them.
+    #[inline]
+    pub fn eval_reduced_velocity(&self, vr: f64) -> Evaluated {
         let (i, t) = self.locate(vr);
         // an absent column gives (1 − t)·0 + t·0 = +0.0, as if skipped
         let (y0, y1) = (&self.rows[i], &self.rows[i + 1]);

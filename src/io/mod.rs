@@ -1,7 +1,10 @@
-//! Reading inputs that are not case JSON: for now, flutter-derivative tables
-//! pasted from a spreadsheet or loaded from a CSV/TSV file (see
-//! [`table_text`] for the accepted format).
+//! Reading inputs that are not case JSON, pasted from a spreadsheet or
+//! loaded from a CSV/TSV file: flutter-derivative tables ([`table_text`],
+//! which documents the accepted text) and mode shapes ([`shapes_text`]),
+//! both through one tokenizer ([`grid`]).
 
+pub mod grid;
+pub mod shapes_text;
 pub mod table_text;
 
 pub use table_text::{canonical_name, parse_table, ParsedTable, TableTextOptions};

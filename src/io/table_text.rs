@@ -71,12 +71,11 @@
 
 use serde_json::{Map, Value};
 
+use super::grid::{self, parse_number, Problems};
 use crate::derivatives::index_of;
-use crate::error::{join, Error, ErrorCode, Problem};
+use crate::error::{join, Error, ErrorCode};
 
-/// Most problems listed in one [`Error`]; if there are more, the last entry
-/// says how many there were in total.
-pub const MAX_PROBLEMS: usize = 20;
+pub use super::grid::MAX_PROBLEMS;
 
 /// Accepted column names, for messages.
 const ACCEPTED: &str = "U/NB, U/(NB), U/(N B), Ur, Vr or reduced velocity \
@@ -99,21 +98,6 @@ const REDUCED_VELOCITY_NAMES: [&str; 8] = [
 
 /// Canonical name of the reduced-velocity column.
 const REDUCED_VELOCITY: &str = "reduced_velocity";
-
-/// Spreadsheet error values that may begin a data row (and must not be taken
-/// for a `#` comment).
-const SPREADSHEET_ERRORS: [&str; 10] = [
-    "#N/A",
-    "#DIV/0!",
-    "#VALUE!",
-    "#REF!",
-    "#NAME?",
-    "#NUM!",
-    "#NULL!",
-    "#SPILL!",
-    "#CALC!",
-    "#GETTING_DATA",
-];
 
 /// How to read the text.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -215,10 +199,7 @@ fn derivative_name(lower: &str) -> Option<String> {
 /// Read a flutter-derivative table from spreadsheet or CSV/TSV text (format
 /// in the module documentation).
 pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable, Error> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let lines = split_lines(text);
-
-    let Some(header_index) = lines.iter().position(|l| !is_blank(l) && !is_comment(l)) else {
+    let Some(grid) = grid::read(text) else {
         return Err(Error::one(
             ErrorCode::InvalidTable,
             "",
@@ -227,20 +208,10 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
              at least two rows of numbers",
         ));
     };
-    let header_line = header_index + 1;
-    let delimiter = detect_delimiter(lines[header_index]);
-    if options.decimal_comma == Some(true) && delimiter == ',' {
-        return Err(Error::one(
-            ErrorCode::InvalidTable,
-            "/header",
-            format!(
-                "line {header_line}: a decimal comma was requested, but commas separate the \
-                 columns of the header; separate the columns with tabs or semicolons, or \
-                 use decimal points"
-            ),
-        ));
-    }
-    let header = header_cells(lines[header_index], delimiter);
+    let header_line = grid.header_line;
+    let delimiter = grid.delimiter;
+    let format = grid.number_format(options.decimal_comma)?;
+    let header = join_two_word_names(&grid.header, delimiter);
     if header.iter().all(|h| looks_numeric(h)) {
         return Err(Error::one(
             ErrorCode::InvalidTable,
@@ -263,72 +234,9 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
         .position(|n| n == REDUCED_VELOCITY)
         .expect("checked by read_header");
     let ncols = header.len();
-
-    // Data rows.
-    let mut rows: Vec<Row> = Vec::new();
-    let mut skipped_comments: Vec<usize> = Vec::new();
-    for (i, line) in lines.iter().enumerate().skip(header_index + 1) {
-        if is_blank(line) {
-            continue;
-        }
-        if is_comment(line) && !starts_with_spreadsheet_error(line) {
-            skipped_comments.push(i + 1);
-            continue;
-        }
-        let mut cells = split_cells(line, delimiter);
-        while cells.len() > ncols && cells.last().is_some_and(|c| c.is_empty()) {
-            cells.pop();
-        }
-        rows.push(Row { line: i + 1, cells });
-    }
-
-    // Decimal separator.
-    let comma_example = if delimiter == ',' {
-        None
-    } else {
-        rows.iter().find_map(|r| {
-            r.cells
-                .iter()
-                .find(|c| c.contains(',') && !c.contains('.'))
-                .map(|c| (r.line, c.clone()))
-        })
-    };
-    let decimal_comma = options.decimal_comma.unwrap_or(comma_example.is_some());
-    let mut warnings = Vec::new();
-    if options.decimal_comma.is_none() && decimal_comma {
-        if let Some((line, cell)) = &comma_example {
-            warnings.push(format!(
-                "numbers were read with a decimal comma, as cells such as \"{cell}\" \
-                 (line {line}) use one"
-            ));
-        }
-    }
-    if !skipped_comments.is_empty() {
-        let list = skipped_comments
-            .iter()
-            .map(|l| l.to_string())
-            .collect::<Vec<_>>()
-            .join(", ");
-        let (noun, verb) = if skipped_comments.len() == 1 {
-            ("line", "is a comment")
-        } else {
-            ("lines", "are comments")
-        };
-        warnings.push(format!(
-            "{noun} {list} after the header {verb} and {} skipped",
-            if skipped_comments.len() == 1 {
-                "was"
-            } else {
-                "were"
-            }
-        ));
-    }
-    let format = NumberFormat {
-        decimal_comma,
-        delimiter,
-        forced: options.decimal_comma,
-        comma_example,
-    };
+    let rows = &grid.rows;
+    let warnings = grid.warnings(&format);
+    let decimal_comma = format.decimal_comma;
 
     // Cells.
     let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(rows.len()); ncols];
@@ -426,47 +334,6 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
     })
 }
 
-/// One data row: its 1-based line number and its cells (trimmed, unquoted).
-struct Row {
-    line: usize,
-    cells: Vec<String>,
-}
-
-/// Problems collected so far, and how many there were in all.
-#[derive(Default)]
-struct Problems {
-    list: Vec<Problem>,
-    total: usize,
-}
-
-impl Problems {
-    fn push(&mut self, path: String, message: String) {
-        self.total += 1;
-        if self.list.len() < MAX_PROBLEMS {
-            self.list
-                .push(Problem::new(ErrorCode::InvalidTable, path, message));
-        }
-    }
-
-    fn into_error(mut self) -> Error {
-        if self.total > self.list.len() {
-            self.list.truncate(MAX_PROBLEMS - 1);
-            let shown = self.list.len();
-            self.list.push(Problem::new(
-                ErrorCode::InvalidTable,
-                "",
-                format!(
-                    "{} problems in the table in all; only the first {shown} are listed",
-                    self.total
-                ),
-            ));
-        }
-        Error {
-            problems: self.list,
-        }
-    }
-}
-
 /// Canonical names of the header cells; problems for unknown, empty and
 /// duplicate names and for a missing reduced-velocity or derivative column.
 fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -> Vec<String> {
@@ -537,165 +404,11 @@ fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -
     names
 }
 
-/// How numbers are written in this table.
-struct NumberFormat {
-    decimal_comma: bool,
-    delimiter: char,
-    /// The caller's choice, if any.
-    forced: Option<bool>,
-    /// A cell with a decimal comma and its line, if any.
-    comma_example: Option<(usize, String)>,
-}
-
-impl NumberFormat {
-    fn expected(&self) -> &'static str {
-        if self.decimal_comma {
-            "a number such as 0,25 or -1,5e-3"
-        } else {
-            "a number such as 0.25 or -1.5e-3"
-        }
-    }
-}
-
-/// Read one cell; on failure, a phrase naming the cell and what was expected.
-fn parse_number(cell: &str, format: &NumberFormat) -> Result<f64, String> {
-    let t = cell.trim();
-    if t.is_empty() {
-        return Err(format!("the cell is empty; expected {}", format.expected()));
-    }
-    if t.starts_with('#') {
-        return Err(format!(
-            "\"{t}\" is not a number but a spreadsheet error value; expected {}",
-            format.expected()
-        ));
-    }
-    let s: String = t
-        .chars()
-        .map(|ch| if ch == '\u{2212}' { '-' } else { ch })
-        .collect();
-    let commas = s.matches(',').count();
-    let points = s.matches('.').count();
-    if commas > 0 && points > 0 {
-        let comma_last = s.rfind(',') > s.rfind('.');
-        let fixed = if comma_last {
-            t.replace('.', "")
-        } else {
-            t.replace(',', "")
-        };
-        return Err(format!(
-            "\"{t}\" looks like a number with a thousands separator, which is not supported; \
-             write it without one (\"{fixed}\")"
-        ));
-    }
-    let normalized = if commas > 0 {
-        if !format.decimal_comma {
-            let why = if format.delimiter == ',' {
-                "a decimal comma cannot be used when commas separate the columns; use a \
-                 decimal point, or separate the columns with tabs or semicolons"
-            } else {
-                "reading decimal commas is switched off; use a decimal point"
-            };
-            return Err(format!("\"{t}\" is not a number ({why})"));
-        }
-        if commas > 1 {
-            return Err(format!(
-                "\"{t}\" is not a number (more than one comma; thousands separators are not \
-                 supported); expected {}",
-                format.expected()
-            ));
-        }
-        s.replace(',', ".")
-    } else if points > 0 && format.decimal_comma {
-        let why = match (&format.forced, &format.comma_example) {
-            (None, Some((line, example))) => {
-                format!("other cells use a decimal comma (\"{example}\" on line {line})")
-            }
-            _ => "a decimal comma was requested".to_string(),
-        };
-        return Err(format!(
-            "\"{t}\" has a decimal point but {why}; use one decimal separator throughout the \
-             table (thousands separators are not supported)"
-        ));
-    } else {
-        s
-    };
-    match normalized.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!(
-            "\"{t}\" is not a finite number; expected {}",
-            format.expected()
-        )),
-        Err(_) => Err(format!(
-            "\"{t}\" is not a number (expected {})",
-            format.expected()
-        )),
-    }
-}
-
-/// Split on `\n`, `\r\n` or a lone `\r`.
-fn split_lines(text: &str) -> Vec<&str> {
-    let bytes = text.as_bytes();
-    let mut lines = Vec::new();
-    let mut start = 0;
-    let mut i = 0;
-    while i < bytes.len() {
-        match bytes[i] {
-            b'\n' => {
-                lines.push(&text[start..i]);
-                i += 1;
-                start = i;
-            }
-            b'\r' => {
-                lines.push(&text[start..i]);
-                i += 1;
-                if bytes.get(i) == Some(&b'\n') {
-                    i += 1;
-                }
-                start = i;
-            }
-            _ => i += 1,
-        }
-    }
-    if start < bytes.len() {
-        lines.push(&text[start..]);
-    }
-    lines
-}
-
-/// Empty, spaces only, or delimiters only (an empty spreadsheet row).
-fn is_blank(line: &str) -> bool {
-    line.chars()
-        .all(|c| c.is_whitespace() || c == ',' || c == ';')
-}
-
-fn is_comment(line: &str) -> bool {
-    let t = line.trim_start();
-    t.starts_with('#') || t.starts_with("//") || t.starts_with('%')
-}
-
-fn starts_with_spreadsheet_error(line: &str) -> bool {
-    let t = line.trim_start().to_uppercase();
-    SPREADSHEET_ERRORS.iter().any(|e| t.starts_with(e))
-}
-
-/// Tab if the header has a tab, else semicolon, else comma, else `' '`
-/// (runs of spaces).
-fn detect_delimiter(header: &str) -> char {
-    ['\t', ';', ',']
-        .into_iter()
-        .find(|d| header.contains(*d))
-        .unwrap_or(' ')
-}
-
-/// Header cells without trailing empty ones; with space delimiters the
-/// two-word names (`reduced velocity`, `U/(N B)`) are joined again.
-fn header_cells(line: &str, delimiter: char) -> Vec<String> {
-    let mut cells = split_cells(line, delimiter);
-    while cells.len() > 1 && cells.last().is_some_and(|c| c.is_empty()) {
-        cells.pop();
-    }
+/// With space delimiters, the two-word names (`reduced velocity`,
+/// `U/(N B)`) split by the tokenizer joined again.
+fn join_two_word_names(cells: &[String], delimiter: char) -> Vec<String> {
     if delimiter != ' ' {
-        return cells;
+        return cells.to_vec();
     }
     let mut joined = Vec::with_capacity(cells.len());
     let mut i = 0;
@@ -714,50 +427,6 @@ fn header_cells(line: &str, delimiter: char) -> Vec<String> {
     joined
 }
 
-/// Cells of one line, trimmed; with a character delimiter, a cell may be
-/// quoted CSV-style (`"…"`, `""` for a quote inside).
-fn split_cells(line: &str, delimiter: char) -> Vec<String> {
-    if delimiter == ' ' {
-        return line
-            .split_whitespace()
-            .map(|c| {
-                c.strip_prefix('"')
-                    .and_then(|c| c.strip_suffix('"'))
-                    .unwrap_or(c)
-                    .to_string()
-            })
-            .collect();
-    }
-    let mut cells = Vec::new();
-    let mut current = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(ch) = chars.next() {
-        if quoted {
-            if ch == '"' {
-                if chars.peek() == Some(&'"') {
-                    current.push('"');
-                    chars.next();
-                } else {
-                    quoted = false;
-                }
-            } else {
-                current.push(ch);
-            }
-        } else if ch == '"' && current.trim().is_empty() {
-            current.clear();
-            quoted = true;
-        } else if ch == delimiter {
-            cells.push(current.trim().to_string());
-            current.clear();
-        } else {
-            current.push(ch);
-        }
-    }
-    cells.push(current.trim().to_string());
-    cells
-}
-
 /// Whether a header cell is really a number (the header row is missing).
 fn looks_numeric(cell: &str) -> bool {
     let s: String = cell
@@ -774,6 +443,7 @@ fn looks_numeric(cell: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Problem;
 
     fn parse(text: &str) -> Result<ParsedTable, Error> {
         parse_table(text, &TableTextOptions::default())

@@ -2,7 +2,7 @@
 //! zero (eq. 18b), refined between sweep points instead of being left at the
 //! grid step.
 
-use super::sweep::{prorated_guesses, Sweep};
+use super::sweep::{prorated_guesses, ModeCurve, Sweep};
 use super::PointSolver;
 use crate::aero::FlutterSystem;
 use num_complex::Complex64;
@@ -148,11 +148,35 @@ pub enum Onset {
     Flutter(FlutterPoint),
 }
 
+/// The first sweep index k of a mode's curve with δ(k−1) < 0 ≤ δ(k) (eq.
+/// 18b), unless the mode is already unstable at its first converged point.
+fn first_crossing(c: &ModeCurve) -> Option<usize> {
+    if c.p.first().is_some_and(|p0| delta(*p0) >= 0.0) {
+        return None;
+    }
+    (1..c.p.len()).find(|&k| delta(c.p[k - 1]) < 0.0 && delta(c.p[k]) >= 0.0)
+}
+
+/// A mode's refined crossing δ = 0: speed (m/s) and root there.
+pub type Crossing = (f64, Complex64);
+
 /// The lowest crossing over all modes, refined. A mode whose first point is
 /// already unstable is reported as such (flutter lies below the range).
 pub fn locate(sys: &FlutterSystem, sweep: &Sweep, solver: &mut dyn PointSolver) -> Onset {
+    locate_with_crossings(sys, sweep, solver).0
+}
+
+/// [`locate`], and each mode's crossings refined on the way (`None` where a
+/// mode does not cross, or was skipped because its crossing lies above a
+/// lower one already refined: [`mode_onsets`] completes those).
+pub fn locate_with_crossings(
+    sys: &FlutterSystem,
+    sweep: &Sweep,
+    solver: &mut dyn PointSolver,
+) -> (Onset, Vec<Option<Crossing>>) {
     let mut best: Option<FlutterPoint> = None;
     let mut unstable: Option<(usize, f64, f64)> = None;
+    let mut crossings = vec![None; sweep.curves.len()];
     for (mode, c) in sweep.curves.iter().enumerate() {
         if let Some(&p0) = c.p.first() {
             if delta(p0) >= 0.0 {
@@ -163,8 +187,7 @@ pub fn locate(sys: &FlutterSystem, sweep: &Sweep, solver: &mut dyn PointSolver) 
                 continue;
             }
         }
-        let Some(k) = (1..c.p.len()).find(|&k| delta(c.p[k - 1]) < 0.0 && delta(c.p[k]) >= 0.0)
-        else {
+        let Some(k) = first_crossing(c) else {
             continue;
         };
         if best.is_some_and(|b| b.velocity <= c.velocity[k - 1]) {
@@ -177,6 +200,7 @@ pub fn locate(sys: &FlutterSystem, sweep: &Sweep, solver: &mut dyn PointSolver) 
             (c.velocity[k - 1], c.p[k - 1]),
             (c.velocity[k], c.p[k]),
         );
+        crossings[mode] = Some((u, p));
         if best.is_none_or(|b| u < b.velocity) {
             let kind = classify(sys, mode, u, p.im);
             best = Some(FlutterPoint {
@@ -187,7 +211,7 @@ pub fn locate(sys: &FlutterSystem, sweep: &Sweep, solver: &mut dyn PointSolver) 
             });
         }
     }
-    match (unstable, best) {
+    let onset = match (unstable, best) {
         (Some((mode, velocity, delta)), _) => Onset::UnstableAtStart {
             mode,
             velocity,
@@ -195,5 +219,38 @@ pub fn locate(sys: &FlutterSystem, sweep: &Sweep, solver: &mut dyn PointSolver) 
         },
         (None, Some(f)) => Onset::Flutter(f),
         (None, None) => Onset::Stable,
+    };
+    (onset, crossings)
+}
+
+/// Each mode's onset: its lowest crossing from δ < 0 to δ ≥ 0 in the range,
+/// refined as the flutter point is ([`refine`], to [`SPEED_TOLERANCE`]);
+/// `None` for a mode that does not cross (or is unstable from its first
+/// point). `known` are the crossings [`locate_with_crossings`] refined
+/// already (the critical mode's among them, so its onset is the flutter
+/// point itself); only the other modes that cross are refined, after it, so
+/// that the flutter point does not depend on this call.
+pub fn mode_onsets(
+    sys: &FlutterSystem,
+    sweep: &Sweep,
+    solver: &mut dyn PointSolver,
+    known: Vec<Option<Crossing>>,
+) -> Vec<Option<Crossing>> {
+    let mut out = known;
+    for (mode, c) in sweep.curves.iter().enumerate() {
+        if out[mode].is_some() {
+            continue;
+        }
+        let Some(k) = first_crossing(c) else {
+            continue;
+        };
+        out[mode] = Some(refine(
+            sys,
+            solver,
+            mode,
+            (c.velocity[k - 1], c.p[k - 1]),
+            (c.velocity[k], c.p[k]),
+        ));
     }
+    out
 }

@@ -1,5 +1,12 @@
 //! JSON-in, JSON-out entry points shared by the command-line program and the
-//! WebAssembly binding (which only converts JS values to and from these).
+//! WebAssembly binding. [`text`] wraps each in a function of JSON text (the
+//! binding only moves strings); [`args`] reads those text arguments.
+//! Every function is listed with its input and output in `docs/api.md`.
+
+pub mod args;
+pub mod derivative_curves;
+pub mod frame_import;
+pub mod text;
 
 use crate::case::parse::parse_table;
 use crate::case::parse_case;

@@ -1,0 +1,162 @@
+//! The text-level API: every argument is JSON text (see [`super::args`]) and
+//! every answer is JSON text (or CSV text), so that a binding only moves
+//! strings. The WebAssembly exports (`src/wasm.rs`) are one line each over
+//! these functions; on failure they throw [`problems_json`] of the error.
+
+use super::args::{self, document};
+use super::derivative_curves;
+use crate::error::{Error, ErrorCode, Problem};
+use crate::io::shapes_text;
+use crate::io::table_text::{self, TableTextOptions};
+use serde_json::{json, Value};
+
+/// What a case argument must be, for messages.
+const CASE: &str = "an object or its JSON text";
+
+/// Accepted convention names, for messages.
+const CONVENTIONS: &str = "\"namini1992\" or \"simiu-scanlan\"";
+
+/// What a table text argument must be, for messages.
+const TABLE_TEXT: &str =
+    "the table as a string (text copied from a spreadsheet, or a CSV/TSV file's contents)";
+
+fn to_text(v: &Value) -> String {
+    // serde_json::Value cannot hold a non-finite number, so this cannot fail
+    serde_json::to_string(v).unwrap_or_else(|e| format!("\"{e}\""))
+}
+
+/// The problems of `e` as a JSON array `[{code, path, message}]`, never
+/// empty (what the WebAssembly exports throw).
+pub fn problems_json(e: &Error) -> String {
+    let list: Vec<Value> = if e.problems.is_empty() {
+        vec![Problem::new(ErrorCode::InvalidInput, "", "the input is invalid").to_json()]
+    } else {
+        e.problems.iter().map(Problem::to_json).collect()
+    };
+    to_text(&Value::Array(list))
+}
+
+fn case(arg: Option<&str>) -> Result<Value, Error> {
+    document(arg, "the case", "", CASE)
+}
+
+/// [`super::analyze`]: the result document.
+pub fn analyze(case_text: Option<&str>) -> Result<String, Error> {
+    super::analyze(&case(case_text)?).map(|v| to_text(&v))
+}
+
+/// [`super::validate`]: a JSON array of problems, `[]` for a valid case; an
+/// argument that is not a case at all is a problem too (never fails).
+pub fn validate(case_text: Option<&str>) -> String {
+    let problems = match case(case_text) {
+        Ok(v) => super::validate(&v),
+        Err(e) => e.problems,
+    };
+    to_text(&Value::Array(
+        problems.iter().map(Problem::to_json).collect(),
+    ))
+}
+
+/// [`super::scanlan_criterion`].
+pub fn scanlan_criterion(case_text: Option<&str>) -> Result<String, Error> {
+    super::scanlan_criterion(&case(case_text)?).map(|v| to_text(&v))
+}
+
+/// [`super::theodorsen_table`].
+pub fn theodorsen_table(
+    reduced_velocities: Option<&str>,
+    convention: Option<&str>,
+) -> Result<String, Error> {
+    let rv = document(
+        reduced_velocities,
+        "reducedVelocities",
+        "/reduced_velocities",
+        "an array of numbers or its JSON text",
+    )?;
+    let conv = args::string(convention, "convention", "/convention", CONVENTIONS)?;
+    super::theodorsen_table(&rv, &conv).map(|v| to_text(&v))
+}
+
+/// [`super::convert_table`].
+pub fn convert_table(
+    table: Option<&str>,
+    from: Option<&str>,
+    to: Option<&str>,
+) -> Result<String, Error> {
+    let t = document(table, "the table", "", CASE)?;
+    let from = args::string(from, "from", "/from", CONVENTIONS)?;
+    let to = args::string(to, "to", "/to", CONVENTIONS)?;
+    super::convert_table(&t, &from, &to).map(|v| to_text(&v))
+}
+
+/// [`table_text::parse_table`]: `{table, delimiter, decimalComma, warnings}`.
+pub fn parse_table(text: Option<&str>, options: Option<&str>) -> Result<String, Error> {
+    let text = args::text(text, TABLE_TEXT)?;
+    let o = args::options(options, &["decimalComma"], "{decimalComma: true}")?;
+    let options = TableTextOptions {
+        decimal_comma: args::decimal_comma(&o)?,
+    };
+    let t = table_text::parse_table(&text, &options)?;
+    Ok(to_text(&json!({
+        "table": t.to_json(),
+        "delimiter": t.delimiter.to_string(),
+        "decimalComma": t.decimal_comma,
+        "warnings": t.warnings,
+    })))
+}
+
+/// The crate's version, e.g. `"0.1.0"`.
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+/// [`derivative_curves::derivative_curves`]: the curves of the case's
+/// derivative sets.
+pub fn derivative_curves(case_text: Option<&str>, options: Option<&str>) -> Result<String, Error> {
+    let c = case(case_text)?;
+    let o = args::options(
+        options,
+        &derivative_curves::OPTION_KEYS,
+        "{set: \"deck\", points: 100}",
+    )?;
+    let o = derivative_curves::CurveOptions::read(&o)?;
+    derivative_curves::derivative_curves(&c, &o).map(|v| to_text(&v))
+}
+
+fn result_document(arg: Option<&str>) -> Result<Value, Error> {
+    document(
+        arg,
+        "the result",
+        "",
+        "the result document (an object as analyze returns it) or its JSON text",
+    )
+}
+
+/// [`crate::export::curves_csv`]: the CSV text itself (as `pkflutter --csv`).
+pub fn curves_csv(result: Option<&str>) -> Result<String, Error> {
+    crate::export::curves_csv(&result_document(result)?)
+}
+
+/// [`crate::export::summary_csv`]: the CSV text itself (as `pkflutter
+/// --summary-csv`).
+pub fn summary_csv(result: Option<&str>) -> Result<String, Error> {
+    crate::export::summary_csv(&result_document(result)?)
+}
+
+/// [`shapes_text::parse_shapes`]: `{stations, modes, delimiter,
+/// decimalComma, warnings}`.
+pub fn parse_shapes(text: Option<&str>, options: Option<&str>) -> Result<String, Error> {
+    let text = args::text(
+        text,
+        "the mode shapes as a string (text copied from a spreadsheet, or a CSV/TSV file's contents)",
+    )?;
+    let o = args::options(options, &["decimalComma"], "{decimalComma: true}")?;
+    let shapes = shapes_text::parse_shapes(&text, args::decimal_comma(&o)?)?;
+    Ok(to_text(&shapes.to_json()))
+}
+
+/// [`super::frame_import::import_frame`]: `{frame}`.
+pub fn import_frame(text: Option<&str>) -> Result<String, Error> {
+    let text = args::text(text, "the text of a JSON file holding a frame model")?;
+    super::frame_import::import_frame(&text).map(|v| to_text(&v))
+}

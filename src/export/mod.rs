@@ -1,0 +1,26 @@
+//! CSV exports of a result document (docs/results.md): the pre- and
+//! postflutter curves ([`curves_csv`], `pkflutter --csv`) and the summary
+//! per structure and mode ([`summary_csv`], `pkflutter --summary-csv`).
+//!
+//! Both read the result *JSON*, so that the command-line program (which
+//! writes its own result through [`crate::result::Analysis::to_csv`]) and the
+//! page (which holds the result document) share one function and get the
+//! same bytes. Numbers are written by Rust's shortest round-trip formatting
+//! (`{}` of f64: `0.0000001`, never `1e-7`; integral values without a
+//! decimal point), strings quoted as RFC 4180 requires.
+
+mod curves;
+mod document;
+mod summary;
+
+pub use curves::curves_csv;
+pub use summary::summary_csv;
+
+/// Quote a CSV field when it needs it (RFC 4180).
+pub fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}

@@ -1,0 +1,222 @@
+//! The CSV exports from a result document (`pkflutter::export`, through the
+//! text API the page uses) equal the command-line program's `--csv` and
+//! `--summary-csv` output byte for byte, for every example; invalid result
+//! documents give structured errors naming the field.
+
+mod common;
+use pkflutter::api::text;
+use pkflutter::error::ErrorCode;
+use serde_json::{json, Value};
+use std::process::Command;
+
+/// Standard output of the program on `file` with `flag` (or none).
+fn cli(flag: Option<&str>, file: &std::path::Path) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_pkflutter"))
+        .args(flag)
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn examples() -> Vec<std::path::PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir(common::root().join("examples"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 5);
+    files
+}
+
+#[test]
+fn csv_from_the_result_json_equals_the_cli_byte_for_byte() {
+    for file in examples() {
+        let result = cli(None, &file);
+        let curves = cli(Some("--csv"), &file);
+        let summary = cli(Some("--summary-csv"), &file);
+        assert_eq!(text::curves_csv(Some(&result)).unwrap(), curves, "{file:?}");
+        assert_eq!(
+            text::summary_csv(Some(&result)).unwrap(),
+            summary,
+            "{file:?}"
+        );
+        // the compact text the JS layer sends reads the same
+        let compact =
+            serde_json::to_string(&serde_json::from_str::<Value>(&result).unwrap()).unwrap();
+        assert_eq!(
+            text::curves_csv(Some(&compact)).unwrap(),
+            curves,
+            "{file:?}"
+        );
+    }
+}
+
+/// Fields of a CSV line (no quoted commas in the examples' names).
+fn cells(line: &str) -> Vec<&str> {
+    line.split(',').collect()
+}
+
+#[test]
+fn curves_csv_has_one_row_per_curve_point() {
+    for file in examples() {
+        let r: Value = serde_json::from_str(&cli(None, &file)).unwrap();
+        let csv = text::curves_csv(Some(&r.to_string())).unwrap();
+        let structures = std::iter::once(&r).chain(r["stages"].as_array().into_iter().flatten());
+        let points: usize = structures
+            .flat_map(|s| s["modes"].as_array().unwrap())
+            .map(|m| m["curve"]["velocity_m_s"].as_array().unwrap().len())
+            .sum();
+        assert_eq!(csv.lines().count(), 1 + points, "{file:?}");
+        let first = r["modes"][0]["curve"]["velocity_m_s"][0].as_f64().unwrap();
+        let row = cells(csv.lines().nth(1).unwrap());
+        assert_eq!(row[0], "main");
+        assert_eq!(row[2].parse::<f64>().unwrap(), first, "exact round trip");
+        assert!((row[3].parse::<f64>().unwrap() - 3.6 * first).abs() <= 1e-12 * first);
+    }
+}
+
+#[test]
+fn summary_csv_rows_and_columns() {
+    let mut with_profile = 0;
+    for file in examples() {
+        let r: Value = serde_json::from_str(&cli(None, &file)).unwrap();
+        let csv = text::summary_csv(Some(&r.to_string())).unwrap();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(
+            lines[0],
+            "structure,angle_deg,derivatives,mode,pkf_velocity_m_s,pkf_velocity_km_h,pkf_frequency_hz,kind,scanlan_velocity_m_s,scanlan_velocity_km_h,scanlan_frequency_hz,natural_frequency_hz,mechanical_damping_ratio,generalized_mass,margin"
+        );
+        let m = r["modes"].as_array().unwrap().len();
+        let angles = r["profile"].as_array().map_or(0, Vec::len);
+        let stage_modes: usize = r["stages"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|s| s["modes"].as_array().unwrap().len())
+            .sum();
+        assert_eq!(lines.len(), 1 + m * (1 + angles) + stage_modes, "{file:?}");
+        for line in &lines[1..] {
+            assert_eq!(cells(line).len(), 15, "{line}");
+        }
+        // the critical mode's row carries the flutter point, the others none
+        let main: Vec<Vec<&str>> = lines[1..=m].iter().map(|l| cells(l)).collect();
+        for (i, row) in main.iter().enumerate() {
+            assert_eq!(row[0], "main");
+            assert_eq!(row[3], r["modes"][i]["name"]);
+            let critical = r["flutter"]["mode"] == r["modes"][i]["name"];
+            if critical {
+                let u: f64 = row[4].parse().unwrap();
+                assert_eq!(u, r["flutter"]["velocity_m_s"].as_f64().unwrap());
+                assert_eq!(row[7], r["flutter"]["kind"]);
+            } else {
+                assert!(row[4..8].iter().all(|c| c.is_empty()), "{row:?}");
+            }
+            assert_eq!(row[8].is_empty(), r["scanlan"][i].is_null());
+            assert_eq!(row[14].is_empty(), !(critical && r["margin"].is_number()));
+        }
+        if angles > 0 {
+            with_profile += 1;
+            let row = cells(lines[1 + m]);
+            assert_eq!(row[0], "profile");
+            assert_eq!(
+                row[1].parse::<f64>().unwrap(),
+                r["profile"][0]["angle_deg"].as_f64().unwrap()
+            );
+            assert_eq!(row[2], r["profile"][0]["derivatives"]);
+        }
+    }
+    assert!(with_profile > 0, "an example has a profile");
+}
+
+#[test]
+fn invalid_result_documents_name_the_field() {
+    let file = common::root().join("examples/frame-deck-stages.json");
+    let good: Value = serde_json::from_str(&cli(None, &file)).unwrap();
+    assert!(good["stages"].is_array());
+    let edit = |f: &dyn Fn(&mut Value)| {
+        let mut v = good.clone();
+        f(&mut v);
+        v.to_string()
+    };
+    type Case = (String, ErrorCode, &'static str);
+    let cases: Vec<Case> = vec![
+        ("[]".into(), ErrorCode::InvalidInput, ""),
+        ("{".into(), ErrorCode::InvalidJson, ""),
+        (
+            edit(&|v| {
+                v.as_object_mut().unwrap().remove("modes");
+            }),
+            ErrorCode::MissingField,
+            "/modes",
+        ),
+        (
+            edit(&|v| v["modes"][1]["curve"]["delta"] = json!([1])),
+            ErrorCode::InvalidInput,
+            "/modes/1/curve/delta",
+        ),
+        (
+            edit(&|v| v["modes"][0]["curve"]["velocity_m_s"][2] = json!("x")),
+            ErrorCode::InvalidInput,
+            "/modes/0/curve/velocity_m_s/2",
+        ),
+        (
+            edit(&|v| v["modes"][0]["name"] = json!(7)),
+            ErrorCode::InvalidInput,
+            "/modes/0/name",
+        ),
+        (
+            edit(&|v| v["stages"][0]["name"] = json!(null)),
+            ErrorCode::InvalidInput,
+            "/stages/0/name",
+        ),
+        (
+            edit(&|v| v["stages"] = json!({})),
+            ErrorCode::InvalidInput,
+            "/stages",
+        ),
+    ];
+    for (doc, code, path) in &cases {
+        let e = text::curves_csv(Some(doc)).expect_err(path);
+        assert_eq!(
+            (e.first().code, e.first().path.as_str()),
+            (*code, *path),
+            "{e}"
+        );
+    }
+    let summary_cases: Vec<Case> = vec![
+        (
+            edit(&|v| v["scanlan"] = json!([null])),
+            ErrorCode::InvalidInput,
+            "/scanlan",
+        ),
+        (
+            edit(&|v| v["modes"][0]["generalized_mass"] = json!("1")),
+            ErrorCode::InvalidInput,
+            "/modes/0/generalized_mass",
+        ),
+        (
+            edit(&|v| v["stages"][0]["flutter"] = json!({"velocity_m_s": 1})),
+            ErrorCode::MissingField,
+            "/stages/0/flutter/mode",
+        ),
+    ];
+    for (doc, code, path) in &summary_cases {
+        let e = text::summary_csv(Some(doc)).expect_err(path);
+        assert_eq!(
+            (e.first().code, e.first().path.as_str()),
+            (*code, *path),
+            "{e}"
+        );
+    }
+    assert_eq!(
+        text::summary_csv(None).unwrap_err().first().code,
+        ErrorCode::InvalidInput
+    );
+}
