@@ -4,16 +4,17 @@
 // Same cases as the native benchmark (benches/support/cases.rs is the one source of
 // truth; `cargo bench --bench flutter -- --write-cases` writes them to
 // target/bench-cases/, which this script does itself when they are missing).
-// Each timing is the package's `analyze(case)` on the case as a plain object
-// (conversion from JS, parse, build, sweep, refine, Scanlan, result back to
-// JS), median CPU time of the main thread over at least 10 runs after a
+// Each timing is the package's `analyze(case)` (the JS layer, js/api.mjs, as
+// users call it) on the case as a plain object (strict serialisation to JSON
+// text, parse, build, sweep, refine, Scanlan, result text back and
+// JSON.parse), median CPU time of the main thread over at least 10 runs after a
 // warm-up (CPU time, not wall time: the machine may be shared). Not a test: it asserts
 // nothing, it prints the medians, the ratios and the targets of the issue.
 //
 //   node js/bench.mjs               headline cases (a)-(d), wasm size
 //   node js/bench.mjs --scaling     also the scaling series (slow, ~2 min)
-//   PKFLUTTER_PKG=dir node js/bench.mjs   another build of the package
-//                                   (default pkg-node/)
+//   PKFLUTTER_PKG=dir node js/bench.mjs   the layer over another build of
+//                                   the Node glue (default pkg-node/)
 //   PKFLUTTER_NO_HARNESS=1          skip the core rows (benches/wasm-harness)
 import { execFileSync } from "node:child_process";
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from "node:fs";
@@ -30,7 +31,10 @@ if (!existsSync(wasmFile)) {
   console.error(`js/bench.mjs: ${wasmFile} is missing; run \`npm run build\` first`);
   process.exit(1);
 }
-const pk = createRequire(import.meta.url)(join(pkgDir, "pkflutter.js"));
+const require = createRequire(import.meta.url);
+// the public API (js/api.cjs, as require("pkflutter") uses it) over the glue of pkgDir
+const layer = require("./api.cjs");
+const pk = layer.createApi(require(join(pkgDir, "pkflutter.js")));
 
 const target = process.env.CARGO_TARGET_DIR ? resolve(process.env.CARGO_TARGET_DIR) : join(root, "target");
 const caseDir = join(target, "bench-cases");
@@ -86,10 +90,15 @@ function bench(name, f, targetMs) {
   const ms = median(f);
   rows.push({ name, wasm: ms, native: native[name], target: targetMs });
   const nat = native[name];
-  console.log(`  ${name.padEnd(34)} ${ms.toFixed(3).padStart(10)} ms` + (nat ? `   native ${nat.toFixed(3)} ms, ratio ${(ms / nat).toFixed(2)}` : ""));
+  console.log(
+    `  ${name.padEnd(34)} ${ms.toFixed(3).padStart(10)} ms` +
+      (nat ? `   native ${nat.toFixed(3)} ms, ratio ${(ms / nat).toFixed(2)}` : ""),
+  );
 }
 
-console.log(`pkflutter ${pk.version()} (${pkgDir}), Node ${process.version}, ${cpus()[0]?.model ?? "?"} × ${cpus().length}`);
+console.log(
+  `pkflutter ${pk.version()} (${pkgDir}), Node ${process.version}, ${cpus()[0]?.model ?? "?"} × ${cpus().length}`,
+);
 console.log("wasm medians:");
 bench("a_luling_profile/analyze", () => pk.analyze(A), 10);
 bench("b_modal_18/analyze", () => pk.analyze(B), 100);
@@ -99,6 +108,8 @@ bench("d_frame_2000/analyze", () => pk.analyze(D), null);
 bench("d_frame_2000/validate", () => pk.validate(D), null);
 bench("d_frame_2000/validate_text", () => pk.validate(DT), null);
 bench("d_frame_2000/analyze_text", () => pk.analyze(DT), null);
+// the layer's strict serialisation alone (one walk + one JSON.stringify)
+bench("d_frame_2000/serialize", () => layer.toJsonText(D), null);
 // The core without the binding: benches/wasm-harness (a cdylib over the same
 // crate, same release profile, wasm-opt -O as wasm-pack does) for what the
 // package does not expose: assembly alone and the exact oracle, and the
@@ -111,7 +122,10 @@ if (harness) {
     const ms = median(() => harness.exports[fn]());
     const nat = native[name];
     rows.push({ name: `${name} [core]`, wasm: ms, native: nat, target: targetMs });
-    console.log(`  ${name.padEnd(34)} ${ms.toFixed(3).padStart(10)} ms` + (nat ? `   native ${nat.toFixed(3)} ms, ratio ${(ms / nat).toFixed(2)}` : ""));
+    console.log(
+      `  ${name.padEnd(34)} ${ms.toFixed(3).padStart(10)} ms` +
+        (nat ? `   native ${nat.toFixed(3)} ms, ratio ${(ms / nat).toFixed(2)}` : ""),
+    );
   };
   core("a_luling_profile/analyze", "a-luling-profile.json", "bench_analyze", 10);
   core("b_modal_18/analyze", "b-modal-18.json", "bench_analyze", 100);
@@ -129,11 +143,31 @@ function loadHarness() {
   try {
     execFileSync(
       "cargo",
-      ["build", "--release", "--target", "wasm32-unknown-unknown", "--manifest-path", join(root, "benches", "wasm-harness", "Cargo.toml")],
+      [
+        "build",
+        "--release",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--manifest-path",
+        join(root, "benches", "wasm-harness", "Cargo.toml"),
+      ],
       { cwd: root, env: { ...process.env, CARGO_TARGET_DIR: dir }, stdio: ["ignore", "ignore", "inherit"] },
     );
     const wasmOpt = join(root, "node_modules", ".bin", "wasm-opt");
-    if (existsSync(wasmOpt)) execFileSync(wasmOpt, ["-O", "--enable-simd", "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext", "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue", built, "-o", opt]);
+    if (existsSync(wasmOpt))
+      execFileSync(wasmOpt, [
+        "-O",
+        "--enable-simd",
+        "--enable-bulk-memory",
+        "--enable-nontrapping-float-to-int",
+        "--enable-sign-ext",
+        "--enable-mutable-globals",
+        "--enable-reference-types",
+        "--enable-multivalue",
+        built,
+        "-o",
+        opt,
+      ]);
   } catch (e) {
     console.log(`(benches/wasm-harness did not build: ${e.message.split("\n")[0]}; core rows left out)`);
     return null;
@@ -165,14 +199,31 @@ console.log("\n| case | wasm median (ms) | native median (ms) | wasm/native | ta
 console.log("|---|---:|---:|---:|---:|---|");
 for (const r of rows) {
   const ratio = r.native ? r.wasm / r.native : NaN;
-  const met = r.target == null ? "" : r.wasm <= r.target && !(ratio > 1.5) ? "yes" : r.wasm <= r.target ? "time yes, ratio no" : "no";
+  const met =
+    r.target == null
+      ? ""
+      : r.wasm <= r.target && !(ratio > 1.5)
+        ? "yes"
+        : r.wasm <= r.target
+          ? "time yes, ratio no"
+          : "no";
   console.log(
     `| ${r.name} | ${r.wasm.toFixed(2)} | ${r.native ? r.native.toFixed(2) : "n/a"} | ${Number.isFinite(ratio) ? ratio.toFixed(2) : "n/a"} | ${r.target == null ? "" : `≤ ${r.target} ms, ratio ≤ 1.5`} | ${met} |`,
   );
 }
-console.log(`\n.wasm: ${bytes.length} bytes raw, ${gz} bytes gzip -9 (${(gz / 1024).toFixed(1)} KiB; target ≤ 250 KB): ${gz <= 250_000 ? "met" : "not met"}`);
+console.log(
+  `\n.wasm: ${bytes.length} bytes raw, ${gz} bytes gzip -9 (${(gz / 1024).toFixed(1)} KiB; target ≤ 250 KB): ${gz <= 250_000 ? "met" : "not met"}`,
+);
 
-const out = { package: pkgDir, node: process.version, cpu: cpus()[0]?.model, cpus: cpus().length, wasm_bytes: bytes.length, wasm_gzip: gz, rows };
+const out = {
+  package: pkgDir,
+  node: process.version,
+  cpu: cpus()[0]?.model,
+  cpus: cpus().length,
+  wasm_bytes: bytes.length,
+  wasm_gzip: gz,
+  rows,
+};
 
 if (process.argv.includes("--scaling")) {
   const nsFile = join(resultDir, "native-scaling.json");
@@ -192,7 +243,9 @@ if (process.argv.includes("--scaling")) {
     }
     const nat = ns.find((r) => r.file === file)?.run_ms;
     out.scaling.push({ file, label, run_ms: ms, native_ms: nat, core: !!harness });
-    console.log(`| ${label} | ${ms.toFixed(2)} | ${nat ? nat.toFixed(2) : "n/a"} | ${nat ? (ms / nat).toFixed(2) : "n/a"} |`);
+    console.log(
+      `| ${label} | ${ms.toFixed(2)} | ${nat ? nat.toFixed(2) : "n/a"} | ${nat ? (ms / nat).toFixed(2) : "n/a"} |`,
+    );
   }
 }
 

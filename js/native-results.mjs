@@ -27,14 +27,15 @@ export function caseFiles() {
   return [...list("examples"), ...list("tests/data/validation"), ...list("tests/js/cases")];
 }
 
-/** Build the native CLI once and return a function running it on a file. */
+/** Build the native CLI once and return a function running it on a file
+ * (with flags before it, e.g. ["--csv"]). */
 export function nativeCli() {
   execFileSync("cargo", ["build", "--release", "-q", "--bin", "pkflutter"], { cwd: root, stdio: "inherit" });
   const meta = JSON.parse(
     execFileSync("cargo", ["metadata", "--format-version", "1", "--no-deps"], { cwd: root, encoding: "utf8" }),
   );
   const exe = join(meta.target_directory, "release", process.platform === "win32" ? "pkflutter.exe" : "pkflutter");
-  return (file) => spawnSync(exe, [file], { cwd: root, encoding: "utf8", maxBuffer: 1 << 28 });
+  return (file, flags = []) => spawnSync(exe, [...flags, file], { cwd: root, encoding: "utf8", maxBuffer: 1 << 28 });
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {

@@ -4,21 +4,31 @@
 import init, {
   analyze,
   convertTable,
+  curvesCsv,
+  derivativeCurves,
+  importFrame,
+  parseShapes,
   parseTable,
+  PkflutterError,
+  summaryCsv,
   scanlanCriterion,
   theodorsenTable,
   validate,
   version,
   type AnalysisResult,
   type Case,
+  type DerivativeCurves,
   type DerivativeTable,
   type ErrorCode,
+  type ImportedFrame,
+  type Onset,
+  type ParsedShapes,
   type ParsedTable,
-  type PkflutterError,
   type Problem,
   type Scanlan,
 } from "pkflutter/web";
 import * as nodeBuild from "pkflutter/node";
+import { createPool, PkflutterError as PoolError, type Pool } from "pkflutter/worker";
 
 const flatPlate: Case = {
   name: "Flat plate section",
@@ -74,6 +84,8 @@ export async function flutterSpeeds(): Promise<string[]> {
     lines.push(`${mode}: ${velocity_m_s.toFixed(1)} m/s (${velocity_km_h.toFixed(0)} km/h), ${kind}`);
   }
   for (const m of result.modes) lines.push(`${m.name}: ${m.curve.delta.length} points`);
+  const onsets: (Onset | null)[] = result.modes.map((m) => m.onset);
+  lines.push(onsets.map((o) => o?.velocity_km_h ?? "stable").join(", "));
   for (const w of result.warnings) lines.push(`${w.code}: ${w.message} ${w.path ?? ""}`);
   const [uMin, uMax] = result.wind_m_s;
   lines.push(`swept ${uMin}..${uMax} m/s`);
@@ -88,20 +100,41 @@ export async function flutterSpeeds(): Promise<string[]> {
   try {
     analyze({ ...flatPlate, wind: { u_min: 80, u_max: 1, u_step: 1 } });
   } catch (e) {
-    const err = e as PkflutterError;
-    const code: ErrorCode = err.code;
-    lines.push(`${code} at ${err.path}: ${err.message} (${err.problems.length} problems)`);
+    if (!(e instanceof PkflutterError)) throw e;
+    const code: ErrorCode = e.code;
+    const name: "PkflutterError" = e.name;
+    lines.push(`${name} ${code} at ${e.path}: ${e.message} (${e.problems.length} problems)`);
   }
+
+  const curves: DerivativeCurves = derivativeCurves(measured, { set: "deck", points: 50 });
+  for (const s of curves.sets) {
+    lines.push(`${s.set} (${s.kind}): ${s.derivatives.map((d) => `${d.name} ${d.values.length}`).join(", ")}`);
+    if (s.table_range) lines.push(`table ${s.table_range[0]}..${s.table_range[1]}`);
+  }
+  lines.push(String(curves.reached?.[1]));
+  derivativeCurves(flatPlate, { reduced_velocities: new Float64Array([2, 4, 8]) });
+  const csv: string = curvesCsv(result) + summaryCsv(JSON.stringify(result));
+  lines.push(csv.split("\n")[0] ?? "");
+  const shapes: ParsedShapes = parseShapes("x\tT1 torsion\n0\t0\n100\t1\n200\t0\n", { decimalComma: false });
+  lines.push(`${shapes.stations.length} stations, ${shapes.modes.map((m) => m.name)}`);
+  const imported: ImportedFrame = importFrame(JSON.stringify({ nodes: [], members: [], modes: [] }));
+  lines.push(`${imported.frame.nodes.length} nodes`);
 
   const plate: DerivativeTable = theodorsenTable([2, 4, 8], "simiu-scanlan");
   const { H4: _h4, A4: _a4, ...nine } = plate;
   const paper: DerivativeTable = convertTable(nine, "simiu-scanlan", "namini1992");
   lines.push(`A2* at U/NB = 8: ${paper.A2?.[2]}`);
   const parsed: ParsedTable = parseTable("U/NB\tH1*\tA2*\n2\t-0.5\t-0.04\n4\t-1.1\t-0.09\n", { decimalComma: null });
-  lines.push(`delimiter ${JSON.stringify(parsed.delimiter)}, decimal comma ${parsed.decimalComma}, ${parsed.warnings.length} warnings`);
-  const csv: ParsedTable = parseTable("U/NB,H1\n2,-0.5\n4,-1.1\n"); // options may be left out
-  lines.push(csv.delimiter);
-  const pasted: Case = { ...flatPlate, derivative_convention: "simiu-scanlan", derivatives: { plate: { table: parsed.table } } };
+  lines.push(
+    `delimiter ${JSON.stringify(parsed.delimiter)}, decimal comma ${parsed.decimalComma}, ${parsed.warnings.length} warnings`,
+  );
+  const fromCsv: ParsedTable = parseTable("U/NB,H1\n2,-0.5\n4,-1.1\n"); // options may be left out
+  lines.push(fromCsv.delimiter);
+  const pasted: Case = {
+    ...flatPlate,
+    derivative_convention: "simiu-scanlan",
+    derivatives: { plate: { table: parsed.table } },
+  };
   const scanlan: (Scanlan | null)[] = scanlanCriterion(pasted);
   lines.push(scanlan.map((s) => s?.velocity_m_s ?? "-").join(", "));
 
@@ -111,6 +144,28 @@ export async function flutterSpeeds(): Promise<string[]> {
   return lines;
 }
 
+export async function inWorkers(signal: AbortSignal): Promise<number[]> {
+  const pool: Pool = createPool({ size: 2 });
+  try {
+    const results: AnalysisResult[] = await Promise.all([flatPlate, measured].map((c) => pool.analyze(c, { signal })));
+    const problems: Problem[] = await pool.call("validate", [measured]);
+    const table: DerivativeTable = await pool.call("theodorsenTable", [[2, 4], "namini1992"], { signal });
+    const text: string = await pool.call("curvesCsv", [results[0]!]);
+    void text;
+    return [
+      pool.size,
+      problems.length,
+      table.reduced_velocity.length,
+      ...results.map((r) => r.flutter?.velocity_m_s ?? 0),
+    ];
+  } catch (e) {
+    if (e instanceof PoolError) return [e.problems.length];
+    throw e;
+  } finally {
+    pool.terminate();
+  }
+}
+
 export function rejectedAtCompileTime(): void {
   // @ts-expect-error deck_width must be a number in m
   analyze({ ...flatPlate, deck_width: "31 m" });
@@ -118,11 +173,22 @@ export function rejectedAtCompileTime(): void {
   validate({ ...flatPlate, structure: { beam: {} } });
   // @ts-expect-error the convention is namini1992 or simiu-scanlan
   theodorsenTable([2, 4], "scanlan");
-  // @ts-expect-error dof is heave, sway or torsion
-  const mode: Case["structure"] = { section: { mass: 1, inertia: 1, derivatives: "x", modes: [{ dof: "twist", frequency_hz: 1, damping_ratio: 0 }] } };
+  const mode: Case["structure"] = {
+    // @ts-expect-error dof is heave, sway or torsion
+    section: { mass: 1, inertia: 1, derivatives: "x", modes: [{ dof: "twist", frequency_hz: 1, damping_ratio: 0 }] },
+  };
   void mode;
   // @ts-expect-error parseTable takes text
   parseTable(42);
   // @ts-expect-error the option is decimalComma
   parseTable("U/NB,H1", { decimal_comma: true });
+  // @ts-expect-error curvesCsv takes a result document, not a case
+  curvesCsv(flatPlate);
+  const pool = createPool();
+  // @ts-expect-error no such function
+  void pool.call("analyse", [flatPlate]);
+  // @ts-expect-error theodorsenTable takes reduced velocities and a convention
+  void pool.call("theodorsenTable", [[2, 4]]);
+  // @ts-expect-error the option is size
+  createPool({ workers: 2 });
 }

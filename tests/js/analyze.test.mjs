@@ -3,7 +3,7 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { nativeCli } from "../../js/native-results.mjs";
-import { assertClose, assertPkError, assertPlainJson, assertProblemShape, pk, readCase, smallCase, throwsPk } from "./helpers.mjs";
+import { assertClose, assertPlainJson, assertProblemShape, pk, readCase, smallCase, throwsPk } from "./helpers.mjs";
 
 test("analyze gives the native CLI's result for every example", () => {
   const run = nativeCli();
@@ -26,7 +26,10 @@ test("analyze accepts the case as JSON text", () => {
 
 test("a property set to undefined counts as absent", () => {
   const c = smallCase();
-  assert.deepEqual(pk.analyze({ ...c, design_speed: undefined, name: undefined }), pk.analyze({ ...c, name: undefined }));
+  assert.deepEqual(
+    pk.analyze({ ...c, design_speed: undefined, name: undefined }),
+    pk.analyze({ ...c, name: undefined }),
+  );
 });
 
 test("typed arrays are read as arrays of numbers", () => {
@@ -48,6 +51,8 @@ const badCases = () => {
   const c = smallCase();
   const circular = smallCase();
   circular.structure.section.self = circular;
+  const holey = new Array(2); // [, mode]
+  holey[1] = c.structure.section.modes[0];
   return [
     ["undefined", undefined, "invalid_input", ""],
     ["null", null, "invalid_input", ""],
@@ -70,11 +75,31 @@ const badCases = () => {
     ["a function field", { ...c, deck_width: () => 31 }, "invalid_input", "/deck_width"],
     ["a Date field", { ...c, name: new Date() }, "invalid_input", "/name"],
     ["an array for an object", { ...c, wind: [1, 80, 2] }, "invalid_input", "/wind"],
-    ["an object for an array", { ...c, structure: { section: { ...c.structure.section, modes: { 0: c.structure.section.modes[0] } } } }, "invalid_input", "/structure/section/modes"],
-    ["undefined in an array", { ...c, structure: { section: { ...c.structure.section, modes: [c.structure.section.modes[0], undefined] } } }, "invalid_input", "/structure/section/modes/1"],
-    ["a hole in an array", { ...c, structure: { section: { ...c.structure.section, modes: [, c.structure.section.modes[0]] } } }, "invalid_input", "/structure/section/modes/0"], // eslint-disable-line no-sparse-arrays
+    [
+      "an object for an array",
+      { ...c, structure: { section: { ...c.structure.section, modes: { 0: c.structure.section.modes[0] } } } },
+      "invalid_input",
+      "/structure/section/modes",
+    ],
+    [
+      "undefined in an array",
+      { ...c, structure: { section: { ...c.structure.section, modes: [c.structure.section.modes[0], undefined] } } },
+      "invalid_input",
+      "/structure/section/modes/1",
+    ],
+    [
+      "a hole in an array",
+      { ...c, structure: { section: { ...c.structure.section, modes: holey } } },
+      "invalid_input",
+      "/structure/section/modes/0",
+    ],
     ["an unknown field", { ...c, air_densty: 1.2 }, "unknown_field", "/air_densty"],
-    ["an unknown reference", { ...c, structure: { section: { ...c.structure.section, derivatives: "plat" } } }, "unknown_reference", "/structure/section/derivatives"],
+    [
+      "an unknown reference",
+      { ...c, structure: { section: { ...c.structure.section, derivatives: "plat" } } },
+      "unknown_reference",
+      "/structure/section/derivatives",
+    ],
     ["out of range", { ...c, wind: { ...c.wind, u_min: -5 } }, "invalid_input", "/wind/u_min"],
     ["too large", { ...c, wind: { u_min: 1, u_max: 1e5, u_step: 1e-3 } }, "too_large", "/wind/u_step"],
     ["a circular reference", circular, "too_large", undefined],
@@ -103,14 +128,15 @@ test("all problems are reported together, in message and in problems", () => {
   const err = throwsPk(() => pk.analyze({ ...c, deck_width: -1, wind: { ...c.wind, u_step: 0 } }));
   assert.ok(err.problems.length >= 2);
   assert.match(err.message, /more problem/);
-  assert.deepEqual(
-    err.problems.map((p) => p.path).sort(),
-    ["/deck_width", "/wind/u_step"],
-  );
+  assert.deepEqual(err.problems.map((p) => p.path).sort(), ["/deck_width", "/wind/u_step"]);
 });
 
 test("validate returns [] for every valid example and case", () => {
-  for (const file of ["examples/flat-plate-section.json", "tests/js/cases/frame-profile.json", "tests/js/cases/modal-segments-stages.json"]) {
+  for (const file of [
+    "examples/flat-plate-section.json",
+    "tests/js/cases/frame-profile.json",
+    "tests/js/cases/modal-segments-stages.json",
+  ]) {
     assert.deepEqual(pk.validate(readCase(file)), [], file);
     assert.deepEqual(pk.validate(JSON.stringify(readCase(file))), [], file);
   }
@@ -131,7 +157,13 @@ test("validate and analyze agree with the CLI on an invalid case", () => {
   const run = nativeCli();
   const r = run("tests/js/cases/invalid-wind.json");
   assert.equal(r.status, 2);
-  const cli = r.stderr.split("\n").filter((l) => l.startsWith("  ")).map((l) => l.trim());
+  const cli = r.stderr
+    .split("\n")
+    .filter((l) => l.startsWith("  "))
+    .map((l) => l.trim());
   const err = throwsPk(() => pk.analyze(readCase("tests/js/cases/invalid-wind.json")));
-  assert.deepEqual(err.problems.map((p) => `${p.code} at ${p.path || "/"}: ${p.message}`), cli);
+  assert.deepEqual(
+    err.problems.map((p) => `${p.code} at ${p.path || "/"}: ${p.message}`),
+    cli,
+  );
 });

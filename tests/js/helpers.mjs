@@ -1,5 +1,7 @@
-// Shared by the node --test files: the built Node package (pkg-node/), the
-// examples, and the check that a thrown value has the documented error shape.
+// Shared by the node --test files: the package's Node entry (the JS layer,
+// js/node.cjs over pkg-node/, loaded by the package's own name as a user's
+// `require("pkflutter")` loads it), the examples, and the check that a
+// thrown value has the documented error shape.
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
@@ -8,8 +10,8 @@ import { fileURLToPath } from "node:url";
 export const root = fileURLToPath(new URL("../..", import.meta.url));
 const require = createRequire(import.meta.url);
 
-/** The Node build, loaded synchronously (CommonJS), as a user's `require`. */
-export const pk = require("../../pkg-node/pkflutter.js");
+/** The Node entry, loaded synchronously (CommonJS), as a user's `require`. */
+export const pk = require("pkflutter");
 
 export const CODES = [
   "invalid_json",
@@ -33,6 +35,28 @@ export function smallCase() {
   return c;
 }
 
+/** A modal case that takes about a second (16-24 modes, a fine sweep). */
+export function slowCase(modes = 24, step = 0.05) {
+  const stations = Array.from({ length: 101 }, (_, i) => i * 10);
+  const list = [];
+  for (let k = 1; k <= modes; k++) {
+    const shape = stations.map((x) => Math.sin((Math.ceil(k / 2) * Math.PI * x) / 1000));
+    list.push(
+      k % 2
+        ? { name: `H${k}`, frequency_hz: 0.1 + 0.02 * k, damping_ratio: 0.005, heave: shape }
+        : { name: `T${k}`, frequency_hz: 0.25 + 0.03 * k, damping_ratio: 0.005, torsion: shape },
+    );
+  }
+  return {
+    deck_width: 31,
+    derivatives: { plate: { theodorsen: {} } },
+    structure: {
+      modal: { stations, derivatives: "plate", mass_per_length: 22740, inertia_per_length: 2.47e6, modes: list },
+    },
+    wind: { u_min: 1, u_max: 150, u_step: step },
+  };
+}
+
 /** Assert `err` is a documented PkflutterError; returns it. */
 export function assertProblemShape(p) {
   assert.equal(typeof p, "object");
@@ -44,8 +68,10 @@ export function assertProblemShape(p) {
   assert.ok(p.message.length > 10, `message too short: ${p.message}`);
 }
 
-export function assertPkError(err, { code, path } = {}) {
+export function assertPkError(err, { code, path, Class = pk.PkflutterError } = {}) {
   assert.ok(err instanceof Error, `thrown value is not an Error: ${String(err)}`);
+  assert.ok(err instanceof Class, `not a PkflutterError: ${err.name}: ${err.message}`);
+  assert.equal(err.name, "PkflutterError");
   assert.ok(!(err instanceof WebAssembly.RuntimeError), `a trap: ${err.message}`);
   assert.ok(CODES.includes(err.code), `unknown code ${err.code}`);
   assert.equal(typeof err.path, "string");

@@ -1,15 +1,17 @@
 // Every entry of the bad-input catalogue (tests/data/invalid/) through the
-// JS API: analyze() throws an Error with the catalogue's code and path and a
+// JS API: analyze() throws a PkflutterError with the catalogue's code and path and a
 // message containing the expected words; validate() lists the same problem.
 // String entries are raw text (not JSON), passed as a JSON string.
 import assert from "node:assert/strict";
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { test } from "node:test";
-import { pk, root } from "./helpers.mjs";
+import { assertPkError, pk, root } from "./helpers.mjs";
 
 const dir = join(root, "tests/data/invalid");
-const files = readdirSync(dir).filter((f) => f.endsWith(".json")).sort();
+const files = readdirSync(dir)
+  .filter((f) => f.endsWith(".json"))
+  .sort();
 
 test("the catalogue has entries", () => {
   assert.ok(files.length >= 100, `${files.length} entries`);
@@ -25,12 +27,10 @@ for (const file of files) {
     } catch (e) {
       thrown = e;
     }
-    assert.ok(thrown instanceof Error, "analyze must throw an Error");
-    assert.equal(typeof thrown.code, "string");
-    assert.equal(typeof thrown.path, "string");
-    assert.equal(thrown.code, code, thrown.message);
-    assert.equal(thrown.path, path, thrown.message);
-    for (const w of words) assert.ok(thrown.message.includes(w), `message ${JSON.stringify(thrown.message)} lacks ${JSON.stringify(w)}`);
+    assert.ok(thrown !== undefined, "analyze must throw");
+    assertPkError(thrown, { code, path });
+    for (const w of words)
+      assert.ok(thrown.message.includes(w), `message ${JSON.stringify(thrown.message)} lacks ${JSON.stringify(w)}`);
     const problems = pk.validate(entry.case);
     assert.ok(problems.length >= 1);
     assert.equal(problems[0].code, code);

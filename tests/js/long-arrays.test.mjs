@@ -1,7 +1,8 @@
-// Long arrays of numbers in a case object (mode shapes, derivative columns)
-// are read with one JSON.stringify call instead of element by element
-// (src/wasm.rs, numeric_array). These tests hold that path to the element-by-
-// element reading: the same values, and the same errors naming the element.
+// Long arrays of numbers in a case object (mode shapes, derivative columns):
+// the JS layer's serializer (js/api.mjs) checks rows of numbers whole and
+// then writes the case with one JSON.stringify. These tests hold that path to
+// the element-by-element reading: the same values as the case's JSON text,
+// and errors naming the element.
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { pk, readCase, throwsPk } from "./helpers.mjs";
@@ -28,11 +29,12 @@ test("long rows of a derivative table read as their text does", () => {
   const t = c.derivatives.box.table;
   // 21 reduced velocities, each column interpolated onto them
   const rv = Array.from({ length: 21 }, (_, i) => 2 + i * 0.5);
-  const interp = (col) => rv.map((x) => {
-    const j = Math.min(Math.floor((x - 2) / 2), 4);
-    const s = (x - t.reduced_velocity[j]) / 2;
-    return col[j] * (1 - s) + col[j + 1] * s;
-  });
+  const interp = (col) =>
+    rv.map((x) => {
+      const j = Math.min(Math.floor((x - 2) / 2), 4);
+      const s = (x - t.reduced_velocity[j]) / 2;
+      return col[j] * (1 - s) + col[j + 1] * s;
+    });
   for (const k of Object.keys(t)) if (k !== "reduced_velocity") t[k] = interp(t[k]);
   t.reduced_velocity = rv;
   assert.deepEqual(pk.analyze(c), pk.analyze(JSON.stringify(c)));

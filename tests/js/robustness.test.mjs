@@ -17,8 +17,30 @@ function rng(seed) {
 }
 
 const WEIRD = [
-  undefined, null, true, 0, -0, -1, 1e-300, 1e300, 5e-324, NaN, Infinity, -Infinity, 2 ** 53 + 2,
-  "", "0", "heave", "plate", [], [0], [1, 2, 3], [[1, 2, 3, 4, 5, 6]], {}, { theodorsen: {} }, 31n,
+  undefined,
+  null,
+  true,
+  0,
+  -0,
+  -1,
+  1e-300,
+  1e300,
+  5e-324,
+  NaN,
+  Infinity,
+  -Infinity,
+  2 ** 53 + 2,
+  "",
+  "0",
+  "heave",
+  "plate",
+  [],
+  [0],
+  [1, 2, 3],
+  [[1, 2, 3, 4, 5, 6]],
+  {},
+  { theodorsen: {} },
+  31n,
 ];
 
 function paths(v, prefix = []) {
@@ -51,7 +73,9 @@ function call(what, f, input) {
     out = f();
   } catch (e) {
     if (e instanceof WebAssembly.RuntimeError) {
-      assert.fail(`${what} trapped (${e.message}) on ${JSON.stringify(input, (k, v) => (typeof v === "bigint" ? `${v}n` : v))}`);
+      assert.fail(
+        `${what} trapped (${e.message}) on ${JSON.stringify(input, (k, v) => (typeof v === "bigint" ? `${v}n` : v))}`,
+      );
     }
     assertPkError(e);
     return;
@@ -74,6 +98,7 @@ test("1000 corrupted cases: results or structured errors, never a trap", () => {
     call("validate", () => pk.validate(c), c);
     call("analyze", () => pk.analyze(c), c);
     if (i % 5 === 0) call("scanlanCriterion", () => pk.scanlanCriterion(c), c);
+    if (i % 5 === 1) call("derivativeCurves", () => pk.derivativeCurves(c, { points: 20 }), c);
   }
   assert.ok(pk.analyze(smallCase()).flutter.velocity_m_s > 0, "still works");
 });
@@ -88,7 +113,7 @@ test("corrupted tables and table text: never a trap", () => {
     call("theodorsenTable", () => pk.theodorsenTable(Array.isArray(rv) ? rv : [rv, 2], "namini1992"), rv);
   }
   const text = "U/NB\tH1*\tA2*\n2\t-1\t0.1\n4\t-2\t0.2\n";
-  const junk = ["\t", "\n", ";", ",", ".", "-", "e", "#", "\"", "*", "1", "\r", " ", "\u00a0", "\ufeff", "é"];
+  const junk = ["\t", "\n", ";", ",", ".", "-", "e", "#", '"', "*", "1", "\r", " ", "\u00a0", "\ufeff", "é"];
   for (let i = 0; i < 400; i++) {
     const chars = [...text];
     const k = Math.floor(next() * chars.length);
@@ -100,4 +125,31 @@ test("corrupted tables and table text: never a trap", () => {
     call("parseTable", () => pk.parseTable(s, { decimalComma: [true, false, null][i % 3] }), s);
   }
   assert.equal(pk.parseTable(text).table.A2[1], 0.2, "still works");
+});
+
+test("corrupted results, shape text and frame files: never a trap", () => {
+  const next = rng(11);
+  const result = pk.analyze(smallCase());
+  for (let i = 0; i < 200; i++) {
+    const r = mutate(result, next);
+    call("curvesCsv", () => pk.curvesCsv(r), r);
+    call("summaryCsv", () => pk.summaryCsv(r), r);
+  }
+  const shapes = "x\tT1:torsion\tB1:heave\n0\t0\t0\n100\t1\t0.5\n200\t0\t0\n";
+  const junk = ["\t", "\n", ";", ",", ".", "-", "e", ":", "#", "1", " ", "\u00a0", "\ufeff"];
+  const frame = JSON.stringify(readCase("examples/frame-deck-stages.json").structure.frame).slice(0, 4000);
+  for (let i = 0; i < 300; i++) {
+    for (const [name, base, f] of [
+      ["parseShapes", shapes, (s) => pk.parseShapes(s, { decimalComma: [true, false, null][i % 3] })],
+      ["importFrame", frame, (s) => pk.importFrame(s)],
+    ]) {
+      const chars = [...base];
+      const k = Math.floor(next() * chars.length);
+      if (next() < 0.5) chars.splice(k, 1);
+      else chars.splice(k, 0, junk[Math.floor(next() * junk.length)]);
+      const s = chars.join("");
+      call(name, () => f(s), s);
+    }
+  }
+  assert.deepEqual(pk.parseShapes(shapes).stations, [0, 100, 200], "still works");
 });

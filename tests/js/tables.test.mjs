@@ -2,7 +2,7 @@
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { test } from "node:test";
-import { assertClose, assertPlainJson, pk, readCase, smallCase, throwsPk } from "./helpers.mjs";
+import { assertClose, assertPlainJson, pk, readCase, throwsPk } from "./helpers.mjs";
 
 test("version is the package's and the crate's version", () => {
   const pkg = JSON.parse(readFileSync(new URL("../../package.json", import.meta.url), "utf8"));
@@ -62,10 +62,22 @@ test("convertTable errors name the argument or the column", () => {
   throwsPk(() => pk.convertTable(undefined, "namini1992", "simiu-scanlan"), { code: "invalid_input", path: "" });
   throwsPk(() => pk.convertTable([t], "namini1992", "simiu-scanlan"), { code: "invalid_input", path: "" });
   throwsPk(() => pk.convertTable("{", "namini1992", "simiu-scanlan"), { code: "invalid_json", path: "" });
-  throwsPk(() => pk.convertTable({ H1: [-1, -2] }, "namini1992", "simiu-scanlan"), { code: "missing_field", path: "/reduced_velocity" });
-  throwsPk(() => pk.convertTable({ ...t, H1: [-1] }, "namini1992", "simiu-scanlan"), { code: "invalid_input", path: "/H1" });
-  throwsPk(() => pk.convertTable({ ...t, H7: [0, 0] }, "namini1992", "simiu-scanlan"), { code: "unknown_field", path: "/H7" });
-  throwsPk(() => pk.convertTable({ ...t, H1: [-1, undefined] }, "namini1992", "simiu-scanlan"), { code: "invalid_input", path: "/H1/1" });
+  throwsPk(() => pk.convertTable({ H1: [-1, -2] }, "namini1992", "simiu-scanlan"), {
+    code: "missing_field",
+    path: "/reduced_velocity",
+  });
+  throwsPk(() => pk.convertTable({ ...t, H1: [-1] }, "namini1992", "simiu-scanlan"), {
+    code: "invalid_input",
+    path: "/H1",
+  });
+  throwsPk(() => pk.convertTable({ ...t, H7: [0, 0] }, "namini1992", "simiu-scanlan"), {
+    code: "unknown_field",
+    path: "/H7",
+  });
+  throwsPk(() => pk.convertTable({ ...t, H1: [-1, undefined] }, "namini1992", "simiu-scanlan"), {
+    code: "invalid_input",
+    path: "/H1/1",
+  });
 });
 
 test("scanlanCriterion gives the analysis's per-mode Scanlan speeds", () => {
@@ -82,7 +94,8 @@ test("scanlanCriterion gives the analysis's per-mode Scanlan speeds", () => {
   assert.ok(Math.abs(torsion.velocity_km_h - 3.6 * torsion.velocity_m_s) < 1e-9);
 });
 
-const TSV = "U/NB\tH1*\tH2*\tH3*\tA1*\tA2*\tA3*\n2\t-0.5\t-0.36\t-0.18\t0.13\t-0.036\t0.07\n4\t-1.1\t-0.63\t-0.77\t0.28\t-0.093\t0.22\n8\t-2.5\t-0.78\t-3.4\t0.63\t-0.30\t0.86\n";
+const TSV =
+  "U/NB\tH1*\tH2*\tH3*\tA1*\tA2*\tA3*\n2\t-0.5\t-0.36\t-0.18\t0.13\t-0.036\t0.07\n4\t-1.1\t-0.63\t-0.77\t0.28\t-0.093\t0.22\n8\t-2.5\t-0.78\t-3.4\t0.63\t-0.30\t0.86\n";
 
 test("parseTable reads spreadsheet text into a case-format table", () => {
   const r = pk.parseTable(TSV);
@@ -107,7 +120,12 @@ test("parseTable reads spreadsheet text into a case-format table", () => {
 
 test("a parsed table runs in a case", () => {
   const c = readCase("tests/data/validation/single-torsion.json");
-  const text = ["U/NB;A1;A2;A3", ...c.derivatives.deck.table.reduced_velocity.map((u, i) => [u, c.derivatives.deck.table.A1[i], c.derivatives.deck.table.A2[i], c.derivatives.deck.table.A3[i]].join(";"))].join("\n");
+  const text = [
+    "U/NB;A1;A2;A3",
+    ...c.derivatives.deck.table.reduced_velocity.map((u, i) =>
+      [u, c.derivatives.deck.table.A1[i], c.derivatives.deck.table.A2[i], c.derivatives.deck.table.A3[i]].join(";"),
+    ),
+  ].join("\n");
   const { table } = pk.parseTable(text);
   const r = pk.analyze({ ...c, derivatives: { deck: { table } } });
   assert.deepEqual(r, pk.analyze(c));
@@ -123,6 +141,9 @@ test("parseTable errors: bad text, bad options", () => {
   throwsPk(() => pk.parseTable(TSV, "decimalComma"), { code: "invalid_input", path: "/options" });
   throwsPk(() => pk.parseTable(TSV, []), { code: "invalid_input", path: "/options" });
   throwsPk(() => pk.parseTable(TSV, { decimalComma: "yes" }), { code: "invalid_input", path: "/options/decimalComma" });
-  throwsPk(() => pk.parseTable(TSV, { decimal_comma: true }), { code: "unknown_field", path: "/options/decimal_comma" });
+  throwsPk(() => pk.parseTable(TSV, { decimal_comma: true }), {
+    code: "unknown_field",
+    path: "/options/decimal_comma",
+  });
   throwsPk(() => pk.parseTable(TSV.replaceAll("\t", ","), { decimalComma: true }), { code: "invalid_table" });
 });

@@ -1,0 +1,23 @@
+// pkflutter under Node for `import`: the same module instance as
+// `require("pkflutter")` (js/node.cjs), with named exports.
+import pk from "./node.cjs";
+
+export const {
+  analyze,
+  validate,
+  scanlanCriterion,
+  theodorsenTable,
+  convertTable,
+  parseTable,
+  derivativeCurves,
+  curvesCsv,
+  summaryCsv,
+  parseShapes,
+  importFrame,
+  version,
+  PkflutterError,
+  init,
+  initSync,
+} = pk;
+
+export default init;

@@ -1,0 +1,486 @@
+// The package's TypeScript declarations (hand-written; the data types follow
+// docs/case-format.md, docs/results.md and schema/*.json). The entries'
+// declarations (web.d.mts, node.d.mts, node.d.cts, worker.d.mts) re-export
+// these. `npm run typecheck` checks them with js/typed-usage.ts.
+/** Convention a derivative table is quoted in (docs/case-format.md):
+ * `"namini1992"`: forces referenced to ½ρU²(2B), the paper's nine derivatives
+ * H1-H3, P1-P3, A1-A3; `"simiu-scanlan"`: ½ρU²B, all eighteen. */
+export type Convention = "namini1992" | "simiu-scanlan";
+
+/** The eighteen flutter-derivative names (without the star). */
+export type DerivativeName =
+  | "H1"
+  | "H2"
+  | "H3"
+  | "H4"
+  | "H5"
+  | "H6"
+  | "P1"
+  | "P2"
+  | "P3"
+  | "P4"
+  | "P5"
+  | "P6"
+  | "A1"
+  | "A2"
+  | "A3"
+  | "A4"
+  | "A5"
+  | "A6";
+
+/** A table of flutter derivatives against reduced velocity U/(NB), strictly
+ * increasing; each derivative column has one value per row. */
+export type DerivativeTable = {
+  reduced_velocity: number[];
+  /** Where the values come from (free text, ignored by the computation). */
+  source?: string;
+} & { [D in DerivativeName]?: number[] };
+
+/** Quasi-steady derivatives from static coefficients (referenced to B, B²). */
+export interface QuasiSteady {
+  cl: number;
+  cd: number;
+  cm: number;
+  /** Slopes per radian. */
+  dcl_dalpha: number;
+  dcd_dalpha: number;
+  dcm_dalpha: number;
+  /** Rotation lag as a fraction of B (default 0). */
+  rotation_lag?: number;
+}
+
+/** One derivative set: exactly one of `table`, `theodorsen`, `quasi_steady`. */
+export type DerivativeSet =
+  { table: DerivativeTable } | { theodorsen: Record<string, never> } | { quasi_steady: QuasiSteady };
+
+/** Name, natural frequency and mechanical damping of a mode. */
+export interface ModeHeader {
+  /** Default `"mode N"`. Names must be unique within a structure. */
+  name?: string;
+  frequency_hz: number;
+  /** Fraction of critical, e.g. 0.005 for 0.5 %. */
+  damping_ratio: number;
+}
+
+export interface SectionMode extends ModeHeader {
+  dof: "heave" | "sway" | "torsion";
+}
+
+/** A section model per unit span. */
+export interface SectionModel {
+  /** kg/m */
+  mass: number;
+  /** Mass moment of inertia, kg·m²/m. */
+  inertia: number;
+  /** Name of a set in `Case.derivatives`. */
+  derivatives: string;
+  modes: SectionMode[];
+}
+
+/** A portion of the deck with its own derivative set (modal model). */
+export interface ModalSegment {
+  /** Station x in m. */
+  from: number;
+  to: number;
+  derivatives: string;
+  /** Deck width in m (default: the model's width). */
+  width?: number;
+}
+
+/** A mode of a modal model: shape values at the stations. */
+export interface ModalMode extends ModeHeader {
+  /** Required unless the model gives mass_per_length and inertia_per_length. */
+  generalized_mass?: number;
+  /** Heave shape in m (downward), one value per station. */
+  heave?: number[];
+  /** Sway shape in m (downwind). */
+  sway?: number[];
+  /** Twist in rad (nose-up). */
+  torsion?: number[];
+}
+
+/** Stations along the deck with mode shapes there. Give exactly one of
+ * `derivatives` and `segments`. */
+export interface ModalModel {
+  /** x in m, strictly increasing, at least 2. */
+  stations: number[];
+  derivatives?: string;
+  segments?: ModalSegment[];
+  /** Deck width in m (default: Case.deck_width). */
+  width?: number;
+  /** kg/m: one number, or one per station. */
+  mass_per_length?: number | number[];
+  /** kg·m²/m: one number, or one per station. */
+  inertia_per_length?: number | number[];
+  modes: ModalMode[];
+}
+
+export interface FrameNode {
+  /** Default: the index in `nodes`. */
+  id?: number | string;
+  /** Global coordinates in m: x along the span, y up, z lateral downwind. */
+  x: number;
+  y: number;
+  z: number;
+}
+
+export interface FrameMember {
+  id?: number | string;
+  /** Node ids of the two ends. */
+  i: number | string;
+  j: number | string;
+  /** Deck width in m (default: Case.deck_width). */
+  width?: number;
+  /** Default: the frame's `derivatives`. */
+  derivatives?: string;
+}
+
+export interface FrameMode extends ModeHeader {
+  /** Φᵀ M Φ */
+  generalized_mass: number;
+  /** One [ux, uy, uz (m), rx, ry, rz (rad)] per node, in the order of nodes. */
+  shape: number[][];
+}
+
+/** The paper's space-frame deck (Namini et al. 1992, Fig. 1). */
+export interface FrameModel {
+  nodes: FrameNode[];
+  members: FrameMember[];
+  derivatives?: string;
+  modes: FrameMode[];
+}
+
+/** Exactly one of `section`, `modal`, `frame`. */
+export type Structure = { section: SectionModel } | { modal: ModalModel } | { frame: FrameModel };
+
+export interface WindRange {
+  u_min: number;
+  u_max: number;
+  u_step: number;
+  /** Default "m/s". */
+  unit?: "m/s" | "km/h";
+}
+
+export interface Incidence {
+  angle_deg: number;
+  /** Derivative set at this angle. */
+  derivatives: string;
+}
+
+export interface Stage {
+  name?: string;
+  structure: Structure;
+}
+
+/** A flutter case (docs/case-format.md, schema/case.schema.json). SI units. */
+export interface Case {
+  $schema?: string;
+  name?: string;
+  description?: string;
+  /** kg/m³, default 1.25. */
+  air_density?: number;
+  /** B in m: the reference width of K = Bω/U and of the derivatives. */
+  deck_width: number;
+  /** Required when any set is a table; never guessed. */
+  derivative_convention?: Convention;
+  /** Named derivative sets, referenced by name from the structure. */
+  derivatives: { [name: string]: DerivativeSet };
+  structure: Structure;
+  wind: WindRange;
+  /** Default "pkf" (the paper's determinant iteration). */
+  method?: "pkf" | "eigen";
+  /** A flutter profile: one analysis per angle of incidence. */
+  incidence?: Incidence[];
+  /** In the unit of wind.unit. */
+  design_speed?: number;
+  /** Construction stages analysed with the same sets and wind. */
+  stages?: Stage[];
+}
+
+/** The flutter point: the lowest speed where some mode's δ crosses zero. */
+export interface Flutter {
+  velocity_m_s: number;
+  velocity_km_h: number;
+  frequency_hz: number;
+  /** U/(NB) at flutter, N the flutter frequency. */
+  reduced_velocity: number;
+  /** K = Bω/U at flutter. */
+  reduced_frequency: number;
+  /** Name of the critical mode. */
+  mode: string;
+  kind: "damping-driven" | "stiffness-driven";
+}
+
+/** Pre- and postflutter curves of one mode (paper Figs. 13-16). */
+export interface Curve {
+  velocity_m_s: number[];
+  /** δ = Re p / Im p (the paper's "logarithmic decrement"). */
+  delta: number[];
+  /** ζ = −δ/√(1+δ²); negative means unstable. */
+  damping_ratio: number[];
+  frequency_hz: number[];
+}
+
+/** Where a mode's δ first crosses zero (its own flutter onset), refined as
+ * the flutter point is; the critical mode's onset is the flutter point. */
+export interface Onset {
+  velocity_m_s: number;
+  velocity_km_h: number;
+  frequency_hz: number;
+}
+
+export interface ModeResult {
+  name: string;
+  natural_frequency_hz: number;
+  mechanical_damping_ratio: number;
+  generalized_mass: number;
+  curve: Curve;
+  /** Null when the mode's δ never goes from negative to ≥ 0 in the range
+   * (or is ≥ 0 from the first speed on). */
+  onset: Onset | null;
+}
+
+/** Scanlan's single-mode criterion for one mode. */
+export interface Scanlan {
+  mode: string;
+  velocity_m_s: number;
+  velocity_km_h: number;
+  frequency_hz: number;
+}
+
+export interface ResultWarning {
+  code: string;
+  message: string;
+  /** JSON pointer to the input it concerns. */
+  path?: string;
+  velocity_m_s?: number;
+  mode?: string;
+}
+
+export interface StructureResult {
+  flutter: Flutter | null;
+  modes: ModeResult[];
+  /** One entry per mode; null where the criterion predicts no flutter. */
+  scanlan: (Scanlan | null)[];
+}
+
+export interface ProfilePoint {
+  angle_deg: number;
+  derivatives: string;
+  flutter: Flutter | null;
+  scanlan: (Scanlan | null)[];
+  /** Flutter speed / design speed. */
+  margin?: number;
+}
+
+export interface StageResult extends StructureResult {
+  name: string;
+}
+
+/** The result document: the same JSON as the command-line program. */
+export interface AnalysisResult extends StructureResult {
+  name?: string;
+  method: "pkf" | "eigen";
+  derivative_convention: Convention | null;
+  air_density: number;
+  deck_width: number;
+  /** [u_min, u_max, u_step] in m/s. */
+  wind_m_s: [number, number, number];
+  profile?: ProfilePoint[];
+  design_speed_m_s?: number;
+  /** Lowest flutter speed / design speed. */
+  margin?: number;
+  stages?: StageResult[];
+  warnings: ResultWarning[];
+  /** pkflutter version that computed this. */
+  version: string;
+}
+
+/** Machine-readable class of a problem (`error.code`). */
+export type ErrorCode =
+  | "invalid_json"
+  | "invalid_input"
+  | "missing_field"
+  | "unknown_field"
+  | "unknown_reference"
+  | "too_large"
+  | "no_convergence"
+  | "invalid_table";
+
+/** One problem with an input or a computation. */
+export interface Problem {
+  code: ErrorCode;
+  /** JSON pointer (RFC 6901) to the offending field; "" for the whole argument. */
+  path: string;
+  /** A sentence a user can act on. */
+  message: string;
+}
+
+/** What every function of this package throws for a bad input or a failed
+ * computation. `message` is `"CODE at PATH: message"` of the first problem,
+ * with `" (and N more problems, see error.problems)"` when there are more. */
+export declare class PkflutterError extends Error {
+  constructor(problems: Problem[], options?: { cause?: unknown });
+  name: "PkflutterError";
+  /** Code of the first problem. */
+  code: ErrorCode;
+  /** Path of the first problem. */
+  path: string;
+  /** All problems, the most relevant first. */
+  problems: Problem[];
+}
+
+/** Options of the text readers (parseTable, parseShapes). */
+export interface ParseTableOptions {
+  /** true: numbers use a decimal comma (0,25); false: a decimal point;
+   * absent or null: detected from the cells. */
+  decimalComma?: boolean | null;
+}
+
+/** A derivative table read from text. */
+export interface ParsedTable {
+  /** Ready for `{ table }` in a derivative set; the text says nothing of the
+   * convention, so the case must state `derivative_convention`. */
+  table: DerivativeTable;
+  /** The column delimiter found: "\t", ";", "," or " " (runs of spaces). */
+  delimiter: "\t" | ";" | "," | " ";
+  /** Whether numbers were read with a decimal comma. */
+  decimalComma: boolean;
+  /** Things worth knowing that did not prevent reading. */
+  warnings: string[];
+}
+
+export type ParseShapesOptions = ParseTableOptions;
+
+/** Mode shapes read from text (parseShapes): one row per station, a column
+ * of stations (x in m) and one column per mode and degree of freedom. */
+export interface ParsedShapes {
+  /** x in m. */
+  stations: number[];
+  /** One entry per mode named in the header, with its shape columns. */
+  modes: Array<Pick<ModalMode, "heave" | "sway" | "torsion"> & { name: string }>;
+  delimiter: "\t" | ";" | "," | " ";
+  decimalComma: boolean;
+  warnings: string[];
+}
+
+/** A frame model read from the text of a JSON file (importFrame). */
+export interface ImportedFrame {
+  frame: FrameModel;
+}
+
+export interface DerivativeCurvesOptions {
+  /** Only this derivative set (a name in `Case.derivatives`); default all. */
+  set?: string;
+  /** The reduced velocities U/(NB) to evaluate at; default: spread over the
+   * sets' tables and the reduced velocities the wind range reaches. */
+  reduced_velocities?: ArrayLike<number>;
+  /** How many points when `reduced_velocities` is not given. */
+  points?: number;
+}
+
+/** One derivative of a set at the requested reduced velocities. */
+export interface DerivativeCurve {
+  name: DerivativeName;
+  values: number[];
+  /** true where the value lies outside the table's range (held or
+   * extrapolated as the analysis does). */
+  extrapolated: boolean[];
+}
+
+/** One derivative set evaluated as the analysis evaluates it. */
+export interface DerivativeCurveSet {
+  /** The set's name in `Case.derivatives`. */
+  set: string;
+  kind: "table" | "theodorsen" | "quasi_steady";
+  convention: Convention;
+  reduced_velocity: number[];
+  /** [first, last] reduced velocity of a table; null otherwise. */
+  table_range: [number, number] | null;
+  derivatives: DerivativeCurve[];
+  /** A table's own points; null for Theodorsen and quasi-steady sets. */
+  tabulated: { reduced_velocity: number[]; values: { [D in DerivativeName]?: number[] } } | null;
+}
+
+/** derivativeCurves(): the derivative sets of a case as curves (for plots). */
+export interface DerivativeCurves {
+  /** The case's `derivative_convention`; null when it states none. */
+  convention: Convention | null;
+  /** The reduced velocities U/(NB) the wind range reaches [lowest, highest];
+   * null when the case does not say (no valid structure). */
+  reached: [number, number] | null;
+  sets: DerivativeCurveSet[];
+}
+
+/** The names of the functions a worker pool can call. */
+export type FunctionName =
+  | "analyze"
+  | "validate"
+  | "scanlanCriterion"
+  | "theodorsenTable"
+  | "convertTable"
+  | "parseTable"
+  | "derivativeCurves"
+  | "curvesCsv"
+  | "summaryCsv"
+  | "parseShapes"
+  | "importFrame"
+  | "version";
+
+/** A case object or its JSON text. */
+export type CaseInput = Case | string;
+
+/** Analyse a case: the result document (the command-line program's JSON).
+ * Throws a PkflutterError for an invalid case (every problem in
+ * `error.problems`) or a failed computation. */
+export declare function analyze(c: CaseInput): AnalysisResult;
+/** Every problem of a case, `[]` when it is valid. Never throws for a bad
+ * case, not even for `undefined` or a value JSON cannot hold. */
+export declare function validate(c: CaseInput): Problem[];
+/** Scanlan's single-mode criterion per mode of the main structure (null where
+ * it predicts no flutter in the wind range). */
+export declare function scanlanCriterion(c: CaseInput): (Scanlan | null)[];
+/** Theodorsen's flat-plate derivatives at reduced velocities U/(NB). */
+export declare function theodorsenTable(
+  reducedVelocities: ArrayLike<number> | string,
+  convention: Convention,
+): DerivativeTable;
+/** A derivative table in the other convention; a non-zero derivative the
+ * target lacks is an error, never dropped. */
+export declare function convertTable(
+  table: DerivativeTable | string,
+  from: Convention,
+  to: Convention,
+): DerivativeTable;
+/** A derivative table read from text pasted from a spreadsheet or a CSV/TSV
+ * file. */
+export declare function parseTable(text: string, options?: ParseTableOptions | null): ParsedTable;
+/** The derivative sets of a case evaluated at reduced velocities, as the
+ * analysis evaluates them (for plots). */
+export declare function derivativeCurves(c: CaseInput, options?: DerivativeCurvesOptions | null): DerivativeCurves;
+/** The curves CSV of a result document (as `pkflutter --csv`). */
+export declare function curvesCsv(result: AnalysisResult | string): string;
+/** The summary CSV of a result document (as `pkflutter --summary-csv`). */
+export declare function summaryCsv(result: AnalysisResult | string): string;
+/** Mode shapes read from pasted text (stations and shape columns). */
+export declare function parseShapes(text: string, options?: ParseShapesOptions | null): ParsedShapes;
+/** A frame model (`{frame}`) from the text of a JSON file. */
+export declare function importFrame(text: string): ImportedFrame;
+/** The version of pkflutter (the package's and the crate's), e.g. "0.1.0". */
+export declare function version(): string;
+
+/** The package's functions by name (what `Pool.call` takes). */
+export interface Functions {
+  analyze: typeof analyze;
+  validate: typeof validate;
+  scanlanCriterion: typeof scanlanCriterion;
+  theodorsenTable: typeof theodorsenTable;
+  convertTable: typeof convertTable;
+  parseTable: typeof parseTable;
+  derivativeCurves: typeof derivativeCurves;
+  curvesCsv: typeof curvesCsv;
+  summaryCsv: typeof summaryCsv;
+  parseShapes: typeof parseShapes;
+  importFrame: typeof importFrame;
+  version: typeof version;
+}
