@@ -4,10 +4,10 @@
 #   1. pkg/ (wasm-pack --target web) is rebuilt when missing or older than
 #      src/ or Cargo.toml, with the package's build script (npm run build:web,
 #      else npm run build, else wasm-pack directly).
-#   2. pkg/ is copied to www/pkg/ (the page imports ./pkg/pkflutter.js exactly
-#      as a user of the npm package would) and examples/*.json to
+#   2. the package's files (js/ and pkg/) are copied to www/pkflutter/ (the page
+#      imports ./pkflutter/js/web.mjs exactly as a user of the npm package would) and examples/*.json to
 #      www/examples/ (+ index.json). Both are generated: never edit them
-#      (www/.gitignore). uPlot is committed in www/vendor/ (see its README).
+#      (www/.gitignore). uPlot, Preact and htm are committed in www/vendor/.
 #   3. node scripts/serve.mjs serves www/ on 127.0.0.1:${PORT:-8080}.
 #
 # Environment: PORT (0 = any free port), PKFLUTTER_SKIP_BUILD=1 (never build,
@@ -44,7 +44,28 @@ copy_dir() { # src dst [find-args...]
   (cd "$src" && find . -maxdepth 1 -type f "$@" -exec cp {} "$ROOT/$tmp/" \;)
   rm -rf "$dst"; mv "$tmp" "$dst"
 }
-copy_dir pkg www/pkg \( -name '*.js' -o -name '*.wasm' -o -name '*.d.ts' -o -name 'package.json' \)
+# The package's own files (package.json "files": the JS layer in js/ and the
+# web glue in pkg/), in their package layout, so the page imports
+# ./pkflutter/js/web.mjs exactly as a user of the npm package would.
+node -e '
+const fs = require("fs"), path = require("path");
+const files = require("./package.json").files.filter((f) => /^(js|pkg)\//.test(f) && !/\.(cjs|d\.cts)$/.test(f));
+const tmp = "www/pkflutter.tmp." + process.pid;
+fs.rmSync(tmp, { recursive: true, force: true });
+for (const f of files) {
+  if (!fs.existsSync(f)) {
+    fs.rmSync(tmp, { recursive: true, force: true });
+    console.error("start: " + f + " is missing; build the package first (npm run build)");
+    process.exit(1);
+  }
+  fs.mkdirSync(path.join(tmp, path.dirname(f)), { recursive: true });
+  fs.cpSync(f, path.join(tmp, f), { recursive: true });
+}
+fs.writeFileSync(path.join(tmp, "package.json"), fs.readFileSync("package.json"));
+fs.rmSync("www/pkflutter", { recursive: true, force: true });
+fs.renameSync(tmp, "www/pkflutter");
+'
+rm -rf www/pkg
 copy_dir examples www/examples -name '*.json'
 # www/examples/index.json: every example with its name (www/examples.json,
 # committed, says which one opens first and the order of the others).

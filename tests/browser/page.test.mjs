@@ -7,75 +7,112 @@
 // Environment: CHROMIUM (default /usr/bin/chromium), PKFLUTTER_SKIP_BUILD=1
 // (passed to start.sh: use pkg/ as it is).
 
-import { test, before, after } from 'node:test';
-import assert from 'node:assert/strict';
-import { spawn, execFile } from 'node:child_process';
-import { promisify } from 'node:util';
-import fs from 'node:fs';
-import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { spawn, execFile } from "node:child_process";
+import { promisify } from "node:util";
+import fs from "node:fs";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const artifacts = path.join(root, 'test-artifacts', 'browser');
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
+const artifacts = path.join(root, "test-artifacts", "browser");
 fs.mkdirSync(artifacts, { recursive: true });
 const run = promisify(execFile);
 
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const ARGS = [
+  "--headless",
+  "--no-sandbox",
+  "--disable-gpu",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+];
 
 let server;
 let base;
 let browser;
 const requests = []; // every URL any page of these tests asked for
-const defaultExample = JSON.parse(fs.readFileSync(path.join(root, 'www', 'examples.json'), 'utf8')).examples[0].file;
+const defaultExample = JSON.parse(fs.readFileSync(path.join(root, "www", "examples.json"), "utf8")).examples[0].file;
 let cliPromise;
 
 function cli(args) {
-  return run('cargo', ['run', '--release', '-q', '--', ...args], { cwd: root, maxBuffer: 64 << 20, timeout: 20 * 60 * 1000 });
+  return run("cargo", ["run", "--release", "-q", "--", ...args], {
+    cwd: root,
+    maxBuffer: 64 << 20,
+    timeout: 20 * 60 * 1000,
+  });
 }
 
-before(async () => {
-  // the command-line result, computed while the page starts
-  cliPromise = cli([`examples/${defaultExample}`]).then((r) => JSON.parse(r.stdout));
-  cliPromise.catch(() => {});
-  server = spawn('sh', [path.join(root, 'scripts', 'start.sh')], { cwd: root, env: { ...process.env, PORT: '0' }, stdio: ['ignore', 'pipe', 'pipe'] });
-  let stderr = '';
-  server.stderr.on('data', (d) => { stderr += d; });
-  base = await new Promise((resolve, reject) => {
-    let out = '';
-    const timer = setTimeout(() => reject(new Error(`server did not start within 15 min:\n${stderr}`)), 15 * 60 * 1000);
-    server.stdout.on('data', (d) => {
-      out += d;
-      const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
-      if (m) { clearTimeout(timer); resolve(m[0]); }
+before(
+  async () => {
+    // the command-line result, computed while the page starts
+    cliPromise = cli([`examples/${defaultExample}`]).then((r) => JSON.parse(r.stdout));
+    cliPromise.catch(() => {});
+    server = spawn("sh", [path.join(root, "scripts", "start.sh")], {
+      cwd: root,
+      env: { ...process.env, PORT: "0" },
+      stdio: ["ignore", "pipe", "pipe"],
     });
-    server.on('exit', (code) => { clearTimeout(timer); reject(new Error(`start.sh exited with ${code}:\n${stderr}`)); });
-  });
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: ARGS });
-}, { timeout: 16 * 60 * 1000 });
+    let stderr = "";
+    server.stderr.on("data", (d) => {
+      stderr += d;
+    });
+    base = await new Promise((resolve, reject) => {
+      let out = "";
+      const timer = setTimeout(
+        () => reject(new Error(`server did not start within 15 min:\n${stderr}`)),
+        15 * 60 * 1000,
+      );
+      server.stdout.on("data", (d) => {
+        out += d;
+        const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
+        if (m) {
+          clearTimeout(timer);
+          resolve(m[0]);
+        }
+      });
+      server.on("exit", (code) => {
+        clearTimeout(timer);
+        reject(new Error(`start.sh exited with ${code}:\n${stderr}`));
+      });
+    });
+    browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", args: ARGS });
+  },
+  { timeout: 16 * 60 * 1000 },
+);
 
 after(async () => {
   if (browser) await browser.close();
-  if (server && server.exitCode === null) server.kill('SIGTERM');
+  if (server && server.exitCode === null) server.kill("SIGTERM");
 });
 
 async function newPage(opts = {}) {
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, acceptDownloads: true, ...opts });
-  context.on('request', (r) => requests.push(r.url()));
+  context.on("request", (r) => requests.push(r.url()));
   const page = await context.newPage();
   const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on("pageerror", (e) => errors.push(e.message));
+  page.on("console", (m) => {
+    if (m.type() === "error") errors.push(m.text());
+  });
   page.errors = errors;
   return { context, page };
 }
 
 async function waitResult(page, timeout = 20000) {
-  await page.waitForFunction(() => {
-    const el = document.querySelector('[data-testid="flutter-velocity"]');
-    const st = document.querySelector('[data-testid="status"]');
-    return el && /m\/s/.test(el.textContent) && st && !/Running/.test(st.textContent);
-  }, null, { timeout });
+  await page.waitForFunction(
+    () => {
+      const el = document.querySelector('[data-testid="flutter-velocity"]');
+      const st = document.querySelector('[data-testid="status"]');
+      return el && /m\/s/.test(el.textContent) && st && !/Running/.test(st.textContent);
+    },
+    null,
+    { timeout },
+  );
   return page.textContent('[data-testid="flutter-velocity"]');
 }
 
@@ -90,68 +127,81 @@ async function caseJson(page) {
 }
 
 async function loadExample(page, file) {
-  const name = JSON.parse(fs.readFileSync(path.join(root, 'www', 'examples', file), 'utf8')).name;
+  const name = JSON.parse(fs.readFileSync(path.join(root, "www", "examples", file), "utf8")).name;
   await page.selectOption('[data-testid="example-select"]', file);
   await page.click('[data-testid="example-load"]');
-  await page.waitForFunction((n) => document.querySelector('#f-name').value === n && /Done|stopped|Fix|errors/.test(document.querySelector('[data-testid="status"]').textContent), name, { timeout: 60000 });
+  await page.waitForFunction(
+    (n) =>
+      document.querySelector("#f-name").value === n &&
+      /Done|stopped|Fix|errors/.test(document.querySelector('[data-testid="status"]')?.textContent ?? ""),
+    name,
+    { timeout: 60000 },
+  );
 }
 
-test('the default example opens with its result, equal to the command-line program', { timeout: 20 * 60 * 1000 }, async () => {
-  const { context, page } = await newPage();
-  const t0 = Date.now();
-  await page.goto(base);
-  const text = await waitResult(page, 15000);
-  const ms = Date.now() - t0;
-  const expected = (await cliPromise).flutter.velocity_m_s;
-  const shown = shownMs(text);
-  const tol = 0.5 * 10 ** -shown.decimals + 1e-9;
-  assert.ok(Math.abs(shown.value - expected) <= tol, `page shows ${shown.value} m/s, CLI gives ${expected} m/s`);
-  assert.ok(ms < 1500, `result shown after ${ms} ms (limit 1500 ms)`);
-  assert.deepEqual(page.errors, []);
-  await page.screenshot({ path: path.join(artifacts, 'page.png'), fullPage: true });
-  await context.close();
-});
+test(
+  "the default example opens with its result, equal to the command-line program",
+  { timeout: 20 * 60 * 1000 },
+  async () => {
+    const { context, page } = await newPage();
+    const t0 = Date.now();
+    await page.goto(base);
+    const text = await waitResult(page, 15000);
+    const ms = Date.now() - t0;
+    const expected = (await cliPromise).flutter.velocity_m_s;
+    const shown = shownMs(text);
+    const tol = 0.5 * 10 ** -shown.decimals + 1e-9;
+    assert.ok(Math.abs(shown.value - expected) <= tol, `page shows ${shown.value} m/s, CLI gives ${expected} m/s`);
+    assert.ok(ms < 1500, `result shown after ${ms} ms (limit 1500 ms)`);
+    assert.deepEqual(page.errors, []);
+    await page.screenshot({ path: path.join(artifacts, "page.png"), fullPage: true });
+    await context.close();
+  },
+);
 
-test('a pasted TSV table is read and run', { timeout: 120000 }, async () => {
+test("a pasted TSV table is read and run", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
   const tsv = await page.evaluate(async () => {
-    const pk = await import('./pkg/pkflutter.js');
+    const pk = await import("./pkflutter/js/web.mjs");
     await pk.default();
     const rv = Array.from({ length: 40 }, (_, i) => 0.5 + i);
-    const t = pk.theodorsenTable(rv, 'simiu-scanlan');
-    const cols = ['H1', 'H2', 'H3', 'H4', 'A1', 'A2', 'A3', 'A4'].filter((c) => t[c]);
-    return ['U/NB\t' + cols.map((c) => c + '*').join('\t'), ...rv.map((u, i) => [u, ...cols.map((c) => t[c][i])].join('\t'))].join('\n');
+    const t = pk.theodorsenTable(rv, "simiu-scanlan");
+    const cols = ["H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4"].filter((c) => t[c]);
+    return [
+      "U/NB\t" + cols.map((c) => c + "*").join("\t"),
+      ...rv.map((u, i) => [u, ...cols.map((c) => t[c][i])].join("\t")),
+    ].join("\n");
   });
-  await page.selectOption('[data-testid="set-kind-0"]', 'table');
+  await page.selectOption('[data-testid="set-kind-0"]', "table");
   await page.fill('[data-testid="table-paste-0"]', tsv);
   await page.click('[data-testid="table-read-0"]');
   await page.waitForSelector('[data-testid="table-grid-0"]');
   // a table needs its convention: the page says so at the convention field
   assert.match(await page.textContent('[data-testid="error"]'), /derivative_convention/);
-  await page.selectOption('#f-convention', 'simiu-scanlan');
+  await page.selectOption("#f-convention", "simiu-scanlan");
   await page.click('[data-testid="run"]');
   const text = await waitResult(page);
   const v = shownMs(text).value;
   const cli = (await cliPromise).flutter.velocity_m_s;
   assert.ok(Math.abs(v - cli) / cli < 0.03, `tabulated Theodorsen gives ${v} m/s, exact ${cli} m/s`);
   const c = JSON.parse(await caseJson(page));
-  assert.equal(c.derivative_convention, 'simiu-scanlan');
+  assert.equal(c.derivative_convention, "simiu-scanlan");
   assert.equal(c.derivatives.plate.table.reduced_velocity.length, 40);
   // converting to namini1992 is refused (H4*, A4* are non-zero there) and changes nothing
-  await page.selectOption('#convert-to', 'namini1992');
+  await page.selectOption("#convert-to", "namini1992");
   await page.click('[data-testid="convert"]');
-  assert.match(await page.textContent('#convert-msg'), /Not converted.*H4/);
+  assert.match(await page.textContent("#convert-msg"), /Not converted.*H4/);
   assert.deepEqual(JSON.parse(await caseJson(page)), c);
   // a namini1992 table converts to simiu-scanlan: values doubled, same result
-  await loadExample(page, 'table3-box-luling.json');
+  await loadExample(page, "table3-box-luling.json");
   const before = shownMs(await page.textContent('[data-testid="flutter-velocity"]')).value;
   const t0 = JSON.parse(await caseJson(page));
-  await page.selectOption('#convert-to', 'simiu-scanlan');
+  await page.selectOption("#convert-to", "simiu-scanlan");
   await page.click('[data-testid="convert"]');
   const t1 = JSON.parse(await caseJson(page));
-  assert.equal(t1.derivative_convention, 'simiu-scanlan');
+  assert.equal(t1.derivative_convention, "simiu-scanlan");
   assert.ok(Math.abs(t1.derivatives.box.table.H1[3] - 2 * t0.derivatives.box.table.H1[3]) < 1e-12);
   await page.click('[data-testid="run"]');
   const after = shownMs(await waitResult(page)).value;
@@ -160,34 +210,53 @@ test('a pasted TSV table is read and run', { timeout: 120000 }, async () => {
   await context.close();
 });
 
-test('a frame model imported from JSON runs; warnings show at their inputs', { timeout: 120000 }, async () => {
+test("a frame model imported from JSON runs; warnings show at their inputs", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
-  const L = 300, n = 11;
+  const L = 300,
+    n = 11;
   const xs = Array.from({ length: n }, (_, k) => (k * L) / (n - 1));
   const s = xs.map((x) => Math.sin((Math.PI * x) / L));
   const frame = {
     nodes: xs.map((x, k) => ({ id: k, x, y: 0, z: 0 })),
     members: xs.slice(1).map((_, k) => ({ i: k, j: k + 1 })),
-    derivatives: 'plate',
+    derivatives: "plate",
     modes: [
-      { name: 'heave', frequency_hz: 0.1, damping_ratio: 0.005, generalized_mass: (22740 * L) / 2, shape: s.map((v) => [0, -v, 0, 0, 0, 0]) },
-      { name: 'torsion', frequency_hz: 0.278, damping_ratio: 0.005, generalized_mass: (2470000 * L) / 2, shape: s.map((v) => [0, 0, 0, v, 0, 0]) },
+      {
+        name: "heave",
+        frequency_hz: 0.1,
+        damping_ratio: 0.005,
+        generalized_mass: (22740 * L) / 2,
+        shape: s.map((v) => [0, -v, 0, 0, 0, 0]),
+      },
+      {
+        name: "torsion",
+        frequency_hz: 0.278,
+        damping_ratio: 0.005,
+        generalized_mass: (2470000 * L) / 2,
+        shape: s.map((v) => [0, 0, 0, v, 0, 0]),
+      },
     ],
   };
   await page.check('input[name="structure-kind"][value="frame"]');
-  await page.setInputFiles('[data-testid="frame-import"]', { name: 'frame.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify({ frame })) });
-  await page.waitForFunction(() => JSON.parse(document.querySelector('[data-testid="case-json"]').value).structure.frame.nodes.length === 11);
+  await page.setInputFiles('[data-testid="frame-import"]', {
+    name: "frame.json",
+    mimeType: "application/json",
+    buffer: Buffer.from(JSON.stringify({ frame })),
+  });
+  await page.waitForFunction(
+    () => JSON.parse(document.querySelector('[data-testid="case-json"]').value).structure.frame.nodes.length === 11,
+  );
   await page.click('[data-testid="run"]');
   const v = shownMs(await waitResult(page)).value;
   const cli = (await cliPromise).flutter.velocity_m_s;
   assert.ok(Math.abs(v - cli) / cli < 0.01, `frame ${v} m/s, section ${cli} m/s`);
   // switching back restores the section model as it was
   await page.check('input[name="structure-kind"][value="section"]');
-  assert.equal(await page.inputValue('[data-testid="mass"]'), '22740');
+  assert.equal(await page.inputValue('[data-testid="mass"]'), "22740");
   // result warnings with a path appear next to that input
-  await loadExample(page, 'luling-like-profile.json');
+  await loadExample(page, "luling-like-profile.json");
   const inline = await page.$$eval('[data-testid="field-warning"]', (els) => els.map((e) => e.textContent));
   const listed = await page.$$eval('[data-testid="warnings"] li', (els) => els.length);
   assert.ok(listed > 0 && inline.length > 0, `${listed} warnings, ${inline.length} at inputs`);
@@ -195,34 +264,34 @@ test('a frame model imported from JSON runs; warnings show at their inputs', { t
   await context.close();
 });
 
-test('a bad table cell or field shows an error there and loses nothing', { timeout: 120000 }, async () => {
+test("a bad table cell or field shows an error there and loses nothing", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
-  await loadExample(page, 'table3-box-luling.json');
+  await loadExample(page, "table3-box-luling.json");
   await waitResult(page).catch(() => {});
   const before = await caseJson(page);
-  const width = await page.inputValue('#f-deck_width');
+  const width = await page.inputValue("#f-deck_width");
   const cell = '[data-testid="cell-0-2-1"]';
   const cellBefore = await page.inputValue(cell);
-  await page.fill(cell, '0.7x');
-  await page.press(cell, 'Tab');
+  await page.fill(cell, "0.7x");
+  await page.press(cell, "Tab");
   const err = await page.textContent('[data-testid="error"]');
   assert.match(err, /not a number/);
-  assert.equal(await page.getAttribute(cell, 'aria-invalid'), 'true');
-  assert.equal(await page.inputValue(cell), '0.7x', 'the typed text stays in the cell to be corrected');
-  assert.equal(await caseJson(page), before, 'case JSON unchanged');
-  assert.equal(await page.inputValue('#f-deck_width'), width, 'other inputs unchanged');
+  assert.equal(await page.getAttribute(cell, "aria-invalid"), "true");
+  assert.equal(await page.inputValue(cell), "0.7x", "the typed text stays in the cell to be corrected");
+  assert.equal(await caseJson(page), before, "case JSON unchanged");
+  assert.equal(await page.inputValue("#f-deck_width"), width, "other inputs unchanged");
   // the run refuses while the cell is bad, and the previous result stays
   await page.click('[data-testid="run"]');
   assert.match(await page.textContent('[data-testid="status"]'), /Fix the inputs/);
   // a bad field elsewhere: same
-  await page.fill('#f-deck_width', '2x8');
-  await page.press('#f-deck_width', 'Tab');
+  await page.fill("#f-deck_width", "2x8");
+  await page.press("#f-deck_width", "Tab");
   assert.match(await page.textContent('[data-testid="error"]'), /"2x8" is not a number/);
   assert.equal(await caseJson(page), before);
   // a bad paste: the table stays as it was
-  await page.fill('[data-testid="table-paste-0"]', 'U/NB\tA2*\n2\t-0.1\n4\toops\n');
+  await page.fill('[data-testid="table-paste-0"]', "U/NB\tA2*\n2\t-0.1\n4\toops\n");
   await page.click('[data-testid="table-read-0"]');
   assert.match(await page.textContent('[data-testid="error"]'), /oops/);
   assert.equal(await caseJson(page), before);
@@ -230,52 +299,87 @@ test('a bad table cell or field shows an error there and loses nothing', { timeo
   await page.fill('[data-testid="case-json"]', '{ "deck_width": ');
   await page.click('[data-testid="json-apply"]');
   assert.match(await page.textContent('[data-testid="error"]'), /Case JSON not applied/);
-  await page.click('#json-revert');
+  await page.click("#json-revert");
   assert.equal(await caseJson(page), before);
   // fixing the cell commits it
-  await page.fill(cell, cellBefore === '0.75' ? '0.8' : '0.75');
-  await page.press(cell, 'Tab');
-  await page.fill('#f-deck_width', width);
-  await page.press('#f-deck_width', 'Tab');
+  await page.fill(cell, cellBefore === "0.75" ? "0.8" : "0.75");
+  await page.press(cell, "Tab");
+  await page.fill("#f-deck_width", width);
+  await page.press("#f-deck_width", "Tab");
   assert.notEqual(await caseJson(page), before);
-  assert.equal(await page.getAttribute(cell, 'aria-invalid'), null);
+  assert.equal(await page.getAttribute(cell, "aria-invalid"), null);
   assert.deepEqual(page.errors, []);
   await context.close();
 });
 
-test('a reload restores the inputs', { timeout: 120000 }, async () => {
+test("a reload restores the inputs", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
-  await page.fill('#f-deck_width', '29.5');
-  await page.press('#f-deck_width', 'Tab');
+  await page.fill("#f-deck_width", "29.5");
+  await page.press("#f-deck_width", "Tab");
   const freq = 'input[data-path="/structure/section/modes/1/frequency_hz"]';
-  await page.fill(freq, '0.29');
-  await page.press(freq, 'Tab');
-  await page.selectOption('#f-unit', 'km/h');
+  await page.fill(freq, "0.29");
+  await page.press(freq, "Tab");
+  await page.selectOption("#f-unit", "km/h");
   const saved = await caseJson(page);
   await page.reload();
-  await page.waitForFunction(() => /Done/.test(document.querySelector('[data-testid="status"]').textContent));
+  await page.waitForFunction(() => /Done/.test(document.querySelector('[data-testid="status"]')?.textContent ?? ""));
   assert.match(await page.textContent('[data-testid="flutter-velocity"]'), /m\/s|No flutter/);
-  assert.equal(await page.inputValue('#f-deck_width'), '29.5');
-  assert.equal(await page.inputValue(freq), '0.29');
-  assert.equal(await page.inputValue('#f-unit'), 'km/h');
-  assert.equal(await page.inputValue('#f-u_max'), '288');
+  assert.equal(await page.inputValue("#f-deck_width"), "29.5");
+  assert.equal(await page.inputValue(freq), "0.29");
+  assert.equal(await page.inputValue("#f-unit"), "km/h");
+  assert.equal(await page.inputValue("#f-u_max"), "288");
   assert.equal(await caseJson(page), saved);
   await context.close();
 });
 
-test('the share link round-trips the whole case', { timeout: 120000 }, async () => {
+test(
+  "undo and redo restore exact earlier cases; an edit keeps the focus where the user is",
+  { timeout: 120000 },
+  async () => {
+    const { context, page } = await newPage();
+    await page.goto(base);
+    await waitResult(page);
+    const c0 = await caseJson(page);
+    await page.fill("#f-deck_width", "28.5");
+    await page.press("#f-deck_width", "Tab");
+    // the form re-rendered with the new value, and Tab moved on as usual
+    assert.equal(await page.evaluate(() => document.activeElement && document.activeElement.id), "f-air_density");
+    const c1 = await caseJson(page);
+    await page.fill("#f-name", "edited");
+    await page.press("#f-name", "Enter");
+    assert.equal(await page.evaluate(() => document.activeElement && document.activeElement.id), "f-name");
+    const c2 = await caseJson(page);
+    assert.notEqual(c1, c0);
+    assert.notEqual(c2, c1);
+    await page.click('[data-testid="undo"]');
+    assert.equal(await caseJson(page), c1);
+    await page.click('[data-testid="undo"]');
+    assert.equal(await caseJson(page), c0);
+    assert.equal(await page.inputValue("#f-deck_width"), String(JSON.parse(c0).deck_width));
+    await page.click('[data-testid="redo"]');
+    assert.equal(await caseJson(page), c1);
+    // Ctrl+Z outside a text field undoes too
+    await page.focus('[data-testid="run"]');
+    await page.keyboard.press("Control+z");
+    assert.equal(await caseJson(page), c0);
+    assert.deepEqual(page.errors, []);
+    await context.close();
+  },
+);
+
+test("the share link round-trips the whole case", { timeout: 120000 }, async () => {
   const a = await newPage();
   await a.page.goto(base);
   await waitResult(a.page);
-  await a.page.fill('#f-name', 'Shared case: ünïcode ✓ "quotes" <b>not html</b>');
-  await a.page.press('#f-name', 'Tab');
-  await a.page.fill('#f-deck_width', '30.25');
-  await a.page.press('#f-deck_width', 'Tab');
+  await a.page.fill("#f-name", 'Shared case: ünïcode ✓ "quotes" <b>not html</b>');
+  await a.page.press("#f-name", "Tab");
+  await a.page.fill("#f-deck_width", "30.25");
+  await a.page.press("#f-deck_width", "Tab");
   await a.page.click('[data-testid="share"]');
   const link = await a.page.inputValue('[data-testid="share-link"]');
-  assert.ok(link.startsWith(base + '#case='), link);
+  assert.ok(link.startsWith(base + "#case="), link);
   const sent = JSON.parse(await caseJson(a.page));
   await a.context.close();
   const b = await newPage();
@@ -283,62 +387,68 @@ test('the share link round-trips the whole case', { timeout: 120000 }, async () 
   const text = await waitResult(b.page);
   assert.match(text, /m\/s/);
   assert.deepEqual(JSON.parse(await caseJson(b.page)), sent);
-  assert.equal(await b.page.inputValue('#f-name'), sent.name);
-  assert.equal(await b.page.evaluate(() => document.querySelectorAll('b').length), 0, 'user text never becomes HTML');
-  assert.equal(new URL(b.page.url()).hash, '', 'the fragment is dropped after loading, so a reload keeps later edits');
+  assert.equal(await b.page.inputValue("#f-name"), sent.name);
+  assert.equal(await b.page.evaluate(() => document.querySelectorAll("b").length), 0, "user text never becomes HTML");
+  assert.equal(new URL(b.page.url()).hash, "", "the fragment is dropped after loading, so a reload keeps later edits");
   await b.context.close();
 });
 
 async function download(page, selector) {
-  const [d] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  const [d] = await Promise.all([page.waitForEvent("download"), page.click(selector)]);
   const file = path.join(artifacts, d.suggestedFilename());
   await d.saveAs(file);
   return { name: d.suggestedFilename(), data: fs.readFileSync(file) };
 }
 
-test('exports download: CSV, JSON, PNG, SVG; import by file and by drop', { timeout: 20 * 60 * 1000 }, async () => {
+test("exports download: CSV, JSON, PNG, SVG; import by file and by drop", { timeout: 20 * 60 * 1000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
   const csv = await download(page, '[data-testid="export-csv"]');
   assert.match(csv.name, /\.csv$/);
-  const lines = csv.data.toString('utf8').trim().split('\n');
-  const cliCsv = (await cli(['--csv', `examples/${defaultExample}`])).stdout.trim().split('\n');
-  assert.equal(lines[0], cliCsv[0]);
-  assert.equal(lines.length, cliCsv.length);
+  // the page's CSV is the core's, byte for byte the command-line program's
+  const cliCsv = (await cli(["--csv", `examples/${defaultExample}`])).stdout;
+  assert.ok(csv.data.toString("utf8") === cliCsv, "curves CSV differs from pkflutter --csv");
   const summary = await download(page, '[data-testid="export-summary"]');
-  assert.match(summary.data.toString('utf8'), /^structure,angle_deg/);
+  const cliSummary = (await cli(["--summary-csv", `examples/${defaultExample}`])).stdout;
+  assert.match(summary.data.toString("utf8"), /^structure,angle_deg/);
+  assert.ok(summary.data.toString("utf8") === cliSummary, "summary CSV differs from pkflutter --summary-csv");
   const json = await download(page, '[data-testid="export-json"]');
-  assert.deepEqual(JSON.parse(json.data.toString('utf8')), JSON.parse(await caseJson(page)));
+  assert.deepEqual(JSON.parse(json.data.toString("utf8")), JSON.parse(await caseJson(page)));
   const result = await download(page, '[data-testid="export-result"]');
-  assert.ok(JSON.parse(result.data.toString('utf8')).flutter.velocity_m_s > 0);
+  assert.ok(JSON.parse(result.data.toString("utf8")).flutter.velocity_m_s > 0);
   const png = await download(page, '[data-testid="png-delta"]');
   assert.deepEqual([...png.data.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
   const svg = await download(page, '[data-testid="svg-frequency"]');
-  const svgText = svg.data.toString('utf8');
+  const svgText = svg.data.toString("utf8");
   assert.match(svgText, /<svg[^>]*xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
   assert.match(svgText, /<path /);
   assert.match(svgText, /torsion/);
 
   // import the exported case back, changed, through the file input
-  const changed = JSON.parse(json.data.toString('utf8'));
-  changed.name = 'Imported';
-  await page.setInputFiles('[data-testid="import-file"]', { name: 'c.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(changed)) });
-  await page.waitForFunction(() => document.querySelector('#f-name').value === 'Imported');
+  const changed = JSON.parse(json.data.toString("utf8"));
+  changed.name = "Imported";
+  await page.setInputFiles('[data-testid="import-file"]', {
+    name: "c.json",
+    mimeType: "application/json",
+    buffer: Buffer.from(JSON.stringify(changed)),
+  });
+  await page.waitForFunction(() => document.querySelector("#f-name").value === "Imported");
   // and by drag and drop
-  changed.name = 'Dropped';
+  changed.name = "Dropped";
   await page.evaluate((text) => {
     const dt = new DataTransfer();
-    dt.items.add(new File([text], 'd.json', { type: 'application/json' }));
-    for (const type of ['dragenter', 'dragover', 'drop']) document.body.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    dt.items.add(new File([text], "d.json", { type: "application/json" }));
+    for (const type of ["dragenter", "dragover", "drop"])
+      document.body.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
   }, JSON.stringify(changed));
-  await page.waitForFunction(() => document.querySelector('#f-name').value === 'Dropped');
-  assert.equal(JSON.parse(await caseJson(page)).name, 'Dropped');
+  await page.waitForFunction(() => document.querySelector("#f-name").value === "Dropped");
+  assert.equal(JSON.parse(await caseJson(page)).name, "Dropped");
   assert.deepEqual(page.errors, []);
   await context.close();
 });
 
-test('profile example: Table-2-like table, profile chart, every example runs', { timeout: 180000 }, async () => {
+test("profile example: Table-2-like table, profile chart, every example runs", { timeout: 180000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
@@ -348,26 +458,26 @@ test('profile example: Table-2-like table, profile chart, every example runs', {
     const status = await page.textContent('[data-testid="status"]');
     assert.match(status, /Done/, `${f}: ${status} ${await page.textContent('[data-testid="error"]')}`);
   }
-  await loadExample(page, 'luling-like-profile.json');
-  assert.ok(await page.isVisible('#profile-card'));
-  assert.ok((await page.$$('#profile-table tbody tr')).length >= 2);
-  await page.waitForSelector('#chart-profile canvas');
-  await page.screenshot({ path: path.join(artifacts, 'profile.png'), fullPage: true });
+  await loadExample(page, "luling-like-profile.json");
+  assert.ok(await page.isVisible("#profile-card"));
+  assert.ok((await page.$$("#profile-table tbody tr")).length >= 2);
+  await page.waitForSelector("#chart-profile canvas");
+  await page.screenshot({ path: path.join(artifacts, "profile.png"), fullPage: true });
   assert.deepEqual(page.errors, []);
   await context.close();
 });
 
-test('a long run can be cancelled and the page stays responsive', { timeout: 120000 }, async () => {
+test("a long run can be cancelled and the page stays responsive", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
-  await loadExample(page, 'luling-like-profile.json');
+  await loadExample(page, "luling-like-profile.json");
   const c = JSON.parse(await caseJson(page));
-  const unit = (c.wind && c.wind.unit) || 'm/s';
+  const unit = (c.wind && c.wind.unit) || "m/s";
   c.wind.u_step = (c.wind.u_max - c.wind.u_min) / 19000;
   // the eigen solver: the pK-F sweep became fast enough (under a second here)
   // to finish before the click on Cancel
-  c.method = 'eigen';
+  c.method = "eigen";
   await page.fill('[data-testid="case-json"]', JSON.stringify(c));
   await page.click('[data-testid="json-apply"]');
   await page.click('[data-testid="run"]');
@@ -376,44 +486,56 @@ test('a long run can be cancelled and the page stays responsive', { timeout: 120
   assert.match(running, /Running/, `unit ${unit}`);
   // the main thread is free while the worker computes
   const t0 = Date.now();
-  await page.fill('#f-name', 'typed while running');
+  await page.fill("#f-name", "typed while running");
   assert.ok(Date.now() - t0 < 1000);
   await page.click('[data-testid="cancel"]');
   assert.match(await page.textContent('[data-testid="status"]'), /Cancelled/);
   // and a new run works afterwards
-  await page.fill('#f-u_step', String(c.wind.u_step * 2000));
-  await page.press('#f-u_step', 'Tab');
+  await page.fill("#f-u_step", String(c.wind.u_step * 2000));
+  await page.press("#f-u_step", "Tab");
   await page.click('[data-testid="run"]');
-  await page.waitForFunction(() => /Done/.test(document.querySelector('[data-testid="status"]').textContent), null, { timeout: 60000 });
+  await page.waitForFunction(
+    () => /Done/.test(document.querySelector('[data-testid="status"]')?.textContent ?? ""),
+    null,
+    {
+      timeout: 60000,
+    },
+  );
   await context.close();
 });
 
-test('keyboard: every input is labelled and reachable', { timeout: 60000 }, async () => {
+test("keyboard: every input is labelled and reachable", { timeout: 60000 }, async () => {
   const { context, page } = await newPage();
   await page.goto(base);
   await waitResult(page);
-  const unlabelled = await page.evaluate(() => Array.from(document.querySelectorAll('input:not([type=hidden]), select, textarea')).filter((el) => {
-    if (el.getAttribute('aria-label')) return false;
-    if (el.id && document.querySelector(`label[for="${CSS.escape(el.id)}"]`)) return false;
-    return !el.closest('label');
-  }).map((el) => el.outerHTML.slice(0, 120)));
+  const unlabelled = await page.evaluate(() =>
+    Array.from(document.querySelectorAll("input:not([type=hidden]), select, textarea"))
+      .filter((el) => {
+        if (el.getAttribute("aria-label")) return false;
+        if (el.id && document.querySelector(`label[for="${CSS.escape(el.id)}"]`)) return false;
+        return !el.closest("label");
+      })
+      .map((el) => el.outerHTML.slice(0, 120)),
+  );
   assert.deepEqual(unlabelled, []);
   // Tab from the top reaches the Run button and Enter-activates it
-  await page.focus('#f-name');
+  await page.focus("#f-name");
   let reached = false;
   for (let i = 0; i < 400 && !reached; i++) {
-    await page.keyboard.press('Tab');
-    reached = await page.evaluate(() => document.activeElement && document.activeElement.dataset.testid === 'run');
+    await page.keyboard.press("Tab");
+    reached = await page.evaluate(() => document.activeElement && document.activeElement.dataset.testid === "run");
   }
-  assert.ok(reached, 'Run button reachable by Tab');
-  await page.keyboard.press('Enter');
+  assert.ok(reached, "Run button reachable by Tab");
+  await page.keyboard.press("Enter");
   await waitResult(page);
   await context.close();
 });
 
-test('no request leaves the page origin', () => {
+test("no request leaves the page origin", () => {
   assert.ok(requests.length > 10);
   const origin = new URL(base).origin;
-  const foreign = requests.filter((u) => !(u.startsWith(origin + '/') || u.startsWith('blob:' + origin) || u.startsWith('data:')));
+  const foreign = requests.filter(
+    (u) => !(u.startsWith(origin + "/") || u.startsWith("blob:" + origin) || u.startsWith("data:")),
+  );
   assert.deepEqual(foreign, []);
 });

@@ -1,0 +1,325 @@
+// Edits of the case that are more than one field: derivative sets (add,
+// rename with their references, remove, switch source), structure kinds,
+// pasted tables and mode shapes (read by the core), wind units, conversion
+// between conventions (by the core). Each is one commit, so one undo step.
+
+import { clone, ptrGet, ptrJoin } from "./pointer.js";
+
+/** @typedef {import('./store.js').Store} Store */
+
+/** @param {any} spec @returns {'table' | 'theodorsen' | 'quasi_steady'} */
+export function setKind(spec) {
+  if (!spec || typeof spec !== "object") return "theodorsen";
+  if ("table" in spec) return "table";
+  if ("quasi_steady" in spec) return "quasi_steady";
+  return "theodorsen";
+}
+
+/** @param {any} c @returns {string[]} */
+export function setNames(c) {
+  return Object.keys((c && c.derivatives) || {});
+}
+
+/** @param {any} c @returns {'section' | 'modal' | 'frame'} */
+export function structureKind(c) {
+  const s = (c && c.structure) || {};
+  return "modal" in s ? "modal" : "frame" in s ? "frame" : "section";
+}
+
+/** Calls fn(holder, 'derivatives') for every string set reference outside /derivatives. @param {any} c @param {(h: any, k: string) => void} fn */
+function walkRefs(c, fn) {
+  const walk = (/** @type {any} */ v) => {
+    if (Array.isArray(v)) v.forEach(walk);
+    else if (v && typeof v === "object") {
+      for (const [k, x] of Object.entries(v)) {
+        if (k === "derivatives" && typeof x === "string") fn(v, k);
+        else walk(x);
+      }
+    }
+  };
+  for (const [k, v] of Object.entries(c || {})) if (k !== "derivatives") walk(v);
+}
+
+/** @param {any} c @param {string} name */
+export function isSetReferenced(c, name) {
+  let found = false;
+  walkRefs(c, (holder, key) => {
+    if (holder[key] === name) found = true;
+  });
+  return found;
+}
+
+/** @param {Store} store @param {string} oldName @param {string} newName */
+export function renameSet(store, oldName, newName) {
+  const key = `rename:${oldName}`;
+  const names = setNames(store.state.case);
+  // already renamed: Enter renames, then the change event that follows comes too
+  if (!names.includes(oldName)) return;
+  if (newName === oldName) return store.clearLocal(key);
+  if (!newName) return store.setLocal(key, "A set needs a name.", newName);
+  if (names.includes(newName)) return store.setLocal(key, `There is already a set named "${newName}".`, newName);
+  store.clearLocalUnder(key);
+  store.moveLocalUnder(ptrJoin("/derivatives", oldName), ptrJoin("/derivatives", newName));
+  store.commit((c) => {
+    /** @type {Record<string, any>} */
+    const d = {};
+    for (const [k, v] of Object.entries(c.derivatives)) d[k === oldName ? newName : k] = v;
+    c.derivatives = d;
+    walkRefs(c, (holder, k) => {
+      if (holder[k] === oldName) holder[k] = newName;
+    });
+  });
+}
+
+/** @param {Store} store @param {string} name */
+export function removeSet(store, name) {
+  if (isSetReferenced(store.state.case, name)) {
+    return store.setLocal(
+      `rename:${name}`,
+      `Set "${name}" is used by the structure or an angle of incidence; point those to another set first.`,
+    );
+  }
+  store.clearLocalUnder(ptrJoin("/derivatives", name));
+  store.clearLocalUnder(`rename:${name}`);
+  store.commit((c) => {
+    delete c.derivatives[name];
+  });
+}
+
+/** @param {Store} store @param {string} typed @returns {string | null} the new set's name */
+export function addSet(store, typed) {
+  const names = setNames(store.state.case);
+  let name = typed.trim();
+  if (!name) {
+    let i = names.length + 1;
+    while (names.includes(`set ${i}`)) i++;
+    name = `set ${i}`;
+  }
+  if (names.includes(name)) {
+    store.setLocal("newset", `There is already a set named "${name}".`, typed);
+    return null;
+  }
+  store.clearLocalUnder("newset");
+  store.commit((c) => {
+    c.derivatives = c.derivatives || {};
+    c.derivatives[name] = { table: { reduced_velocity: [] } };
+  });
+  return name;
+}
+
+/** Starting values of a set's source; quasi-steady ones are a thin airfoil's (CL' = 2π, CM' = π/2). */
+const NEW_SET = {
+  theodorsen: () => ({ theodorsen: {} }),
+  quasi_steady: () => ({
+    quasi_steady: {
+      cl: 0,
+      cd: 0.1,
+      cm: 0,
+      dcl_dalpha: 6.283185,
+      dcd_dalpha: 0,
+      dcm_dalpha: 1.570796,
+      rotation_lag: 0.25,
+    },
+  }),
+  table: () => ({ table: { reduced_velocity: [] } }),
+};
+
+/** @param {Store} store @param {string} name @param {'table' | 'theodorsen' | 'quasi_steady'} kind */
+export function changeSetKind(store, name, kind) {
+  const cur = store.state.case.derivatives[name];
+  store.stash(`set:${name}:${setKind(cur)}`, cur);
+  const next = store.state.stash[`set:${name}:${kind}`] || NEW_SET[kind]();
+  store.clearLocalUnder(ptrJoin("/derivatives", name));
+  store.commit((c) => {
+    c.derivatives[name] = clone(next);
+  });
+}
+
+/** @param {Store} store @param {'section' | 'modal' | 'frame'} kind */
+export function changeStructureKind(store, kind) {
+  const c0 = store.state.case;
+  const cur = structureKind(c0);
+  if (cur === kind) return;
+  store.stash(`structure:${cur}`, c0.structure);
+  let next = store.state.stash[`structure:${kind}`];
+  if (!next) {
+    const first = setNames(c0)[0] || "";
+    if (kind === "modal")
+      next = {
+        modal: { stations: [], derivatives: first, mass_per_length: 20000, inertia_per_length: 2e6, modes: [] },
+      };
+    else if (kind === "frame") next = { frame: { nodes: [], members: [], modes: [] } };
+    else {
+      next = {
+        section: {
+          mass: 20000,
+          inertia: 2e6,
+          derivatives: first,
+          modes: [
+            { name: "heave", dof: "heave", frequency_hz: 0.1, damping_ratio: 0.005 },
+            { name: "torsion", dof: "torsion", frequency_hz: 0.3, damping_ratio: 0.005 },
+          ],
+        },
+      };
+    }
+  }
+  store.clearLocalUnder("/structure");
+  store.commit((c) => {
+    c.structure = clone(next);
+  });
+}
+
+/** @param {Store} store @param {string} to 'm/s' or 'km/h' */
+export function changeUnit(store, to) {
+  const c0 = store.state.case;
+  const from = (c0.wind && c0.wind.unit) || "m/s";
+  if (to === from) return;
+  const f = to === "km/h" ? 3.6 : 1 / 3.6; // a unit conversion, not physics
+  const conv = (/** @type {unknown} */ x) => (typeof x === "number" ? Number((x * f).toPrecision(6)) : x);
+  const speeds = [...["u_min", "u_max", "u_step"].map((k) => c0.wind && c0.wind[k]), c0.design_speed];
+  if (speeds.some((x) => typeof x === "number" && !Number.isFinite(conv(x)))) {
+    store.setStatus(`Wind speeds not converted to ${to}: a speed would be too large.`);
+    return store.emit(); // the unit select shows the case's unit again
+  }
+  store.commit((c) => {
+    c.wind = c.wind || {};
+    for (const k of ["u_min", "u_max", "u_step"]) if (c.wind[k] !== undefined) c.wind[k] = conv(c.wind[k]);
+    if (c.design_speed !== undefined) c.design_speed = conv(c.design_speed);
+    c.wind.unit = to;
+  });
+  store.setStatus(`Wind speeds converted to ${to}.`);
+}
+
+/** @param {unknown} e */
+function problemsText(e) {
+  const err = /** @type {any} */ (e);
+  const list =
+    err && Array.isArray(err.problems) && err.problems.length
+      ? err.problems
+      : [{ message: String(err && err.message) }];
+  return list.map((/** @type {{message: string}} */ p) => p.message).join(" · ");
+}
+
+/** Read a pasted derivative table with the core's table reader. @param {Store} store @param {any} pk @param {string} name @param {string} text */
+export function readPastedTable(store, pk, name, text) {
+  const base = ptrJoin("/derivatives", name);
+  const key = `paste:${base}/table`;
+  if (!text.trim()) return store.setLocal(key, `Table "${name}": nothing pasted.`);
+  let parsed;
+  try {
+    parsed = pk.parseTable(text, {});
+  } catch (e) {
+    return store.setLocal(key, `Table "${name}" was not used: ${problemsText(e)}`);
+  }
+  store.clearLocalUnder(base);
+  store.setPaste(key, "");
+  store.commit((c) => {
+    c.derivatives[name] = { table: parsed.table };
+  });
+  const n = parsed.table.reduced_velocity.length;
+  const warn = parsed.warnings.length ? " " + parsed.warnings.join(" ") : "";
+  store.setStatus(
+    `Table "${name}" read: ${n} rows.${warn}${store.state.case.derivative_convention ? "" : " Now state its convention."}`,
+  );
+}
+
+/** Read pasted mode shapes with the core's table reader. @param {Store} store @param {any} pk @param {string} text */
+export function readShapes(store, pk, text) {
+  const key = "paste:/structure/modal/stations";
+  let parsed;
+  try {
+    parsed = pk.parseShapes(text, {});
+  } catch (e) {
+    return store.setLocal(key, `Mode shapes not used: ${problemsText(e)}`);
+  }
+  store.clearLocalUnder("/structure/modal");
+  store.clearLocalUnder(key);
+  store.setPaste(key, "");
+  store.commit((c) => {
+    const mm = c.structure.modal;
+    const old = Array.isArray(mm.modes) ? mm.modes : [];
+    mm.stations = parsed.stations;
+    mm.modes = parsed.modes.map((/** @type {any} */ pm) => {
+      const prev = old.find((/** @type {any} */ o) => o && o.name === pm.name) || {};
+      /** @type {any} */
+      const o = { name: pm.name };
+      for (const k of ["frequency_hz", "damping_ratio", "generalized_mass"]) if (prev[k] !== undefined) o[k] = prev[k];
+      if (o.damping_ratio === undefined) o.damping_ratio = 0.005;
+      for (const k of ["heave", "sway", "torsion"]) if (pm[k]) o[k] = pm[k];
+      return o;
+    });
+    if (Array.isArray(mm.mass_per_length)) delete mm.mass_per_length;
+    if (Array.isArray(mm.inertia_per_length)) delete mm.inertia_per_length;
+  });
+  store.setStatus(
+    `Mode shapes read: ${parsed.stations.length} stations, ${parsed.modes.length} modes. Give each mode its frequency.`,
+  );
+}
+
+/** A frame model from a JSON file, through the core's importFrame. @param {Store} store @param {any} pk @param {string} text @param {string} filename */
+export function importFrame(store, pk, text, filename) {
+  let frame;
+  try {
+    frame = pk.importFrame(text).frame;
+  } catch (e) {
+    return store.setLocal("/structure/frame", `${filename}: ${problemsText(e)} Nothing changed.`);
+  }
+  store.clearLocalUnder("/structure");
+  store.stash(`structure:${structureKind(store.state.case)}`, store.state.case.structure);
+  store.commit((c) => {
+    c.structure = { frame };
+  });
+  store.setStatus(`Frame model imported from ${filename}.`);
+}
+
+/** Convert every table between conventions with the core's convertTable. @param {Store} store @param {any} pk @param {string} to */
+export function convertAll(store, pk, to) {
+  const c0 = store.state.case;
+  const from = c0.derivative_convention;
+  if (!from) return store.note("convert", "First state the convention your tables are in (above).");
+  if (from === to) return store.note("convert", `The tables are already in ${to}.`);
+  const tables = setNames(c0).filter((n) => setKind(c0.derivatives[n]) === "table");
+  /** @type {Record<string, any>} */
+  const converted = {};
+  for (const n of tables) {
+    try {
+      converted[n] = pk.convertTable(c0.derivatives[n].table, from, to);
+    } catch (e) {
+      const msg = e instanceof Error ? e.message : String(e);
+      return store.note("convert", `Not converted (nothing changed): set "${n}": ${msg}`);
+    }
+  }
+  store.commit((c) => {
+    for (const [n, t] of Object.entries(converted)) c.derivatives[n] = { table: t };
+    c.derivative_convention = to;
+  });
+  store.note(
+    "convert",
+    tables.length
+      ? `Converted ${tables.length} table(s) from ${from} to ${to}.`
+      : `No tables; the convention is now ${to}.`,
+  );
+}
+
+/** Add or remove an element of an array in the case. @param {Store} store @param {string} path @param {any} item */
+export function pushAt(store, path, item) {
+  store.commit((c) => {
+    const arr = ptrGet(c, path);
+    if (Array.isArray(arr)) arr.push(item);
+  });
+}
+
+/** @param {Store} store @param {string} path @param {number} i @param {boolean} [dropEmpty] delete the array when it becomes empty */
+export function removeAt(store, path, i, dropEmpty = false) {
+  store.clearLocalUnder(`${path}/`);
+  store.commit((c) => {
+    const arr = ptrGet(c, path);
+    if (!Array.isArray(arr)) return;
+    arr.splice(i, 1);
+    if (dropEmpty && !arr.length) {
+      const parent = path.slice(0, path.lastIndexOf("/"));
+      const key = path.slice(path.lastIndexOf("/") + 1);
+      delete (parent ? ptrGet(c, parent) : c)[key];
+    }
+  });
+}

@@ -1,0 +1,77 @@
+// The whole case as JSON text: edit and apply (Ctrl+Enter), or revert.
+// Text that is not a JSON object is not applied; the case stays as it was.
+
+import { html, useEffect, useRef, useState } from "../ui/html.js";
+import { Messages, useStore } from "../ui/fields.js";
+import { useAnchor } from "../ui/messages.js";
+
+export function JsonCard() {
+  const store = useStore();
+  const [draft, setDraft] = useState(/** @type {string | null} */ (null));
+  const ref = useRef(/** @type {HTMLTextAreaElement | null} */ (null));
+  const mark = useAnchor("");
+  const caseText = store.state.caseText;
+  // a case changed elsewhere replaces an edit that is not being typed
+  useEffect(() => {
+    if (ref.current !== document.activeElement) setDraft(null);
+  }, [caseText]);
+  const pretty = JSON.stringify(store.state.case, null, 2);
+  // text that was not applied stays in the editor with its error (also across a reload)
+  const local = store.state.local.get("");
+  const shown = draft ?? (local && local.raw !== undefined ? local.raw : pretty);
+  const apply = () => {
+    const text = shown;
+    let v;
+    try {
+      v = JSON.parse(text);
+    } catch (e) {
+      return store.setLocal(
+        "",
+        `Case JSON not applied (the case is unchanged): ${e instanceof Error ? e.message : e}`,
+        text,
+      );
+    }
+    if (!v || typeof v !== "object" || Array.isArray(v))
+      return store.setLocal("", "Case JSON not applied: expected a JSON object.", text);
+    setDraft(null);
+    store.setCase(v);
+    store.note("json", "Applied.");
+  };
+  const revert = () => {
+    setDraft(null);
+    store.clearLocal("");
+    store.note("json", "");
+  };
+  return html`<fieldset class="card" id="sec-json">
+    <legend>Case JSON</legend>
+    <label for="case-json">The whole case (edit and apply; Ctrl+Enter applies)</label>
+    <textarea
+      id="case-json"
+      ref=${ref}
+      data-testid="case-json"
+      spellcheck="false"
+      rows="14"
+      data-path=""
+      class=${mark === "error" ? "invalid" : undefined}
+      value=${shown}
+      onInput=${(/** @type {any} */ e) => {
+        setDraft(e.currentTarget.value);
+        if (store.state.notes.json !== "Edited: Apply JSON to use it.")
+          store.note("json", "Edited: Apply JSON to use it.");
+      }}
+      onKeyDown=${(/** @type {KeyboardEvent} */ e) => {
+        if (e.key === "Enter" && (e.ctrlKey || e.metaKey)) {
+          e.preventDefault();
+          e.stopPropagation();
+          apply();
+        }
+      }}
+    ></textarea>
+    <div class="row">
+      <button type="button" id="json-apply" data-testid="json-apply" onClick=${apply}>Apply JSON</button>
+      <button type="button" id="json-revert" data-testid="json-revert" onClick=${revert}>Revert to current case</button>
+      <span class="field-msg" id="json-msg" aria-live="polite">${store.state.notes.json || ""}</span>
+    </div>
+    <${Messages} host="" />
+  </fieldset>`;
+}

@@ -1,0 +1,51 @@
+// The input as facts, for the printed one-page report.
+
+import { html } from "../ui/html.js";
+import { useStore } from "../ui/fields.js";
+import { setKind, setNames, structureKind } from "../state/edits.js";
+
+export function PrintFacts() {
+  const store = useStore();
+  const c = store.state.case;
+  const kind = structureKind(c);
+  const inner = (c.structure || {})[kind] || {};
+  const w = c.wind || {};
+  const structure =
+    kind === "section"
+      ? `section model, m = ${inner.mass} kg/m, I = ${inner.inertia} kg·m²/m`
+      : kind === "modal"
+        ? `modal model, ${(inner.stations || []).length} stations`
+        : `frame model, ${(inner.nodes || []).length} nodes, ${(inner.members || []).length} members`;
+  const facts = [
+    ["Case", c.name || "(unnamed)"],
+    ["Deck width B", `${c.deck_width} m`],
+    ["Air density ρ", `${c.air_density ?? 1.25} kg/m³`],
+    ["Derivative convention", c.derivative_convention || "not stated"],
+    [
+      "Derivative sets",
+      setNames(c)
+        .map((n) => `${n}: ${setKind(c.derivatives[n]).replace("_", "-")}`)
+        .join("; "),
+    ],
+    ["Structure", structure],
+    [
+      "Modes",
+      (Array.isArray(inner.modes) ? inner.modes : [])
+        .map((/** @type {any} */ m) => `${m && m.name}: ${m && m.frequency_hz} Hz, ζ = ${m && m.damping_ratio}`)
+        .join("; "),
+    ],
+    ["Wind range", `${w.u_min} to ${w.u_max} ${w.unit || "m/s"}, step ${w.u_step}; method ${c.method || "pkf"}`],
+    ...(c.design_speed !== undefined ? [["Design wind speed", `${c.design_speed} ${w.unit || "m/s"}`]] : []),
+    ["Computed with", `pkflutter ${store.state.version}`],
+  ];
+  return html`<div class="card printonly" id="print-case">
+    <h2>Input</h2>
+    <dl class="facts" id="print-facts">
+      ${facts.map(
+        ([k, v]) =>
+          html`<dt key=${k + "t"}>${k}</dt>
+            <dd key=${k}>${v}</dd>`,
+      )}
+    </dl>
+  </div>`;
+}
