@@ -7,7 +7,7 @@
 // (`cjs`: js/api.cjs alone, no wasm-pack).
 // wasm-opt must be npm's binaryen (node_modules/.bin, version 132): wasm-pack
 // would otherwise download one (no internet here) or pick up an old system
-// binaryen whose output fails to load (see shared/docs/toolchain.md).
+// binaryen whose output fails to load (see docs/toolchain.md).
 import { execFileSync } from "node:child_process";
 import { existsSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { delimiter, join } from "node:path";

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Idempotent set-up of everything pkflutter needs on a fresh machine of this
 # workplace (registries only: crates.io, npm, Debian). About 6 minutes the
-# first time, a few seconds after. See ../shared/docs/toolchain.md.
+# first time, a few seconds after. See docs/toolchain.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 say() { echo "setup: $*" >&2; }

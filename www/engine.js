@@ -10,10 +10,16 @@ import { createPool } from "./pkflutter/js/worker.mjs";
 /** @type {import('./pkflutter/js/worker.mjs').Pool | null} */
 let pool = null;
 
-/** Load the WebAssembly module on the main thread and start one analysis worker. */
+/**
+ * Compile the WebAssembly module once, instantiate it on the main thread and
+ * hand the same compiled module to the analysis worker (no second fetch or
+ * compile there).
+ */
 export async function start() {
-  await init();
-  pool = createPool({ size: 1 });
+  const url = new URL("./pkflutter/pkg/pkflutter_bg.wasm", import.meta.url);
+  const module = await WebAssembly.compileStreaming(fetch(url));
+  await init({ module_or_path: module });
+  pool = createPool({ size: 1, wasm: module });
   return pk;
 }
 
