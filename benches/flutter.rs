@@ -139,6 +139,18 @@ fn benches(c: &mut Criterion<CpuTime>) {
     c.bench_function("b_modal_18/analyze", |bn| {
         bn.iter(|| analyze(black_box(&b)))
     });
+    // the flutter mechanism (issue 11) alone, at (b)'s flutter point: the
+    // part of "b_modal_18/analyze" that it adds
+    let b_case = parsed(&b);
+    let b_sys = structure::build(&b_case, &b_case.structure, None);
+    let fb = analyze(&b)["flutter"].clone();
+    let (bu, bk) = (
+        fb["velocity_m_s"].as_f64().unwrap(),
+        fb["reduced_frequency"].as_f64().unwrap(),
+    );
+    c.bench_function("b_modal_18/mechanism", |bn| {
+        bn.iter(|| pkflutter::mechanism::compute(black_box(&b_sys), &b_case.structure, bu, bk))
+    });
     c.bench_function("c_modal_12/analyze", |bn| {
         bn.iter(|| analyze(black_box(&cc)))
     });
@@ -167,9 +179,10 @@ fn benches(c: &mut Criterion<CpuTime>) {
     });
 }
 
-const NAMES: [&str; 9] = [
+const NAMES: [&str; 10] = [
     "a_luling_profile/analyze",
     "b_modal_18/analyze",
+    "b_modal_18/mechanism",
     "c_modal_12/analyze",
     "d_frame_2000/assembly",
     "d_frame_2000/analyze",

@@ -449,6 +449,7 @@ const FUNCTIONS = {
   analyze: { raw: "analyzeText", args: [[DOC, ""]], out: JSON_OUT },
   validate: { raw: "validateText", args: [[DOC, ""]], out: JSON_OUT },
   scanlanCriterion: { raw: "scanlanCriterionText", args: [[DOC, ""]], out: JSON_OUT },
+  bridgeModes: { raw: "bridgeModesText", args: [[DOC, ""]], out: JSON_OUT },
   theodorsenTable: {
     raw: "theodorsenTableText",
     args: [
@@ -484,6 +485,7 @@ const FUNCTIONS = {
   },
   curvesCsv: { raw: "curvesCsvText", args: [[DOC, ""]], out: TEXT_OUT },
   summaryCsv: { raw: "summaryCsvText", args: [[DOC, ""]], out: TEXT_OUT },
+  mechanismCsv: { raw: "mechanismCsvText", args: [[DOC, ""]], out: TEXT_OUT },
   parseShapes: {
     raw: "parseShapesText",
     args: [

@@ -7,6 +7,7 @@ import init, {
   curvesCsv,
   derivativeCurves,
   importFrame,
+  mechanismCsv,
   parseShapes,
   parseTable,
   PkflutterError,
@@ -19,11 +20,13 @@ import init, {
   type Case,
   type DerivativeCurves,
   type DerivativeTable,
+  type EnergyTerm,
   type ErrorCode,
   type ImportedFrame,
   type Onset,
   type ParsedShapes,
   type ParsedTable,
+  type Participation,
   type Problem,
   type Scanlan,
 } from "pkflutter/web";
@@ -115,6 +118,13 @@ export async function flutterSpeeds(): Promise<string[]> {
   derivativeCurves(flatPlate, { reduced_velocities: new Float64Array([2, 4, 8]) });
   const csv: string = curvesCsv(result) + summaryCsv(JSON.stringify(result));
   lines.push(csv.split("\n")[0] ?? "");
+  if (result.flutter) {
+    const top: EnergyTerm | undefined = result.flutter.energy.terms[0];
+    const share: number | null = top ? top.share : null;
+    const phases: number[] = result.flutter.participation.map((p: Participation) => p.phase_deg);
+    lines.push(`${top?.derivative} ${share} ${phases} ${result.flutter.deck_motion.torsion.edge_amplitude_m.length}`);
+    lines.push(mechanismCsv(result).split("\n")[0] ?? "");
+  }
   const shapes: ParsedShapes = parseShapes("x\tT1 torsion\n0\t0\n100\t1\n200\t0\n", { decimalComma: false });
   lines.push(`${shapes.stations.length} stations, ${shapes.modes.map((m) => m.name)}`);
   const imported: ImportedFrame = importFrame(JSON.stringify({ nodes: [], members: [], modes: [] }));

@@ -150,8 +150,64 @@ export interface FrameModel {
   modes: FrameMode[];
 }
 
-/** Exactly one of `section`, `modal`, `frame`. */
-export type Structure = { section: SectionModel } | { modal: ModalModel } | { frame: FrameModel };
+/** A single-span suspension bridge by its parameters (SI units; ranges in
+ * docs/case-format.md); its modes are computed (bridgeModes). */
+export interface SuspensionBridge {
+  /** Span L between the towers, m. */
+  span: number;
+  /** Cable sag at mid-span, m (0.001 to 0.25 of the span). */
+  sag: number;
+  /** Hanger length at mid-span, m (required for lateral modes). */
+  hanger_length_mid?: number;
+  /** Distance between the two cables, m (required for torsional modes). */
+  cable_spacing?: number;
+  /** Each cable: area m², modulus Pa, mass per length kg/m. */
+  cable: { area: number; modulus: number; mass_per_length: number };
+  /** Deck: kg/m, kg·m²/m, N·m², N·m², N·m², N·m⁴. */
+  deck: {
+    mass_per_length: number;
+    inertia_per_length?: number;
+    ei_vertical?: number;
+    ei_lateral?: number;
+    gj?: number;
+    ei_warping?: number;
+  };
+  /** Modes kept per family (whole numbers, default 0, 1 to 48 in all). */
+  modes: { vertical?: number; torsional?: number; lateral?: number };
+  damping_ratio: number;
+  /** Finite elements along the span, 8 to 400 (default 100). */
+  elements?: number;
+  derivatives: string;
+  /** m/s², default 9.81. */
+  gravity?: number;
+}
+
+/** Exactly one of `section`, `modal`, `frame`, `suspension_bridge`. */
+export type Structure =
+  { section: SectionModel } | { modal: ModalModel } | { frame: FrameModel } | { suspension_bridge: SuspensionBridge };
+
+/** A mode computed from a suspension bridge (result `structure_modes`). */
+export interface StructureMode {
+  /** V1, V2, ..., T1, ..., L1, ... */
+  name: string;
+  family: "vertical" | "torsional" | "lateral";
+  frequency_hz: number;
+  generalized_mass: number;
+  /** The deck's shape at the stations: one of these, by family. */
+  heave?: number[];
+  torsion?: number[];
+  sway?: number[];
+}
+
+/** The result's `structure_modes`. */
+export interface StructureModes {
+  stations: number[];
+  /** Horizontal dead-load tension of one cable, N. */
+  cable_tension_n: number;
+  /** Irvine's λ² of the cables. */
+  irvine_lambda2: number;
+  modes: StructureMode[];
+}
 
 export interface WindRange {
   u_min: number;
@@ -209,6 +265,65 @@ export interface Flutter {
   /** Name of the critical mode. */
   mode: string;
   kind: "damping-driven" | "stiffness-driven";
+  /** Each mode's part in the flutter eigenvector v (largest 1, phase 0), in mode order. */
+  participation: Participation[];
+  /** Work per cycle by each derivative term and by the structural damping. */
+  energy: FlutterEnergy;
+  /** Kinetic-energy shares of heave, sway and twist (sum 1). */
+  dof_share: DofShare;
+  /** The flutter motion q̂(x) = Φ(x) v along the deck. */
+  deck_motion: DeckMotion;
+}
+
+/** One mode's part in the flutter mode (docs/results.md). */
+export interface Participation {
+  mode: string;
+  /** |v_i|, the largest is 1. */
+  amplitude: number;
+  /** arg v_i in degrees, (−180, 180]. */
+  phase_deg: number;
+}
+
+/** Work per cycle (J; per metre for a section model) of the flutter motion. */
+export interface FlutterEnergy {
+  /** W_s = π ω vᴴ Dg v, dissipated by the mechanical damping. */
+  structural_damping: number;
+  /** Sorted by |work|, largest first; zero terms left out. Σ work = structural_damping. */
+  terms: EnergyTerm[];
+}
+
+export interface EnergyTerm {
+  /** Derivative set name. */
+  set: string;
+  /** In the simiu-scanlan form. */
+  derivative: DerivativeName;
+  /** W_d; positive feeds energy into the motion. */
+  work: number;
+  /** W_d / W_s; null when W_s = 0. */
+  share: number | null;
+}
+
+export interface DofShare {
+  heave: number;
+  sway: number;
+  torsion: number;
+}
+
+/** Amplitude and phase (degrees) at each x of `DeckMotion`. */
+export interface DofMotion {
+  amplitude: number[];
+  phase_deg: number[];
+}
+
+export interface DeckMotion {
+  /** Stations or deck nodes along the deck in m; [0] for a section. */
+  x: number[];
+  /** m, down. */
+  heave: DofMotion;
+  /** m, downwind. */
+  sway: DofMotion;
+  /** rad, nose-up; edge_amplitude_m = amplitude × B/2 in m. */
+  torsion: DofMotion & { edge_amplitude_m: number[] };
 }
 
 /** Pre- and postflutter curves of one mode (paper Figs. 13-16). */
@@ -291,6 +406,8 @@ export interface AnalysisResult extends StructureResult {
   /** Lowest flutter speed / design speed. */
   margin?: number;
   stages?: StageResult[];
+  /** The computed modes, when the structure is a suspension_bridge. */
+  structure_modes?: StructureModes;
   warnings: ResultWarning[];
   /** pkflutter version that computed this. */
   version: string;
@@ -417,12 +534,14 @@ export type FunctionName =
   | "analyze"
   | "validate"
   | "scanlanCriterion"
+  | "bridgeModes"
   | "theodorsenTable"
   | "convertTable"
   | "parseTable"
   | "derivativeCurves"
   | "curvesCsv"
   | "summaryCsv"
+  | "mechanismCsv"
   | "parseShapes"
   | "importFrame"
   | "version";
@@ -440,6 +559,11 @@ export declare function validate(c: CaseInput): Problem[];
 /** Scanlan's single-mode criterion per mode of the main structure (null where
  * it predicts no flutter in the wind range). */
 export declare function scanlanCriterion(c: CaseInput): (Scanlan | null)[];
+/** The case with its suspension_bridge structures replaced by the
+ * equivalent modal structures (computed frequencies, generalized masses and
+ * shapes), as `pkflutter --modes` prints it. Throws a PkflutterError for an
+ * invalid case or one without a suspension_bridge. */
+export declare function bridgeModes(c: CaseInput): Case;
 /** Theodorsen's flat-plate derivatives at reduced velocities U/(NB). */
 export declare function theodorsenTable(
   reducedVelocities: ArrayLike<number> | string,
@@ -462,6 +586,9 @@ export declare function derivativeCurves(c: CaseInput, options?: DerivativeCurve
 export declare function curvesCsv(result: AnalysisResult | string): string;
 /** The summary CSV of a result document (as `pkflutter --summary-csv`). */
 export declare function summaryCsv(result: AnalysisResult | string): string;
+/** The flutter-mode CSV of a result document: participation, works, dof
+ * shares and deck motion of every flutter point (docs/results.md). */
+export declare function mechanismCsv(result: AnalysisResult | string): string;
 /** Mode shapes read from pasted text (stations and shape columns). */
 export declare function parseShapes(text: string, options?: ParseShapesOptions | null): ParsedShapes;
 /** A frame model (`{frame}`) from the text of a JSON file. */
@@ -474,12 +601,14 @@ export interface Functions {
   analyze: typeof analyze;
   validate: typeof validate;
   scanlanCriterion: typeof scanlanCriterion;
+  bridgeModes: typeof bridgeModes;
   theodorsenTable: typeof theodorsenTable;
   convertTable: typeof convertTable;
   parseTable: typeof parseTable;
   derivativeCurves: typeof derivativeCurves;
   curvesCsv: typeof curvesCsv;
   summaryCsv: typeof summaryCsv;
+  mechanismCsv: typeof mechanismCsv;
   parseShapes: typeof parseShapes;
   importFrame: typeof importFrame;
   version: typeof version;

@@ -123,6 +123,7 @@ fn analyze_checked(case: &Case, make_solver: &MakeSolver) -> Result<(Analysis, V
         design_speed_m_s: case.design_speed,
         margin,
         stages,
+        structure_modes: case.structure_modes.as_ref().map(|m| m.to_json()),
         warnings,
         version: env!("CARGO_PKG_VERSION"),
     };
@@ -244,6 +245,7 @@ fn analyze_structure(
                 reduced_frequency: k,
                 mode: sys.modes[fp.mode].name.clone(),
                 kind: fp.kind.as_str(),
+                mechanism: crate::mechanism::compute(&sys, structure_, fp.velocity, k),
             })
         }
         Onset::UnstableAtStart {

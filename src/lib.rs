@@ -13,7 +13,8 @@
 //! [`case`] (reading and validating input) → [`structure`] (section, modal,
 //! frame → generalized system) → [`aero`] (eqs. 1-9) → [`solver`] (pK-F,
 //! eigen, oracle) and [`criterion`] (Scanlan, Selberg) → [`analysis`] →
-//! [`result`] → [`export`] (CSV). [`io`] reads pasted text (derivative
+//! [`result`] → [`export`] (CSV); [`mechanism`] explains the flutter point
+//! (participation, energy per derivative term, deck motion). [`io`] reads pasted text (derivative
 //! tables, mode shapes); [`api`] is the JSON-level API, [`api::text`] its
 //! JSON-text form that the WebAssembly binding calls.
 
@@ -26,6 +27,7 @@ pub mod derivatives;
 pub mod error;
 pub mod export;
 pub mod io;
+pub mod mechanism;
 pub mod result;
 pub mod solver;
 pub mod structure;

@@ -22,6 +22,10 @@ pub struct Flutter {
     pub mode: String,
     /// "damping-driven" or "stiffness-driven".
     pub kind: &'static str,
+    /// Why it flutters: `participation`, `energy`, `dof_share`,
+    /// `deck_motion` ([`crate::mechanism`]).
+    #[serde(flatten)]
+    pub mechanism: crate::mechanism::Mechanism,
 }
 
 /// Pre- and postflutter curves of one mode (paper Figs. 13-16). Points that
@@ -133,6 +137,10 @@ pub struct Analysis {
     pub margin: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stages: Option<Vec<StageResult>>,
+    /// The modes computed from a `suspension_bridge` structure
+    /// ([`crate::structure::suspension::BridgeModes::to_json`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub structure_modes: Option<serde_json::Value>,
     pub warnings: Vec<Warning>,
     /// pkflutter version that computed this.
     pub version: &'static str,

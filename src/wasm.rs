@@ -65,6 +65,14 @@ pub fn validate_text(case: Option<String>) -> String {
     text::validate(case.as_deref())
 }
 
+/// The case with its `suspension_bridge` structures replaced by their
+/// equivalent modal structures.
+#[wasm_bindgen(js_name = bridgeModesText)]
+pub fn bridge_modes_text(case: Option<String>) -> Result<String, JsValue> {
+    install_panic_hook();
+    text::bridge_modes(case.as_deref()).map_err(throw)
+}
+
 /// Scanlan's single-mode criterion per mode of the main structure.
 #[wasm_bindgen(js_name = scanlanCriterionText)]
 pub fn scanlan_criterion_text(case: Option<String>) -> Result<String, JsValue> {
@@ -122,6 +130,14 @@ pub fn curves_csv_text(result: Option<String>) -> Result<String, JsValue> {
 pub fn summary_csv_text(result: Option<String>) -> Result<String, JsValue> {
     install_panic_hook();
     text::summary_csv(result.as_deref()).map_err(throw)
+}
+
+/// The flutter-mode CSV of a result document (participation, works, shares,
+/// deck motion of every flutter point).
+#[wasm_bindgen(js_name = mechanismCsvText)]
+pub fn mechanism_csv_text(result: Option<String>) -> Result<String, JsValue> {
+    install_panic_hook();
+    text::mechanism_csv(result.as_deref()).map_err(throw)
 }
 
 /// Mode shapes read from pasted text.

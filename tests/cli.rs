@@ -84,7 +84,9 @@ fn prints_the_summary_csv_and_refuses_two_formats() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("one of --csv and --summary-csv"));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("one of --csv, --summary-csv and --modes")
+    );
     let help = bin().arg("--help").output().unwrap();
     assert!(String::from_utf8_lossy(&help.stdout).contains("--summary-csv"));
 }

@@ -101,3 +101,15 @@ fn frame_deck_with_stages_headline() {
     close("stage", stage, 615.27672);
     assert!(stage < frame);
 }
+
+/// Tacoma Narrows from its published geometry with assumed masses and
+/// stiffnesses and flat-plate derivatives (see the example's description):
+/// torsional flutter of the antisymmetric T1, its modes computed by the
+/// core (tests/suspension.rs checks the finite elements).
+#[test]
+fn suspension_bridge_parameters_headline() {
+    let a = run(&case("examples/suspension-bridge-parameters.json"));
+    let f = a.main.flutter.unwrap();
+    close("suspension bridge", f.velocity_m_s, 25.923470897);
+    assert_eq!(f.mode, "T1");
+}

@@ -793,6 +793,69 @@ fn same_flutter(a: &Analysis, b: &Analysis, tol: f64) -> Result<(), TestCaseErro
     Ok(())
 }
 
+/// The flutter mechanism (issue 11) agrees: participations matched by mode
+/// name (the eigenvector compared after scaling both on the same mode), the
+/// work of every (set, derivative) term, the dof shares.
+fn same_mechanism(a: &Analysis, b: &Analysis, tol: f64) -> Result<(), TestCaseError> {
+    use num_complex::Complex64;
+    let (Some(fa), Some(fb)) = (&a.main.flutter, &b.main.flutter) else {
+        return Ok(());
+    };
+    let (ma, mb) = (&fa.mechanism, &fb.mechanism);
+    let vec_of = |m: &pkflutter::mechanism::Mechanism, name: &str| {
+        let p = m.participation.iter().find(|p| p.mode == name).unwrap();
+        Complex64::from_polar(p.amplitude, p.phase_deg.to_radians())
+    };
+    let top = &ma
+        .participation
+        .iter()
+        .find(|p| p.amplitude == 1.0)
+        .unwrap()
+        .mode;
+    let (ra, rb) = (vec_of(ma, top), vec_of(mb, top));
+    for p in &ma.participation {
+        let (x, y) = (vec_of(ma, &p.mode) / ra, vec_of(mb, &p.mode) / rb);
+        prop_assert!(
+            (x - y).norm() <= tol,
+            "participation {}: {x} vs {y}",
+            p.mode
+        );
+    }
+    let scale = ma.energy.structural_damping.max(
+        ma.energy
+            .terms
+            .iter()
+            .map(|t| t.work.abs())
+            .fold(0.0, f64::max),
+    );
+    // scale of b's works relative to a's (the eigenvector may be scaled on another mode)
+    let r = (rb.norm() / ra.norm()).powi(2);
+    let work_of = |m: &pkflutter::mechanism::Mechanism, t: &pkflutter::mechanism::Term| {
+        m.energy
+            .terms
+            .iter()
+            .find(|u| u.set == t.set && u.derivative == t.derivative)
+            .map_or(0.0, |u| u.work)
+    };
+    for t in ma.energy.terms.iter().chain(&mb.energy.terms) {
+        let (x, y) = (work_of(ma, t), work_of(mb, t) / r);
+        prop_assert!(
+            (x - y).abs() <= tol * scale,
+            "work {}: {x} vs {y}",
+            t.derivative
+        );
+    }
+    let (sa, sb) = (&ma.dof_share, &mb.dof_share);
+    for (x, y) in [
+        (sa.heave, sb.heave),
+        (sa.sway, sb.sway),
+        (sa.torsion, sb.torsion),
+    ] {
+        prop_assert!((x - y).abs() <= tol, "dof share {x} vs {y}");
+    }
+    Ok(())
+}
+
 #[test]
 fn results_do_not_depend_on_the_order_of_the_modes() {
     let compared = AtomicUsize::new(0);
@@ -834,6 +897,9 @@ fn results_do_not_depend_on_the_order_of_the_modes() {
             // the curves to 1e-7: a root near collapse (Im p → 0, |δ| large)
             // is ill-conditioned, and the LU pivots differ with the order
             same_curves(&a, &b, 1e-7)?;
+            if !merged {
+                same_mechanism(&a, &b, 1e-6)?;
+            }
             compared.fetch_add(1, Relaxed);
             Ok(())
         },
@@ -878,6 +944,7 @@ fn results_do_not_depend_on_the_derivative_convention() {
         let b = pkflutter::analyze_case(&parse_case(&w).unwrap()).unwrap();
         same_flutter(&a, &b, 1e-9)?;
         same_curves(&a, &b, 1e-9)?;
+        same_mechanism(&a, &b, 1e-6)?;
         // and back
         let back = api::convert_table(
             &w["derivatives"]["deck"]["table"],

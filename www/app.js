@@ -20,6 +20,7 @@ import { StructureCard } from "./views/structure.js";
 import { WindCard } from "./views/wind.js";
 import { JsonCard } from "./views/json-editor.js";
 import { CurvesCard, ModesResult, Profile, Stages, Summary, Warnings } from "./views/results.js";
+import { MechanismCard } from "./views/mechanism.js";
 import { ExportCard } from "./views/exports.js";
 import { PrintFacts } from "./views/print.js";
 
@@ -167,6 +168,7 @@ function App({ store }) {
           <${Summary} />
           <${Warnings} />
           <${ModesResult} />
+          <${MechanismCard} />
           <${Profile} />
           <${Stages} />
           <${CurvesCard} />

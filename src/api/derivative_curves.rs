@@ -252,19 +252,43 @@ fn reached_span(top: &Map<String, Value>) -> Option<(f64, f64)> {
         return None;
     }
     let structure = top.get("structure")?.as_object()?;
+    let frequencies = match structure.get("suspension_bridge") {
+        Some(bridge) => bridge_frequencies(top, bridge)?,
+        None => given_frequencies(structure)?,
+    };
+    let f_min = frequencies.iter().copied().reduce(f64::min)?;
+    let f_max = frequencies.iter().copied().reduce(f64::max)?;
+    Some((wind.u_min / (f_max * b), wind.u_max / (f_min * b)))
+}
+
+/// The computed frequencies of a valid `suspension_bridge`.
+fn bridge_frequencies(top: &Map<String, Value>, bridge: &Value) -> Option<Vec<f64>> {
+    let mut scratch = Problems::default();
+    let names: Vec<String> = top
+        .get("derivatives")?
+        .as_object()?
+        .keys()
+        .cloned()
+        .collect();
+    let set_names = crate::case::parse::SetNames { names: &names };
+    let b = crate::case::parse_bridge::read(&mut scratch, bridge, "", &set_names)?;
+    let modes = b.modes().ok()?;
+    Some(modes.modes.iter().map(|m| m.frequency_hz).collect())
+}
+
+/// The frequencies given in a section, modal or frame structure.
+fn given_frequencies(structure: &Map<String, Value>) -> Option<Vec<f64>> {
     let inner = ["section", "modal", "frame"]
         .iter()
         .find_map(|k| structure.get(*k).and_then(Value::as_object))?;
-    let frequencies: Vec<f64> = inner
+    let frequencies = inner
         .get("modes")?
         .as_array()?
         .iter()
         .filter_map(|m| m.get("frequency_hz")?.as_f64())
         .filter(|f| FREQUENCY_HZ.check(*f).is_ok())
         .collect();
-    let f_min = frequencies.iter().copied().reduce(f64::min)?;
-    let f_max = frequencies.iter().copied().reduce(f64::max)?;
-    Some((wind.u_min / (f_max * b), wind.u_max / (f_min * b)))
+    Some(frequencies)
 }
 
 /// `points` evenly spaced values over `span`, with `extra` added, sorted,

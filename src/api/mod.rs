@@ -124,3 +124,64 @@ pub fn scanlan_criterion(v: &Value) -> Result<Value, Error> {
         .collect();
     Ok(Value::Array(out))
 }
+
+/// The case with every `suspension_bridge` structure (the main one and
+/// those of stages) replaced by its equivalent `modal` structure: computed
+/// frequencies, generalized masses and shapes at the deck stations
+/// (`pkflutter --modes`, JS `bridgeModes`). An error when no structure is a
+/// `suspension_bridge`.
+pub fn bridge_modes(v: &Value) -> Result<Value, Error> {
+    use crate::case::parse::SetNames;
+    use crate::case::parse_bridge::read;
+    let case = parse_case(v)?;
+    let mut out = v.clone();
+    let mut any = false;
+    // the main structure's modes are in the parsed case; a stage's are
+    // computed again (the case keeps only its modal model)
+    let mut replace = |slot: &mut Value, path: &str, main: bool| -> Result<(), Error> {
+        let Some(inner) = slot.get("suspension_bridge") else {
+            return Ok(());
+        };
+        let mut p = Problems::default();
+        let names = SetNames {
+            names: &case.set_names,
+        };
+        let bridge = read(&mut p, inner, path, &names).ok_or(Error { problems: p.list })?;
+        let computed;
+        let modes = match &case.structure_modes {
+            Some(m) if main => m,
+            _ => {
+                computed = bridge
+                    .modes()
+                    .map_err(|e| Error::one(ErrorCode::InvalidInput, path, e.message))?;
+                &computed
+            }
+        };
+        let set = &case.set_names[bridge.set];
+        *slot = json!({ "modal": modes.modal_json(set, bridge.damping_ratio) });
+        any = true;
+        Ok(())
+    };
+    if let Some(s) = out.get_mut("structure") {
+        replace(s, "/structure/suspension_bridge", true)?;
+    }
+    if let Some(stages) = out.get_mut("stages").and_then(Value::as_array_mut) {
+        for (i, st) in stages.iter_mut().enumerate() {
+            if let Some(s) = st.get_mut("structure") {
+                replace(
+                    s,
+                    &format!("/stages/{i}/structure/suspension_bridge"),
+                    false,
+                )?;
+            }
+        }
+    }
+    if !any {
+        return Err(Error::one(
+            ErrorCode::InvalidInput,
+            "/structure",
+            "the case has no \"suspension_bridge\" structure, so there are no modes to compute; the modes of section, modal and frame structures are given in the case itself",
+        ));
+    }
+    Ok(out)
+}

@@ -57,6 +57,11 @@ pub fn validate(case_text: Option<&str>) -> String {
     ))
 }
 
+/// [`super::bridge_modes`]: the equivalent modal case.
+pub fn bridge_modes(case_text: Option<&str>) -> Result<String, Error> {
+    super::bridge_modes(&case(case_text)?).map(|v| to_text(&v))
+}
+
 /// [`super::scanlan_criterion`].
 pub fn scanlan_criterion(case_text: Option<&str>) -> Result<String, Error> {
     super::scanlan_criterion(&case(case_text)?).map(|v| to_text(&v))
@@ -141,6 +146,11 @@ pub fn curves_csv(result: Option<&str>) -> Result<String, Error> {
 /// --summary-csv`).
 pub fn summary_csv(result: Option<&str>) -> Result<String, Error> {
     crate::export::summary_csv(&result_document(result)?)
+}
+
+/// [`crate::export::mechanism_csv`]: the flutter-mode CSV text itself.
+pub fn mechanism_csv(result: Option<&str>) -> Result<String, Error> {
+    crate::export::mechanism_csv(&result_document(result)?)
 }
 
 /// [`shapes_text::parse_shapes`]: `{stations, modes, delimiter,

@@ -8,7 +8,7 @@ use std::io::Read;
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: pkflutter [--csv | --summary-csv] CASE.json   (use - to read the case from standard input)
+    "usage: pkflutter [--csv | --summary-csv | --modes] CASE.json   (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -16,6 +16,9 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
                  (structure, mode, speed, delta, damping ratio, frequency)
   --summary-csv  print the summary as CSV instead: per structure and mode, the
                  pK-F flutter point, Scanlan's criterion and the margin
+  --modes        print the case with its suspension_bridge structure replaced by
+                 the equivalent modal structure (computed frequencies, masses
+                 and shapes), to edit or store; no flutter analysis
 The case format is described in docs/case-format.md, the results in
 docs/results.md; examples are in examples/.";
 
@@ -25,6 +28,7 @@ enum Output {
     Json,
     CurvesCsv,
     SummaryCsv,
+    Modes,
 }
 
 fn main() -> ExitCode {
@@ -32,14 +36,14 @@ fn main() -> ExitCode {
     let mut file: Option<String> = None;
     for arg in std::env::args().skip(1) {
         match arg.as_str() {
-            "--csv" | "--summary-csv" => {
-                let wanted = if arg == "--csv" {
-                    Output::CurvesCsv
-                } else {
-                    Output::SummaryCsv
+            "--csv" | "--summary-csv" | "--modes" => {
+                let wanted = match arg.as_str() {
+                    "--csv" => Output::CurvesCsv,
+                    "--summary-csv" => Output::SummaryCsv,
+                    _ => Output::Modes,
                 };
                 if output != Output::Json && output != wanted {
-                    eprintln!("pkflutter: give one of --csv and --summary-csv\n{USAGE}");
+                    eprintln!("pkflutter: give one of --csv, --summary-csv and --modes\n{USAGE}");
                     return ExitCode::from(2);
                 }
                 output = wanted;
@@ -83,6 +87,9 @@ fn main() -> ExitCode {
             }
         }
     };
+    if output == Output::Modes {
+        return print_modes(&text, &file);
+    }
     let case = match pkflutter::case::parse_case_text(&text) {
         Ok(c) => c,
         Err(e) => {
@@ -112,6 +119,27 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("pkflutter: {e}");
             ExitCode::from(1)
+        }
+    }
+}
+
+/// `--modes`: the equivalent modal case, or the problems (status 2).
+fn print_modes(text: &str, file: &str) -> ExitCode {
+    match pkflutter::api::text::bridge_modes(Some(text)) {
+        Ok(json) => {
+            let v: serde_json::Value = serde_json::from_str(&json).expect("the core's JSON");
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&v).expect("serializable")
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("pkflutter: invalid case {file}:");
+            for p in &e.problems {
+                eprintln!("  {p}");
+            }
+            ExitCode::from(2)
         }
     }
 }

@@ -5,6 +5,7 @@
 //! otherwise (`wind.unit` may be `"km/h"`, incidence in degrees).
 
 pub mod parse;
+pub mod parse_bridge;
 pub mod parse_structure;
 pub mod reader;
 
@@ -264,4 +265,7 @@ pub struct Case {
     /// Design wind speed in m/s.
     pub design_speed: Option<f64>,
     pub stages: Vec<Stage>,
+    /// The computed modes when the main structure is a `suspension_bridge`
+    /// (then `structure` is its equivalent modal model).
+    pub structure_modes: Option<crate::structure::suspension::BridgeModes>,
 }

@@ -2,7 +2,7 @@
 //! stages. Every problem is collected with its JSON pointer.
 
 use super::limits::*;
-use super::parse_structure::parse_structure;
+use super::parse_structure::{parse_structure, parse_structure_with_modes};
 use super::reader::{number, number_array, show, type_name, Obj, Problems, Range};
 use super::{Case, Incidence, SpeedUnit, Stage, Wind};
 use crate::derivatives::{index_of, Convention, QuasiSteady, Source, Table, NAMES};
@@ -175,9 +175,13 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
     let convention = parse_convention(p, top.get("derivative_convention"));
     let (set_names, sets) = parse_sets(p, &top, convention, top.has("derivative_convention"));
     let names = SetNames { names: &set_names };
-    let structure = top
-        .req(p, "structure", "structure")
-        .and_then(|s| parse_structure(p, s, "/structure", &names, deck_width.unwrap_or(1.0)));
+    let structure = top.req(p, "structure", "structure").and_then(|s| {
+        parse_structure_with_modes(p, s, "/structure", &names, deck_width.unwrap_or(1.0))
+    });
+    let (structure, structure_modes) = match structure {
+        Some((s, modes)) => (Some(s), modes),
+        None => (None, None),
+    };
     let wind = top
         .req(p, "wind", "wind range")
         .and_then(|w| parse_wind(p, w));
@@ -220,6 +224,7 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
         set_names,
         sets: sets?,
         structure: structure?,
+        structure_modes,
         wind: wind?,
         method: method?,
         incidence: incidence?,

@@ -1,14 +1,18 @@
-//! Reading the three structure kinds: `section`, `modal` and `frame`.
+//! Reading the structure kinds: `section`, `modal`, `frame` and
+//! `suspension_bridge` (read in [`super::parse_bridge`]).
 
 use super::limits::*;
 use super::parse::SetNames;
+use super::parse_bridge::parse_bridge;
 use super::reader::{number, number_array, show, type_name, Obj, Problems, Range};
 use super::{Dof, Frame, FrameMode, Member, Modal, ModalMode, ModeHeader, Section, Structure};
 use crate::error::{join, ErrorCode};
+use crate::structure::suspension::BridgeModes;
 use serde_json::Value;
 use std::collections::HashMap;
 
-/// Parse `{"section": ...}`, `{"modal": ...}` or `{"frame": ...}` at `path`.
+/// Parse `{"section": ...}`, `{"modal": ...}`, `{"frame": ...}` or
+/// `{"suspension_bridge": ...}` at `path`.
 pub fn parse_structure(
     p: &mut Problems,
     v: &Value,
@@ -16,14 +20,30 @@ pub fn parse_structure(
     names: &SetNames,
     deck_width: f64,
 ) -> Option<Structure> {
-    let o = Obj::new(p, v, path, "the structure", &["section", "modal", "frame"])?;
-    let kind = o.exactly_one(p, "the structure", &["section", "modal", "frame"])?;
+    parse_structure_with_modes(p, v, path, names, deck_width).map(|(s, _)| s)
+}
+
+/// [`parse_structure`], with the computed modes of a `suspension_bridge`
+/// (which becomes the equivalent `modal` structure).
+pub fn parse_structure_with_modes(
+    p: &mut Problems,
+    v: &Value,
+    path: &str,
+    names: &SetNames,
+    deck_width: f64,
+) -> Option<(Structure, Option<BridgeModes>)> {
+    const KINDS: [&str; 4] = ["section", "modal", "frame", "suspension_bridge"];
+    let o = Obj::new(p, v, path, "the structure", &KINDS)?;
+    let kind = o.exactly_one(p, "the structure", &KINDS)?;
     let inner = o.get(kind)?;
     let ipath = o.path_of(kind);
+    let plain = |s: Option<Structure>| s.map(|s| (s, None));
     match kind {
-        "section" => parse_section(p, inner, &ipath, names).map(Structure::Section),
-        "modal" => parse_modal(p, inner, &ipath, names, deck_width).map(Structure::Modal),
-        _ => parse_frame(p, inner, &ipath, names, deck_width).map(Structure::Frame),
+        "section" => plain(parse_section(p, inner, &ipath, names).map(Structure::Section)),
+        "modal" => plain(parse_modal(p, inner, &ipath, names, deck_width).map(Structure::Modal)),
+        "frame" => plain(parse_frame(p, inner, &ipath, names, deck_width).map(Structure::Frame)),
+        _ => parse_bridge(p, inner, &ipath, names, deck_width)
+            .map(|(m, modes)| (Structure::Modal(m), Some(modes))),
     }
 }
 

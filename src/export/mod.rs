@@ -1,6 +1,8 @@
 //! CSV exports of a result document (docs/results.md): the pre- and
 //! postflutter curves ([`curves_csv`], `pkflutter --csv`) and the summary
-//! per structure and mode ([`summary_csv`], `pkflutter --summary-csv`).
+//! per structure and mode ([`summary_csv`], `pkflutter --summary-csv`), and the
+//! flutter mode of every flutter point ([`mechanism_csv`], `pkflutter
+//! --mechanism-csv`).
 //!
 //! Both read the result *JSON*, so that the command-line program (which
 //! writes its own result through [`crate::result::Analysis::to_csv`]) and the
@@ -11,9 +13,11 @@
 
 mod curves;
 mod document;
+mod mechanism;
 mod summary;
 
 pub use curves::curves_csv;
+pub use mechanism::mechanism_csv;
 pub use summary::summary_csv;
 
 /// Quote a CSV field when it needs it (RFC 4180).

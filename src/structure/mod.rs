@@ -5,6 +5,7 @@
 pub mod frame;
 pub mod modal;
 pub mod section;
+pub mod suspension;
 
 use crate::aero::{AeroGroup, FlutterSystem, ModeProps, ShapeIntegrals};
 use crate::case::{Case, ModeHeader, Structure};

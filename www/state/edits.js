@@ -20,10 +20,10 @@ export function setNames(c) {
   return Object.keys((c && c.derivatives) || {});
 }
 
-/** @param {any} c @returns {'section' | 'modal' | 'frame'} */
+/** @param {any} c @returns {'section' | 'modal' | 'frame' | 'suspension_bridge'} */
 export function structureKind(c) {
   const s = (c && c.structure) || {};
-  return "modal" in s ? "modal" : "frame" in s ? "frame" : "section";
+  return "modal" in s ? "modal" : "frame" in s ? "frame" : "suspension_bridge" in s ? "suspension_bridge" : "section";
 }
 
 /** Calls fn(holder, 'derivatives') for every string set reference outside /derivatives. @param {any} c @param {(h: any, k: string) => void} fn */
@@ -73,12 +73,14 @@ export function renameSet(store, oldName, newName) {
 
 /** @param {Store} store @param {string} name */
 export function removeSet(store, name) {
+  // a refusal, not an input error: shown at the set (views/derivatives.js) without blocking Run
   if (isSetReferenced(store.state.case, name)) {
-    return store.setLocal(
-      `rename:${name}`,
+    return store.note(
+      `remove:${name}`,
       `Set "${name}" is used by the structure or an angle of incidence; point those to another set first.`,
     );
   }
+  store.note(`remove:${name}`, "");
   store.clearLocalUnder(ptrJoin("/derivatives", name));
   store.clearLocalUnder(`rename:${name}`);
   store.commit((c) => {
@@ -135,7 +137,7 @@ export function changeSetKind(store, name, kind) {
   });
 }
 
-/** @param {Store} store @param {'section' | 'modal' | 'frame'} kind */
+/** @param {Store} store @param {'section' | 'modal' | 'frame' | 'suspension_bridge'} kind */
 export function changeStructureKind(store, kind) {
   const c0 = store.state.case;
   const cur = structureKind(c0);
@@ -149,6 +151,21 @@ export function changeStructureKind(store, kind) {
         modal: { stations: [], derivatives: first, mass_per_length: 20000, inertia_per_length: 2e6, modes: [] },
       };
     else if (kind === "frame") next = { frame: { nodes: [], members: [], modes: [] } };
+    else if (kind === "suspension_bridge")
+      // illustrative parameters (examples/suspension-bridge-parameters.json)
+      next = {
+        suspension_bridge: {
+          span: 853.4,
+          sag: 70.7,
+          hanger_length_mid: 2.0,
+          cable_spacing: 11.9,
+          cable: { area: 0.124, modulus: 1.9e11, mass_per_length: 975 },
+          deck: { mass_per_length: 4300, inertia_per_length: 5.6e4, ei_vertical: 3e10, ei_lateral: 1e12, gj: 1e9 },
+          modes: { vertical: 4, torsional: 2, lateral: 2 },
+          damping_ratio: 0.005,
+          derivatives: first,
+        },
+      };
     else {
       next = {
         section: {

@@ -42,7 +42,8 @@ const NAMES = [
 export function DerivativesCard({ pk }) {
   const store = useStore();
   const names = setNames(store.state.case);
-  const [typed, setTyped] = useState("");
+  // a name refused (a set of that name exists) stays typed, also across a reload
+  const [typed, setTyped] = useState(() => store.state.local.get("newset")?.raw ?? "");
   const newMark = useAnchor("newset");
   const add = () => {
     const name = addSet(store, typed);
@@ -68,6 +69,7 @@ export function DerivativesCard({ pk }) {
         placeholder="e.g. deck 0°"
         value=${typed}
         class=${newMark === "error" ? "invalid" : undefined}
+        aria-invalid=${newMark === "error" ? "true" : undefined}
         onInput=${(/** @type {any} */ e) => setTyped(e.currentTarget.value)}
         onKeyDown=${(/** @type {KeyboardEvent} */ e) => e.key === "Enter" && add()}
       />
@@ -137,6 +139,11 @@ function SetEditor({ pk, name, idx, many }) {
       </button>
     </div>
     <${Messages} host=${renameKey} />
+    ${
+      store.state.notes[`remove:${name}`]
+        ? html`<p class="field-msg" role="status" data-testid="set-note">${store.state.notes[`remove:${name}`]}</p>`
+        : null
+    }
     <${Messages} host=${base} />
     <div class="set-body">
       ${

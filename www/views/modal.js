@@ -17,7 +17,9 @@ export function ModalModel({ pk, base, m }) {
   const c = store.state.case;
   const segs = Array.isArray(m.segments);
   const stations = Array.isArray(m.stations) ? m.stations : [];
-  const toggle = (/** @type {boolean} */ toSegments) =>
+  const toggle = (/** @type {boolean} */ toSegments) => {
+    // what was typed into the inputs that go away goes with them
+    store.clearLocalUnder(toSegments ? `${base}/width` : `${base}/segments`);
     store.commit((cc) => {
       const mm = cc.structure.modal;
       const first = setNames(cc)[0] || "";
@@ -35,6 +37,7 @@ export function ModalModel({ pk, base, m }) {
         delete mm.segments;
       }
     });
+  };
   /** @param {string} k @param {string} label */
   const scalar = (k, label) =>
     Array.isArray(m[k])

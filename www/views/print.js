@@ -15,7 +15,9 @@ export function PrintFacts() {
       ? `section model, m = ${inner.mass} kg/m, I = ${inner.inertia} kg·m²/m`
       : kind === "modal"
         ? `modal model, ${(inner.stations || []).length} stations`
-        : `frame model, ${(inner.nodes || []).length} nodes, ${(inner.members || []).length} members`;
+        : kind === "suspension_bridge"
+          ? `suspension bridge, span ${inner.span} m, sag ${inner.sag} m (modes computed)`
+          : `frame model, ${(inner.nodes || []).length} nodes, ${(inner.members || []).length} members`;
   const facts = [
     ["Case", c.name || "(unnamed)"],
     ["Deck width B", `${c.deck_width} m`],

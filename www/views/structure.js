@@ -1,5 +1,6 @@
-// The structure: a section model, a modal model (modal.js) or a frame model
-// imported from JSON (read by the core's importFrame).
+// The structure: a section model, a modal model (modal.js), a frame model
+// imported from JSON (read by the core's importFrame) or a suspension bridge
+// by its parameters (bridge.js).
 
 import { html } from "../ui/html.js";
 import { Messages, NumberField, Select, setOptions, useStore } from "../ui/fields.js";
@@ -7,11 +8,13 @@ import { useAnchor } from "../ui/messages.js";
 import { changeStructureKind, importFrame, structureKind } from "../state/edits.js";
 import { ModesTable } from "./modes-input.js";
 import { ModalModel } from "./modal.js";
+import { BridgeModel } from "./bridge.js";
 
 const KINDS = [
   { value: "section", label: "Section model" },
   { value: "modal", label: "Modal model (mode shapes at stations)" },
   { value: "frame", label: "Frame model (import JSON)" },
+  { value: "suspension_bridge", label: "Suspension bridge (parameters)" },
 ];
 
 /** @param {{pk: any}} props */
@@ -46,7 +49,9 @@ export function StructureCard({ pk }) {
           ? html`<${SectionModel} base=${base} modes=${inner.modes} />`
           : kind === "modal"
             ? html`<${ModalModel} pk=${pk} base=${base} m=${inner} />`
-            : html`<${FrameModel} pk=${pk} base=${base} f=${inner} />`
+            : kind === "suspension_bridge"
+              ? html`<${BridgeModel} pk=${pk} base=${base} />`
+              : html`<${FrameModel} pk=${pk} base=${base} f=${inner} />`
       }
     </div>
   </fieldset>`;

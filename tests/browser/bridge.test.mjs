@@ -1,0 +1,143 @@
+// Browser test of the "Suspension bridge (parameters)" structure kind
+// (www/views/bridge.js): the example's computed frequencies and mode-shape
+// charts, equal to the command-line program's `structure_modes`, the
+// analysis of the bridge, an invalid parameter reported at its field, and
+// the kind chosen from another structure. Starts the page as
+// tests/browser/page.test.mjs does (PKFLUTTER_SKIP_BUILD=1: use pkg/ as it is).
+
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { spawn, execFile } from "node:child_process";
+import { promisify } from "node:util";
+import fs from "node:fs";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
+const artifacts = path.join(root, "test-artifacts", "browser");
+fs.mkdirSync(artifacts, { recursive: true });
+const run = promisify(execFile);
+const EXAMPLE = "suspension-bridge-parameters.json";
+const ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"];
+
+let server;
+let base;
+let browser;
+let cli;
+
+before(
+  async () => {
+    cli = run("cargo", ["run", "--release", "-q", "--", `examples/${EXAMPLE}`], {
+      cwd: root,
+      maxBuffer: 64 << 20,
+      timeout: 20 * 60 * 1000,
+    }).then((r) => JSON.parse(r.stdout));
+    cli.catch(() => {});
+    server = spawn("sh", [path.join(root, "scripts", "start.sh")], {
+      cwd: root,
+      env: { ...process.env, PORT: "0" },
+      stdio: ["ignore", "pipe", "pipe"],
+    });
+    let stderr = "";
+    server.stderr.on("data", (d) => {
+      stderr += d;
+    });
+    base = await new Promise((resolve, reject) => {
+      let out = "";
+      const timer = setTimeout(() => reject(new Error(`server did not start:\n${stderr}`)), 15 * 60 * 1000);
+      server.stdout.on("data", (d) => {
+        out += d;
+        const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
+        if (m) {
+          clearTimeout(timer);
+          resolve(m[0]);
+        }
+      });
+      server.on("exit", (code) => {
+        clearTimeout(timer);
+        reject(new Error(`start.sh exited with ${code}:\n${stderr}`));
+      });
+    });
+    browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", args: ARGS });
+  },
+  { timeout: 16 * 60 * 1000 },
+);
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server && server.exitCode === null) server.kill("SIGTERM");
+});
+
+async function newPage() {
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  page.on("console", (m) => {
+    if (m.type() === "error") errors.push(m.text());
+  });
+  page.errors = errors;
+  return { context, page };
+}
+
+async function waitDone(page) {
+  await page.waitForFunction(
+    () => /Done|stopped|Fix|errors/.test(document.querySelector('[data-testid="status"]')?.textContent ?? ""),
+    null,
+    { timeout: 60000 },
+  );
+}
+
+const field = (p) => `#f-structure-suspension-bridge-${p.replace(/[^a-zA-Z0-9]+/g, "-")}`;
+
+test(
+  "the bridge example: frequencies, shapes and flutter as the command line computes them",
+  { timeout: 180000 },
+  async () => {
+    const { context, page } = await newPage();
+    await page.goto(base);
+    await waitDone(page);
+    await page.selectOption('[data-testid="example-select"]', EXAMPLE);
+    await page.click('[data-testid="example-load"]');
+    await page.waitForSelector('[data-testid="bridge-frequencies"] tbody tr');
+    await waitDone(page);
+    const want = await cli;
+    const rows = await page.$$eval('[data-testid="bridge-frequencies"] tbody tr', (trs) =>
+      trs.map((tr) => [...tr.querySelectorAll("td")].map((td) => td.textContent.trim())),
+    );
+    const modes = want.structure_modes.modes;
+    assert.equal(rows.length, modes.length);
+    rows.forEach(([name, f], i) => {
+      assert.equal(name, modes[i].name);
+      // shown to 5 significant digits
+      assert.ok(Math.abs(Number(f) - modes[i].frequency_hz) <= 5e-5 * modes[i].frequency_hz, `${name}: ${f}`);
+    });
+    for (const fam of ["heave", "torsion", "sway"]) await page.waitForSelector(`[data-chart="bridge-${fam}"] canvas`);
+    const v = await page.textContent('[data-testid="flutter-velocity"]');
+    const shown = Number(/(-?\d+(?:\.\d+)?)\s*m\/s/.exec(v)[1]);
+    assert.ok(Math.abs(shown - want.flutter.velocity_m_s) < 0.1, `${v} vs ${want.flutter.velocity_m_s}`);
+    await page.screenshot({ path: path.join(artifacts, "bridge.png"), fullPage: true });
+
+    // an invalid parameter: reported at its field, the modes say why they are missing
+    await page.fill(field("span"), "5");
+    await page.press(field("span"), "Tab");
+    await page.waitForSelector('[data-testid="bridge-modes-error"]');
+    const at = await page.$eval(field("span"), (el) => el.closest(".field").textContent);
+    assert.match(at, /span L between the towers in m is 5, expected a number from 10 to 10000/);
+    assert.deepEqual(page.errors, []);
+    await context.close();
+  },
+);
+
+test("choosing the kind gives parameters that compute", { timeout: 120000 }, async () => {
+  const { context, page } = await newPage();
+  await page.goto(base);
+  await waitDone(page);
+  await page.check('input[name="structure-kind"][value="suspension_bridge"]');
+  await page.waitForSelector('[data-testid="bridge-frequencies"] tbody tr');
+  assert.equal((await page.$$('[data-testid="bridge-frequencies"] tbody tr')).length, 8);
+  assert.equal(await page.inputValue(field("span")), "853.4");
+  assert.deepEqual(page.errors, []);
+  await context.close();
+});
