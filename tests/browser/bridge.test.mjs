@@ -7,79 +7,30 @@
 
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { spawn, execFile } from "node:child_process";
-import { promisify } from "node:util";
-import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { chromium } from "playwright-core";
+import { artifacts, cli as runCli, newPage as openPage, startPage } from "./harness.mjs";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
-const artifacts = path.join(root, "test-artifacts", "browser");
-fs.mkdirSync(artifacts, { recursive: true });
-const run = promisify(execFile);
 const EXAMPLE = "suspension-bridge-parameters.json";
-const ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"];
 
-let server;
 let base;
 let browser;
+let stop;
 let cli;
 
 before(
   async () => {
-    cli = run("cargo", ["run", "--release", "-q", "--", `examples/${EXAMPLE}`], {
-      cwd: root,
-      maxBuffer: 64 << 20,
-      timeout: 20 * 60 * 1000,
-    }).then((r) => JSON.parse(r.stdout));
+    cli = runCli([`examples/${EXAMPLE}`]).then((r) => JSON.parse(r.stdout));
     cli.catch(() => {});
-    server = spawn("sh", [path.join(root, "scripts", "start.sh")], {
-      cwd: root,
-      env: { ...process.env, PORT: "0" },
-      stdio: ["ignore", "pipe", "pipe"],
-    });
-    let stderr = "";
-    server.stderr.on("data", (d) => {
-      stderr += d;
-    });
-    base = await new Promise((resolve, reject) => {
-      let out = "";
-      const timer = setTimeout(() => reject(new Error(`server did not start:\n${stderr}`)), 15 * 60 * 1000);
-      server.stdout.on("data", (d) => {
-        out += d;
-        const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
-        if (m) {
-          clearTimeout(timer);
-          resolve(m[0]);
-        }
-      });
-      server.on("exit", (code) => {
-        clearTimeout(timer);
-        reject(new Error(`start.sh exited with ${code}:\n${stderr}`));
-      });
-    });
-    browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", args: ARGS });
+    ({ base, browser, stop } = await startPage());
   },
   { timeout: 16 * 60 * 1000 },
 );
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server && server.exitCode === null) server.kill("SIGTERM");
+  if (stop) await stop();
 });
 
-async function newPage() {
-  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on("pageerror", (e) => errors.push(e.message));
-  page.on("console", (m) => {
-    if (m.type() === "error") errors.push(m.text());
-  });
-  page.errors = errors;
-  return { context, page };
-}
+const newPage = () => openPage(browser);
 
 async function waitDone(page) {
   await page.waitForFunction(

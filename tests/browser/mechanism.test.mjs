@@ -6,17 +6,10 @@
 
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { spawn } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { chromium } from "playwright-core";
+import { artifacts, download, newPage, root, startPage } from "./harness.mjs";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
-const artifacts = path.join(root, "test-artifacts", "browser");
-fs.mkdirSync(artifacts, { recursive: true });
-
-const ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"];
 const EXAMPLES = [
   "flat-plate-section.json",
   "frame-deck-stages.json",
@@ -25,56 +18,25 @@ const EXAMPLES = [
   "table3-box-luling.json",
 ];
 
-let server;
 let base;
 let browser;
+let stop;
 
 before(
   async () => {
-    server = spawn("sh", [path.join(root, "scripts", "start.sh")], {
-      cwd: root,
-      env: { ...process.env, PORT: "0" },
-      stdio: ["ignore", "pipe", "pipe"],
-    });
-    let stderr = "";
-    server.stderr.on("data", (d) => {
-      stderr += d;
-    });
-    base = await new Promise((resolve, reject) => {
-      let out = "";
-      const timer = setTimeout(() => reject(new Error(`server did not start:\n${stderr}`)), 15 * 60 * 1000);
-      server.stdout.on("data", (d) => {
-        out += d;
-        const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
-        if (m) {
-          clearTimeout(timer);
-          resolve(m[0]);
-        }
-      });
-      server.on("exit", (code) => {
-        clearTimeout(timer);
-        reject(new Error(`start.sh exited with ${code}:\n${stderr}`));
-      });
-    });
-    browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", args: ARGS });
+    ({ base, browser, stop } = await startPage());
   },
   { timeout: 16 * 60 * 1000 },
 );
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server && server.exitCode === null) server.kill("SIGTERM");
+  if (stop) await stop();
 });
 
 /** Open `file` of examples/ through a share link and wait for its result. */
 async function openExample(file) {
-  const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, acceptDownloads: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on("pageerror", (e) => errors.push(e.message));
-  page.on("console", (m) => {
-    if (m.type() === "error") errors.push(m.text());
-  });
+  const { context, page } = await newPage(browser);
+  const errors = page.errors;
   const c = fs.readFileSync(path.join(root, "examples", file), "utf8");
   const hash = Buffer.from(c, "utf8").toString("base64url");
   await page.goto(`${base}#case=${hash}`);
@@ -88,13 +50,6 @@ async function openExample(file) {
     { timeout: 60000 },
   );
   return { context, page, errors };
-}
-
-async function download(page, selector) {
-  const [d] = await Promise.all([page.waitForEvent("download"), page.click(selector)]);
-  const file = path.join(artifacts, d.suggestedFilename());
-  await d.saveAs(file);
-  return { name: d.suggestedFilename(), data: fs.readFileSync(file) };
 }
 
 const frame = (page) => page.$eval('[data-testid="mechanism-canvas"]', (el) => Number(el.dataset.frame || 0));

@@ -9,99 +9,32 @@
 
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { spawn, execFile } from "node:child_process";
-import { promisify } from "node:util";
 import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { chromium } from "playwright-core";
+import { artifacts, cli, download, newPage as openPage, root, startPage } from "./harness.mjs";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
-const artifacts = path.join(root, "test-artifacts", "browser");
-fs.mkdirSync(artifacts, { recursive: true });
-const run = promisify(execFile);
-
-const ARGS = [
-  "--headless",
-  "--no-sandbox",
-  "--disable-gpu",
-  "--disable-quic",
-  "--no-first-run",
-  "--disable-background-networking",
-  "--disable-component-update",
-  "--disable-sync",
-];
-
-let server;
 let base;
 let browser;
+let stop;
 const requests = []; // every URL any page of these tests asked for
 const defaultExample = JSON.parse(fs.readFileSync(path.join(root, "www", "examples.json"), "utf8")).examples[0].file;
 let cliPromise;
-
-function cli(args) {
-  return run("cargo", ["run", "--release", "-q", "--", ...args], {
-    cwd: root,
-    maxBuffer: 64 << 20,
-    timeout: 20 * 60 * 1000,
-  });
-}
 
 before(
   async () => {
     // the command-line result, computed while the page starts
     cliPromise = cli([`examples/${defaultExample}`]).then((r) => JSON.parse(r.stdout));
     cliPromise.catch(() => {});
-    server = spawn("sh", [path.join(root, "scripts", "start.sh")], {
-      cwd: root,
-      env: { ...process.env, PORT: "0" },
-      stdio: ["ignore", "pipe", "pipe"],
-    });
-    let stderr = "";
-    server.stderr.on("data", (d) => {
-      stderr += d;
-    });
-    base = await new Promise((resolve, reject) => {
-      let out = "";
-      const timer = setTimeout(
-        () => reject(new Error(`server did not start within 15 min:\n${stderr}`)),
-        15 * 60 * 1000,
-      );
-      server.stdout.on("data", (d) => {
-        out += d;
-        const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
-        if (m) {
-          clearTimeout(timer);
-          resolve(m[0]);
-        }
-      });
-      server.on("exit", (code) => {
-        clearTimeout(timer);
-        reject(new Error(`start.sh exited with ${code}:\n${stderr}`));
-      });
-    });
-    browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", args: ARGS });
+    ({ base, browser, stop } = await startPage());
   },
   { timeout: 16 * 60 * 1000 },
 );
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server && server.exitCode === null) server.kill("SIGTERM");
+  if (stop) await stop();
 });
 
-async function newPage(opts = {}) {
-  const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, acceptDownloads: true, ...opts });
-  context.on("request", (r) => requests.push(r.url()));
-  const page = await context.newPage();
-  const errors = [];
-  page.on("pageerror", (e) => errors.push(e.message));
-  page.on("console", (m) => {
-    if (m.type() === "error") errors.push(m.text());
-  });
-  page.errors = errors;
-  return { context, page };
-}
+const newPage = (opts = {}) => openPage(browser, { requests, ...opts });
 
 async function waitResult(page, timeout = 20000) {
   await page.waitForFunction(
@@ -395,13 +328,6 @@ test("the share link round-trips the whole case", { timeout: 120000 }, async () 
   assert.equal(new URL(b.page.url()).hash, "", "the fragment is dropped after loading, so a reload keeps later edits");
   await b.context.close();
 });
-
-async function download(page, selector) {
-  const [d] = await Promise.all([page.waitForEvent("download"), page.click(selector)]);
-  const file = path.join(artifacts, d.suggestedFilename());
-  await d.saveAs(file);
-  return { name: d.suggestedFilename(), data: fs.readFileSync(file) };
-}
 
 test("exports download: CSV, JSON, PNG, SVG; import by file and by drop", { timeout: 20 * 60 * 1000 }, async () => {
   const { context, page } = await newPage();

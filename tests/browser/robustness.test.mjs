@@ -24,77 +24,28 @@
 
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { spawn } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { chromium } from "playwright-core";
-
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
-const artifacts = path.join(root, "test-artifacts", "browser");
-fs.mkdirSync(artifacts, { recursive: true });
-
-const ARGS = [
-  "--headless",
-  "--no-sandbox",
-  "--disable-gpu",
-  "--disable-quic",
-  "--no-first-run",
-  "--disable-background-networking",
-  "--disable-component-update",
-  "--disable-sync",
-];
+import { artifacts, root, startPage } from "./harness.mjs";
 
 const SEED = process.env.PKFLUTTER_UI_SEED ? Number(process.env.PKFLUTTER_UI_SEED) >>> 0 : 20261215;
 const STEPS = process.env.PKFLUTTER_UI_STEPS ? Math.max(1, Number(process.env.PKFLUTTER_UI_STEPS) | 0) : 300;
 const HISTORY = 200; // the store's undo depth (www/state/store.js)
 
-let server;
 let base;
 let browser;
+let stop;
 
 before(
   async () => {
-    browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", args: ARGS });
-    if (process.env.PKFLUTTER_UI_URL) {
-      base = process.env.PKFLUTTER_UI_URL; // a page already served (npm start), for debugging
-      return;
-    }
-    server = spawn("sh", [path.join(root, "scripts", "start.sh")], {
-      cwd: root,
-      env: { ...process.env, PORT: "0" },
-      stdio: ["ignore", "pipe", "pipe"],
-    });
-    let stderr = "";
-    server.stderr.on("data", (d) => {
-      stderr += d;
-    });
-    base = await new Promise((resolve, reject) => {
-      let out = "";
-      const timer = setTimeout(
-        () => reject(new Error(`server did not start within 15 min:\n${stderr}`)),
-        15 * 60 * 1000,
-      );
-      server.stdout.on("data", (d) => {
-        out += d;
-        const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
-        if (m) {
-          clearTimeout(timer);
-          resolve(m[0]);
-        }
-      });
-      server.on("exit", (code) => {
-        clearTimeout(timer);
-        reject(new Error(`start.sh exited with ${code}:\n${stderr}`));
-      });
-    });
+    // PKFLUTTER_UI_URL: a page already served (npm start), for debugging
+    ({ base, browser, stop } = await startPage({ url: process.env.PKFLUTTER_UI_URL }));
   },
   { timeout: 16 * 60 * 1000 },
 );
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server && server.exitCode === null) server.kill("SIGTERM");
+  if (stop) await stop();
 });
 
 /** mulberry32: a small seeded PRNG, uniform in [0, 1). */
