@@ -162,6 +162,11 @@ impl Analysis {
     pub fn to_summary_csv(&self) -> String {
         crate::export::summary_csv(&self.to_json()).expect("a result document is readable")
     }
+
+    /// The flutter mechanism of every flutter point as CSV (`mechanismCsv`).
+    pub fn to_mechanism_csv(&self) -> String {
+        crate::export::mechanism_csv(&self.to_json()).expect("a result document is readable")
+    }
 }
 
 pub use crate::export::csv_field;

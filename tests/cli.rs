@@ -84,9 +84,27 @@ fn prints_the_summary_csv_and_refuses_two_formats() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        String::from_utf8_lossy(&out.stderr).contains("one of --csv, --summary-csv and --modes")
-    );
+    assert!(String::from_utf8_lossy(&out.stderr)
+        .contains("one of --csv, --summary-csv, --mechanism-csv and --modes"));
     let help = bin().arg("--help").output().unwrap();
     assert!(String::from_utf8_lossy(&help.stdout).contains("--summary-csv"));
+}
+
+#[test]
+fn prints_the_mechanism_csv_as_the_library_writes_it() {
+    let file = common::root().join("examples/flat-plate-section.json");
+    let out = bin().arg("--mechanism-csv").arg(&file).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let case = std::fs::read_to_string(&file).unwrap();
+    let result =
+        pkflutter::analyze_case(&pkflutter::case::parse_case_text(&case).unwrap()).unwrap();
+    assert_eq!(text, result.to_mechanism_csv());
+    assert!(text.starts_with("structure,angle_deg,quantity,set,name,x_m,value,phase_deg,share"));
+    // the torsion mode of the flat plate takes part in the flutter motion
+    assert!(
+        text.lines()
+            .any(|l| l.contains("participation") && l.contains("torsion")),
+        "{text}"
+    );
 }

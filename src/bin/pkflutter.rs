@@ -1,6 +1,7 @@
 //! `pkflutter CASE.json` (or `-` for standard input) prints the result JSON;
 //! `--csv` prints the pre- and postflutter curves instead, `--summary-csv`
-//! the summary per structure and mode (both: `src/export`).
+//! the summary per structure and mode, `--mechanism-csv` the flutter
+//! mechanism (all three: `src/export`).
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
@@ -8,7 +9,7 @@ use std::io::Read;
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: pkflutter [--csv | --summary-csv | --modes] CASE.json   (use - to read the case from standard input)
+    "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --modes] CASE.json   (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -16,6 +17,10 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
                  (structure, mode, speed, delta, damping ratio, frequency)
   --summary-csv  print the summary as CSV instead: per structure and mode, the
                  pK-F flutter point, Scanlan's criterion and the margin
+  --mechanism-csv
+                 print the flutter mechanism as CSV instead: participation,
+                 work per cycle of each derivative term, energy shares and
+                 the deck motion at every flutter point (docs/results.md)
   --modes        print the case with its suspension_bridge structure replaced by
                  the equivalent modal structure (computed frequencies, masses
                  and shapes), to edit or store; no flutter analysis
@@ -28,6 +33,7 @@ enum Output {
     Json,
     CurvesCsv,
     SummaryCsv,
+    MechanismCsv,
     Modes,
 }
 
@@ -36,14 +42,15 @@ fn main() -> ExitCode {
     let mut file: Option<String> = None;
     for arg in std::env::args().skip(1) {
         match arg.as_str() {
-            "--csv" | "--summary-csv" | "--modes" => {
+            "--csv" | "--summary-csv" | "--mechanism-csv" | "--modes" => {
                 let wanted = match arg.as_str() {
                     "--csv" => Output::CurvesCsv,
                     "--summary-csv" => Output::SummaryCsv,
+                    "--mechanism-csv" => Output::MechanismCsv,
                     _ => Output::Modes,
                 };
                 if output != Output::Json && output != wanted {
-                    eprintln!("pkflutter: give one of --csv, --summary-csv and --modes\n{USAGE}");
+                    eprintln!("pkflutter: give one of --csv, --summary-csv, --mechanism-csv and --modes\n{USAGE}");
                     return ExitCode::from(2);
                 }
                 output = wanted;
@@ -107,6 +114,10 @@ fn main() -> ExitCode {
         }
         Ok(a) if output == Output::SummaryCsv => {
             print!("{}", a.to_summary_csv());
+            ExitCode::SUCCESS
+        }
+        Ok(a) if output == Output::MechanismCsv => {
+            print!("{}", a.to_mechanism_csv());
             ExitCode::SUCCESS
         }
         Ok(a) => {
