@@ -89,23 +89,30 @@ function Energy({ fl }) {
 /** @param {{fl: any}} props */
 function Shares({ fl }) {
   const s = fl.dof_share;
-  return html`<dl class="facts mech-shares" id="mechanism-shares" data-testid="mechanism-shares">
-    ${[
-      ["Heave", s.heave],
-      ["Sway", s.sway],
-      ["Twist", s.torsion],
-    ].map(
-      ([k, v]) =>
-        html`<dt key=${k + "t"}>${k} (kinetic energy)</dt>
-          <dd key=${k}>
-            <span class="bar pos share" style=${{ width: pct(/** @type {number} */ (v) * 0.6) }}></span> ${fmt(
-              /** @type {number} */ (v) * 100,
-              1,
-            )}
-            %
-          </dd>`,
-    )}
-  </dl>`;
+  return html`<div>
+    <dl class="facts mech-shares" id="mechanism-shares" data-testid="mechanism-shares">
+      ${[
+        ["Heave", s.heave],
+        ["Sway", s.sway],
+        ["Twist", s.torsion],
+      ].map(
+        ([k, v]) =>
+          html`<dt key=${k + "t"}>${k} (kinetic energy)</dt>
+            <dd key=${k}>
+              <span class="bar pos share" style=${{ width: pct(/** @type {number} */ (v) * 0.6) }}></span> ${fmt(
+                /** @type {number} */ (v) * 100,
+                1,
+              )}
+              %
+            </dd>`,
+      )}
+    </dl>
+    <p class="hint">
+      Approximate for a mode that moves several degrees of freedom at once: its kinetic energy is split as for a deck
+      whose mass has radius of gyration B/2 (the case carries no mass distribution per degree of freedom;
+      docs/results.md). Modes that move one degree of freedom are attributed exactly.
+    </p>
+  </div>`;
 }
 
 /** The station of largest motion (heave, sway, twist × B/2 compared in m). @param {any} dm */
