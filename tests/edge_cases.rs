@@ -519,3 +519,56 @@ fn theodorsen_over_the_widest_wind_range_is_finite() {
     let a = analyse(&v);
     assert!(a.main.flutter.is_some());
 }
+
+/// Issue 14, found by fuzzing: a positive but tiny `wind.u_min` (1e-308,
+/// subnormal) made K = Bω/U and the roots p = K(δ + i) overflow to infinity,
+/// and the run ended with `no_convergence ... non-finite number`. Speeds are
+/// now at least 0.001 (in `wind.unit`): below that the case is an
+/// `invalid_input` naming the field and the range, and at that bound, with
+/// the widest deck and the highest frequency accepted, the run is finite.
+#[test]
+fn tiny_wind_speeds_are_rejected_and_the_lowest_accepted_one_computes() {
+    for f in [
+        "examples/flat-plate-section.json",
+        "examples/frame-deck-stages.json",
+        "examples/luling-like-profile.json",
+        "examples/quasi-steady-box.json",
+        "examples/suspension-bridge-parameters.json",
+        "examples/table3-box-luling.json",
+    ] {
+        for (u_min, unit) in [
+            (1e-308, "m/s"),
+            (1e-300, "km/h"),
+            (9.99e-4, "m/s"),
+            (0.0, "km/h"),
+        ] {
+            let mut v = load(f);
+            v["wind"]["u_min"] = json!(u_min);
+            v["wind"]["unit"] = json!(unit);
+            let e = parse_case(&v).expect_err(f);
+            let p = &e.problems[0];
+            assert_eq!(p.code, pkflutter::error::ErrorCode::InvalidInput, "{f}");
+            assert_eq!(p.path, "/wind/u_min", "{f}");
+            assert!(p.message.contains("from 0.001 to 100000"), "{}", p.message);
+        }
+        let mut v = load(f);
+        v["design_speed"] = json!(1e-308);
+        let e = parse_case(&v).expect_err(f);
+        assert_eq!(e.problems[0].path, "/design_speed", "{f}");
+        assert!(e.problems[0].message.contains("from 0.001 to 100000"));
+    }
+    // the extremes of the accepted ranges together: B = 10 000 m, 1 000 Hz,
+    // from 0.001 to 100 000 (K from about 6e10 down to 6e2)
+    for unit in ["m/s", "km/h"] {
+        let mut v = flat_plate();
+        v["deck_width"] = json!(1e4);
+        v["structure"]["section"]["modes"][0]["frequency_hz"] = json!(1000.0);
+        v["structure"]["section"]["modes"][1]["frequency_hz"] = json!(999.0);
+        v["wind"] = json!({"u_min": 0.001, "u_max": 1e5, "u_step": 5000, "unit": unit});
+        v["design_speed"] = json!(0.001);
+        for (method, v) in both_methods(&v) {
+            let a = analyse(&v);
+            assert!(a.margin.is_none_or(f64::is_finite), "{method} {unit}");
+        }
+    }
+}

@@ -4,7 +4,8 @@
 //! modes nor on the convention the derivative table is written in.
 //!
 //! Counts (cases per test) are in the constants below; together well over
-//! 10 000 cases, in a few seconds in release mode.
+//! 100 000 cases in release mode (about 45 s on 2 cores), 10 000 in a debug
+//! build.
 
 mod common;
 
@@ -18,7 +19,13 @@ use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use serde_json::{json, Map, Value};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 
-const MUTATED_CASES: u32 = 4000;
+/// 100 000 in the release run of the test command (about 45 s on 2 cores),
+/// fewer in a debug build.
+const MUTATED_CASES: u32 = if cfg!(debug_assertions) {
+    4000
+} else {
+    100_000
+};
 const CASE_TEXTS: u32 = 2000;
 const TABLE_TEXTS: u32 = 2500;
 const PERMUTATIONS: u32 = 800;
@@ -200,7 +207,17 @@ fn parse_and_analyse(v: &Value) -> Result<(), TestCaseError> {
             ANALYSED.fetch_add(1, Relaxed);
             match pkflutter::analyze_case(&c) {
                 Ok(a) => check_analysis(&a),
-                Err(e) => check_error(&e, false),
+                Err(e) => {
+                    // a valid case never ends in a non-finite number (issue
+                    // 14: u_min = 1e-308 did): its ranges must prevent it
+                    prop_assert!(
+                        e.problems
+                            .iter()
+                            .all(|p| p.code != ErrorCode::NoConvergence),
+                        "a valid case failed: {e}"
+                    );
+                    check_error(&e, false)
+                }
             }
         }
     }
@@ -293,6 +310,17 @@ fn mutation() -> impl Strategy<Value = Mutation> {
             Just(-1e300),
             Just(f64::MIN_POSITIVE),
             Just(1e-300),
+            Just(1e-308),
+            // the ends of every documented range (docs/case-format.md), and
+            // just beyond: speeds 0.001 to 1e5, frequencies 1e-4 to 1e3,
+            // masses 1e-6 (1e-12 generalized) to 1e15, widths 0.001 to 1e4,
+            // air 0.01 to 10, damping 0 to < 1, coefficients ±100, lag ±2,
+            // table and shape values ±1e6, angles ±90, bridge ranges
+            prop::sample::select(vec![
+                1e-3, 9.99e-4, 1e5, 1.0001e5, 1e-4, 9.99e-5, 1e3, 1.001e3, 1e-6, 1e-12, 1e15,
+                1.01e15, 1e4, 1e-2, 10.0, 0.999_999, 1.0, 100.0, -100.0, 2.0, -2.0, 1e6, -1e6,
+                90.0, -90.0, 0.25, 0.1, 1e7, 1e13, 400.0, 8.0, 48.0,
+            ]),
         ],
         0usize..64,
     )

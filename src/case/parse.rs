@@ -210,6 +210,18 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
             "design wind speed (in the unit of wind.unit)",
             Range::Positive,
         )
+        .and_then(|x| {
+            if (MIN_SPEED..=MAX_SPEED).contains(&x) {
+                Some(x)
+            } else {
+                p.push(
+                    ErrorCode::InvalidInput,
+                    "/design_speed",
+                    format!("design wind speed (in the unit of wind.unit) is {}, expected a positive speed from {MIN_SPEED} to {MAX_SPEED} (the same lowest speed as wind.u_min)", show(d)),
+                );
+                None
+            }
+        })
         .map(|x| x * wind.map_or(1.0, |w| w.unit.to_m_s())),
     };
     let stages = match top.get("stages") {
@@ -539,7 +551,7 @@ pub(crate) fn parse_wind(p: &mut Problems, v: &Value) -> Option<Wind> {
         }
     };
     let u = unit.as_str();
-    let speed = Range::Between(0.0, 1e5);
+    let speed = Range::Between(0.0, MAX_SPEED);
     let u_min = o.req_number(
         p,
         "u_min",
@@ -560,8 +572,8 @@ pub(crate) fn parse_wind(p: &mut Problems, v: &Value) -> Option<Wind> {
     );
     let (u_min, u_max, u_step) = (u_min?, u_max?, u_step?);
     let mut ok = true;
-    if u_min <= 0.0 {
-        p.push(ErrorCode::InvalidInput, "/wind/u_min", format!("lowest wind speed u_min is {u_min} {u}, expected a positive speed (at U = 0 there is no aerodynamic force to start the iteration; the paper uses a small U_low)"));
+    if u_min < MIN_SPEED {
+        p.push(ErrorCode::InvalidInput, "/wind/u_min", format!("lowest wind speed u_min is {} {u}, expected a positive speed from {MIN_SPEED} to {MAX_SPEED} {u} (at U = 0 there is no aerodynamic force to start the iteration, the paper uses a small U_low; slower winds do not matter to a bridge, and there the reduced frequency K = Bω/U grows beyond what the computation can represent)", Value::from(u_min)));
         ok = false;
     }
     if u_max <= u_min {
