@@ -15,6 +15,7 @@ export function chartPngBlob(fig) {
   c.width = src.width;
   c.height = src.height + titleH + legendH + 6 * dpr;
   const ctx = c.getContext("2d");
+  if (!ctx) throw new Error("this browser gives no 2D canvas to draw the PNG on");
   ctx.fillStyle = "#fff";
   ctx.fillRect(0, 0, c.width, c.height);
   ctx.fillStyle = "#111";
