@@ -5,15 +5,7 @@ import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { test } from "node:test";
 import { nativeCli } from "../../js/native-results.mjs";
-import { assertPlainJson, pk, readCase, smallCase, throwsPk } from "./helpers.mjs";
-
-const EXAMPLES = [
-  "examples/flat-plate-section.json",
-  "examples/frame-deck-stages.json",
-  "examples/luling-like-profile.json",
-  "examples/quasi-steady-box.json",
-  "examples/table3-box-luling.json",
-];
+import { EXAMPLES, assertPlainJson, pk, readCase, smallCase, throwsPk } from "./helpers.mjs";
 
 test("every mode has its onset; the critical mode's is the flutter point", () => {
   for (const file of EXAMPLES) {

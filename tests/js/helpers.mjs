@@ -3,7 +3,7 @@
 // `require("pkflutter")` loads it), the examples, and the check that a
 // thrown value has the documented error shape.
 import assert from "node:assert/strict";
-import { readFileSync } from "node:fs";
+import { readdirSync, readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { fileURLToPath } from "node:url";
 
@@ -23,6 +23,12 @@ export const CODES = [
   "no_convergence",
   "invalid_table",
 ];
+
+/** Every shipped example, as `examples/NAME.json` (a new one is picked up without editing a test). */
+export const EXAMPLES = readdirSync(new URL("../../examples/", import.meta.url))
+  .filter((f) => f.endsWith(".json"))
+  .sort()
+  .map((f) => `examples/${f}`);
 
 export function readCase(file) {
   return JSON.parse(readFileSync(new URL(`../../${file}`, import.meta.url), "utf8"));

@@ -3,15 +3,7 @@
 // core's flutter-mode CSV (`mechanismCsv`).
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { pk, readCase, throwsPk } from "./helpers.mjs";
-
-const EXAMPLES = [
-  "examples/flat-plate-section.json",
-  "examples/frame-deck-stages.json",
-  "examples/luling-like-profile.json",
-  "examples/quasi-steady-box.json",
-  "examples/table3-box-luling.json",
-];
+import { EXAMPLES, pk, readCase, throwsPk } from "./helpers.mjs";
 
 test("every flutter point carries its mechanism, and the works balance the damping", () => {
   for (const file of EXAMPLES) {
