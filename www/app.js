@@ -246,7 +246,7 @@ function wireWindow(store) {
 async function main() {
   const root = /** @type {HTMLElement} */ (document.getElementById("app"));
   const [examples] = await Promise.all([loadExampleList(), start()]);
-  const store = new Store({ validate: (c) => pk.validate(c) });
+  const store = new Store({ validate: (text) => pk.validate(text) });
   store.state.examples = examples;
   store.state.version = pk.version();
   const fromHash = caseFromHash();

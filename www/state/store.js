@@ -28,7 +28,7 @@ const HISTORY = 200;
  */
 
 export class Store {
-  /** @param {{validate: (c: any) => Problem[]}} deps */
+  /** @param {{validate: (caseText: string) => Problem[]}} deps the core's validate, given the case's JSON text */
   constructor({ validate }) {
     this.validate = validate;
     /** @type {State} */
@@ -116,7 +116,7 @@ export class Store {
 
   /** Apply a change to a copy of the case. @param {(c: any) => void} mutate */
   commit(mutate) {
-    const next = clone(this.state.case);
+    const next = JSON.parse(this.state.caseText); // a copy: the case is its text, parsed
     mutate(next);
     this.setCase(next, { keepLocal: true });
   }
@@ -152,7 +152,9 @@ export class Store {
 
   #revalidate() {
     try {
-      this.state.problems = this.validate(this.state.case);
+      // the text the store already holds: the package reads it as is, without
+      // serialising the case object again
+      this.state.problems = this.validate(this.state.caseText);
     } catch (e) {
       const err = /** @type {any} */ (e);
       this.state.problems = [{ code: err.code || "error", path: err.path || "", message: String(err.message || e) }];

@@ -1,7 +1,7 @@
 // The whole case as JSON text: edit and apply (Ctrl+Enter), or revert.
 // Text that is not a JSON object is not applied; the case stays as it was.
 
-import { html, useEffect, useRef, useState } from "../ui/html.js";
+import { html, useEffect, useMemo, useRef, useState } from "../ui/html.js";
 import { Messages, useStore } from "../ui/fields.js";
 import { useAnchor } from "../ui/messages.js";
 
@@ -15,7 +15,8 @@ export function JsonCard() {
   useEffect(() => {
     if (ref.current !== document.activeElement) setDraft(null);
   }, [caseText]);
-  const pretty = JSON.stringify(store.state.case, null, 2);
+  // once per case, not on every render of the page (a frame case is megabytes)
+  const pretty = useMemo(() => JSON.stringify(store.state.case, null, 2), [caseText]);
   // text that was not applied stays in the editor with its error (also across a reload)
   const local = store.state.local.get("");
   const shown = draft ?? (local && local.raw !== undefined ? local.raw : pretty);
