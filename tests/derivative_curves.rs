@@ -211,7 +211,7 @@ fn theodorsen_in_either_convention_and_quasi_steady_in_simiu_scanlan() {
     );
     let k = 2.0 * std::f64::consts::PI / 4.0;
     let c = |n: &str| q[n].as_f64().unwrap_or(0.0);
-    // method-notes §6: H1* = −(CL′ + CD)/K, A3* = CM′/K², P1* = −2CD/K
+    // docs/method.md §6: H1* = −(CL′ + CD)/K, A3* = CM′/K², P1* = −2CD/K
     for (name, want) in [
         ("H1", -(c("dcl_dalpha") + c("cd")) / k),
         ("A3", c("dcm_dalpha") / (k * k)),

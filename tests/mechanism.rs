@@ -151,7 +151,7 @@ fn single_uncoupled_torsion_mode_only_a2_works() {
 }
 
 /// An eigenvector computed independently: the oracle's flutter point
-/// (λ = 1/U quadratic eigenproblem swept in K, method-notes §7) and the
+/// (λ = 1/U quadratic eigenproblem swept in K, docs/method.md §7) and the
 /// null vector of its quadratic matrix.
 fn oracle_vector(rel: &str) -> (oracle::OraclePoint, Vec<Complex64>) {
     let c = case(rel);
@@ -219,7 +219,7 @@ fn theodorsen_flat_plate_matches_an_independent_eigenvector_and_closed_form_work
             );
 
             // the works in closed form (section, unit shapes, simiu-scanlan):
-            // W = π ½ρU² Im(q̂ᴴ f̂) with f̂ of method-notes §1
+            // W = π ½ρU² Im(q̂ᴴ f̂) with f̂ of docs/method.md §1
             let (u, k, b, rho) = (pt.velocity, pt.k, c.deck_width, c.air_density);
             let d = pkflutter::derivatives::theodorsen::derivatives(k);
             let q = std::f64::consts::PI * 0.5 * rho * u * u * k * k;

@@ -8,7 +8,7 @@ use pkflutter::structure::frame::member_axes;
 use serde_json::json;
 
 /// Scanlan's criterion and pK-F solve the same condition for one uncoupled
-/// mode (method-notes §5), so they agree to solver tolerance (refinement to
+/// mode (docs/method.md §5), so they agree to solver tolerance (refinement to
 /// 1e-9 relative in pK-F, 1e-10 in the criterion).
 #[test]
 fn scanlan_equals_pkf_on_single_uncoupled_mode() {
@@ -101,7 +101,7 @@ fn same_case_in_both_conventions_gives_same_flutter_speed() {
     }
 }
 
-/// Selberg's formula (method-notes §7) within 3 % on flat-plate sections.
+/// Selberg's formula (docs/method.md §7) within 3 % on flat-plate sections.
 #[test]
 fn selberg_within_three_percent_on_flat_plates() {
     for rel in [

@@ -1,4 +1,4 @@
-//! Validation of both solvers against the exact oracle (method-notes §7).
+//! Validation of both solvers against the exact oracle (docs/method.md §7).
 //!
 //! Tolerance 0.1 % in flutter speed and frequency, as the issue requires;
 //! in practice the agreement is near 1e-8, since pK-F, eigen and oracle

@@ -1,7 +1,7 @@
 //! Self-excited forces per unit span as 3×3 matrices on (h, p, α).
 //!
 //! With u = (h, p, α) (h down, p downwind, α nose-up) and f = (L, D, M), the
-//! `simiu-scanlan` forces of method-notes §1 read
+//! `simiu-scanlan` forces of docs/method.md §1 read
 //! f = ½ρU² (Cs u + (1/U) Cd u̇), where
 //!
 //! ```text

@@ -2,7 +2,7 @@
 //! comes from the evaluation the solver uses ([`Source::eval_reduced_velocity`]:
 //! the tables' linear inter- and extrapolation in U/(NB), as the paper's
 //! program LEAF, Namini et al. 1992 step 7; Theodorsen's flat plate;
-//! quasi-steady theory, method-notes §6), never from a copy of it.
+//! quasi-steady theory, docs/method.md §6), never from a copy of it.
 //!
 //! Only what the curves need is read, so that a case being edited can be
 //! plotted: `derivatives` and `derivative_convention`, and, only where they

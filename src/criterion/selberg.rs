@@ -1,5 +1,5 @@
 //! Selberg's empirical formula for the flutter speed of a flat-plate-like
-//! section, a sanity check (method-notes §7):
+//! section, a sanity check (docs/method.md §7):
 //! U_f ≈ 3.72·f_α·B·√( m·r·(1 − (f_h/f_α)²) / (ρB³) ), r = √(I/m),
 //! with B the full deck width.
 

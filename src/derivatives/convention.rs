@@ -1,4 +1,4 @@
-//! The two flutter-derivative conventions (method-notes §1).
+//! The two flutter-derivative conventions (docs/method.md §1).
 
 /// Reference force of a derivative table.
 ///

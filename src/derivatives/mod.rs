@@ -2,7 +2,7 @@
 //! flat plate, quasi-steady theory) and the two conventions they are quoted in.
 //!
 //! Internally every derivative is held in the `simiu-scanlan` convention
-//! (forces referenced to ½ρU²B, 18 derivatives; method-notes §1). Heave h and
+//! (forces referenced to ½ρU²B, 18 derivatives; docs/method.md §1). Heave h and
 //! lift L are positive downward, sway p and drag D positive downwind, twist α
 //! and moment M positive nose-up (Namini et al. 1992, Fig. 1 and eqs. 1-3).
 

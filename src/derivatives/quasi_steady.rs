@@ -1,5 +1,5 @@
 //! Quasi-steady flutter derivatives from static force coefficients
-//! (method-notes §6; Namini et al. 1992, eqs. 24-26 for the drag terms).
+//! (docs/method.md §6; Namini et al. 1992, eqs. 24-26 for the drag terms).
 
 use super::Values;
 

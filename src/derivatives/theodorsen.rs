@@ -1,5 +1,5 @@
 //! Theodorsen's thin flat plate (Theodorsen 1934), elastic axis at mid-chord,
-//! in the `simiu-scanlan` convention (method-notes §6).
+//! in the `simiu-scanlan` convention (docs/method.md §6).
 
 use super::Values;
 use std::f64::consts::PI;

@@ -1,7 +1,6 @@
 //! A second solver of the flutter equation (Namini et al. 1992, eq. 15): the
 //! quadratic eigenproblem in p at fixed reduced frequency K, iterated on
-//! K = Im p per mode (method-notes §4, "an eigenvalue form of the same
-//! equation").
+//! K = Im p per mode (docs/method.md §8).
 //!
 //! At speed U and fixed K the flutter matrix of eq. 15 is a matrix
 //! polynomial in p,

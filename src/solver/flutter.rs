@@ -17,7 +17,7 @@ pub fn frequency_hz(sys: &FlutterSystem, u: f64, p: Complex64) -> f64 {
     u / sys.b * p.im / (2.0 * std::f64::consts::PI)
 }
 
-/// Damping ratio ζ = −δ/√(1+δ²) (method-notes §3).
+/// Damping ratio ζ = −δ/√(1+δ²) (docs/method.md §3).
 pub fn damping_ratio(p: Complex64) -> f64 {
     let d = delta(p);
     -d / (1.0 + d * d).sqrt()

@@ -3,7 +3,7 @@
 //! - [`pkf`]: the paper's determinant iteration (steps 1-15, eqs. 19-23).
 //! - [`eigen`]: a second solver, the quadratic eigenproblem in p at fixed K
 //!   with a per-mode iteration on K; modes tracked by continuity and shape.
-//! - [`oracle`]: an exact, slow reference for tests (method-notes §7).
+//! - [`oracle`]: an exact, slow reference for tests (docs/method.md §7).
 //!
 //! [`sweep`] steps the wind speed and [`flutter`] locates and refines the
 //! crossing δ = 0.

@@ -1,4 +1,4 @@
-//! The exact, slow, independent flutter oracle of method-notes §7: the
+//! The exact, slow, independent flutter oracle of docs/method.md §7: the
 //! reference the tests hold the pK-F sweep ([`super::pkf`], [`super::sweep`],
 //! [`super::flutter`]) and the eigen solver ([`super::eigen`]) against.
 //!
@@ -571,7 +571,7 @@ mod tests {
 
     #[test]
     fn scanlan_box_three_modes_agree_with_pkf_and_eigen() {
-        // method-notes §6 box-girder table (namini1992 values doubled to
+        // docs/method.md §6 box-girder table (namini1992 values doubled to
         // simiu-scanlan), bending + sway + torsion with Luling-like
         // frequencies; masses are illustrative
         let vr = [2.0, 4.0, 6.0, 8.0, 10.0, 12.0];

@@ -1,6 +1,6 @@
 //! Dense complex eigenvalue routines for the quadratic eigenproblem
 //! (λ² A2 + λ A1 + A0) x = 0 of the flutter equation (Namini et al. 1992,
-//! eq. 15 read as an eigenproblem in p; method-notes §4 and §7).
+//! eq. 15 read as an eigenproblem in p; docs/method.md §8).
 //!
 //! The quadratic problem is linearised to the 2m×2m companion matrix
 //!
