@@ -121,6 +121,85 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+/// The problems found so far while reading one input (a case, a derivative
+/// table as JSON or as pasted text, mode shapes): every reader collects all
+/// of them, so that one answer lists them together.
+///
+/// [`Problems::default`] keeps every problem. [`Problems::capped`] keeps the
+/// first `limit` (a pasted text can hold thousands of bad cells) and counts
+/// the rest: [`Problems::into_error`] then ends the list with a problem that
+/// says how many there were in all.
+#[derive(Debug)]
+pub struct Problems {
+    /// The problems kept, in the order found.
+    pub list: Vec<Problem>,
+    /// How many were pushed (kept or not).
+    total: usize,
+    limit: usize,
+    /// Code and subject of the closing "N problems in all" entry.
+    summary: (ErrorCode, &'static str),
+}
+
+impl Default for Problems {
+    fn default() -> Self {
+        Problems {
+            list: Vec::new(),
+            total: 0,
+            limit: usize::MAX,
+            summary: (ErrorCode::InvalidInput, "the input"),
+        }
+    }
+}
+
+impl Problems {
+    /// A collector that lists at most `limit` (≥ 2) problems; the closing
+    /// entry has `code` and names `subject` ("the table").
+    pub fn capped(limit: usize, code: ErrorCode, subject: &'static str) -> Self {
+        Problems {
+            limit,
+            summary: (code, subject),
+            ..Problems::default()
+        }
+    }
+
+    pub fn push(&mut self, code: ErrorCode, path: impl Into<String>, message: impl Into<String>) {
+        self.total += 1;
+        if self.list.len() < self.limit {
+            self.list.push(Problem::new(code, path, message));
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.total == 0
+    }
+
+    /// How many problems were pushed, listed or not.
+    pub fn total(&self) -> usize {
+        self.total
+    }
+
+    /// The error listing the problems; past the limit, the first `limit − 1`
+    /// and a last entry saying how many there were.
+    pub fn into_error(mut self) -> Error {
+        if self.total > self.list.len() {
+            self.list.truncate(self.limit - 1);
+            let shown = self.list.len();
+            let (code, subject) = self.summary;
+            self.list.push(Problem::new(
+                code,
+                "",
+                format!(
+                    "{} problems in {subject} in all; only the first {shown} are listed",
+                    self.total
+                ),
+            ));
+        }
+        Error {
+            problems: self.list,
+        }
+    }
+}
+
 /// Escape one JSON-pointer reference token (RFC 6901: `~` → `~0`, `/` → `~1`).
 pub fn escape_token(token: &str) -> std::borrow::Cow<'_, str> {
     if token.contains(['~', '/']) {

@@ -10,8 +10,9 @@
 //! frequencies, for the reduced velocities the wind range reaches. Problems
 //! elsewhere in the case are ignored.
 
-use crate::case::parse::{parse_convention, parse_set, parse_wind, DECK_WIDTH_M};
-use crate::case::parse_structure::FREQUENCY_HZ;
+use crate::case::parse_sets::{parse_convention, parse_set};
+use crate::case::parse_wind::parse_wind;
+use crate::case::ranges::{DECK_WIDTH_M, FREQUENCY_HZ};
 use crate::case::reader::{number, number_array, show, type_name, Problems, Range};
 use crate::derivatives::{Convention, Source, NAMES};
 use crate::error::{join, Error, ErrorCode};
@@ -270,7 +271,7 @@ fn bridge_frequencies(top: &Map<String, Value>, bridge: &Value) -> Option<Vec<f6
         .keys()
         .cloned()
         .collect();
-    let set_names = crate::case::parse::SetNames { names: &names };
+    let set_names = crate::case::set_names::SetNames { names: &names };
     let b = crate::case::parse_bridge::read(&mut scratch, bridge, "", &set_names)?;
     let modes = b.modes().ok()?;
     Some(modes.modes.iter().map(|m| m.frequency_hz).collect())

@@ -8,8 +8,8 @@ pub mod derivative_curves;
 pub mod frame_import;
 pub mod text;
 
-use crate::case::parse::parse_table;
 use crate::case::parse_case;
+use crate::case::parse_table::parse_table;
 use crate::case::reader::{number_array, Problems, Range};
 use crate::criterion::scanlan::{self, Outcome};
 use crate::derivatives::{theodorsen, Convention, NAMES};
@@ -131,8 +131,8 @@ pub fn scanlan_criterion(v: &Value) -> Result<Value, Error> {
 /// (`pkflutter --modes`, JS `bridgeModes`). An error when no structure is a
 /// `suspension_bridge`.
 pub fn bridge_modes(v: &Value) -> Result<Value, Error> {
-    use crate::case::parse::SetNames;
     use crate::case::parse_bridge::read;
+    use crate::case::set_names::SetNames;
     let case = parse_case(v)?;
     let mut out = v.clone();
     let mut any = false;

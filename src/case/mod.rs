@@ -6,8 +6,18 @@
 
 pub mod parse;
 pub mod parse_bridge;
+pub mod parse_frame;
+pub mod parse_modal;
+pub mod parse_modes;
+pub mod parse_section;
+pub mod parse_sets;
 pub mod parse_structure;
+pub mod parse_table;
+pub mod parse_wind;
+pub mod ranges;
 pub mod reader;
+pub mod set_names;
+pub mod structure_checks;
 
 use crate::derivatives::{Convention, Source};
 use crate::solver::Method;
@@ -22,7 +32,7 @@ pub mod limits {
     pub const MAX_STATIONS: usize = 100_000;
     pub const MAX_MEMBERS: usize = 100_000;
     pub const MAX_NODES: usize = 100_000;
-    pub const MAX_TABLE_ROWS: usize = 1_000;
+    pub const MAX_TABLE_ROWS: usize = crate::derivatives::table_rules::MAX_ROWS;
     pub const MAX_SETS: usize = 64;
     pub const MAX_ANGLES: usize = 64;
     pub const MAX_STAGES: usize = 32;

@@ -3,9 +3,9 @@
 //! structure ([`crate::structure::suspension`]).
 
 use super::limits::MAX_MODES;
-use super::parse::SetNames;
-use super::parse_structure::FREQUENCY_HZ;
+use super::ranges::FREQUENCY_HZ;
 use super::reader::{show, Obj, Problems, Range};
+use super::set_names::SetNames;
 use super::Modal;
 use crate::error::ErrorCode;
 use crate::structure::suspension::{Bridge, BridgeModes, Family};

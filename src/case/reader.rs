@@ -1,27 +1,16 @@
 //! A small JSON reader that remembers where it is (JSON pointer) and collects
 //! every problem it meets, so that `validate` can list them all at once.
 
-use crate::error::{join, ErrorCode, Problem};
+use crate::error::{join, ErrorCode};
 use serde_json::{Map, Value};
 
 /// Largest magnitude accepted for any physical number. Beyond it a value is
 /// almost surely a paste error and would overflow squared terms.
 pub const MAX_MAGNITUDE: f64 = 1e15;
 
-/// The problems found so far.
-#[derive(Debug, Default)]
-pub struct Problems {
-    pub list: Vec<Problem>,
-}
-
-impl Problems {
-    pub fn push(&mut self, code: ErrorCode, path: impl Into<String>, message: impl Into<String>) {
-        self.list.push(Problem::new(code, path, message));
-    }
-    pub fn is_empty(&self) -> bool {
-        self.list.is_empty()
-    }
-}
+/// The collector every reader of the crate shares (also the pasted-text
+/// readers of [`crate::io`]).
+pub use crate::error::Problems;
 
 /// Short printable form of a JSON value for messages.
 pub fn show(v: &Value) -> String {
@@ -149,7 +138,7 @@ pub fn number_array(
         );
         return None;
     };
-    let before = p.list.len();
+    let before = p.total();
     // the element's path and description are built only for a message: this
     // loop reads every number of a mode shape
     let out: Vec<f64> = items
@@ -160,7 +149,7 @@ pub fn number_array(
             None => number(p, x, &join(path, i), &format!("{what}[{i}]"), range).unwrap_or(0.0),
         })
         .collect();
-    (p.list.len() == before).then_some(out)
+    (p.total() == before).then_some(out)
 }
 
 /// `v` as a number if it is one and within `range` ([`number`] without the

@@ -9,6 +9,7 @@
 pub mod convention;
 pub mod quasi_steady;
 pub mod table;
+pub mod table_rules;
 pub mod theodorsen;
 
 pub use convention::Convention;

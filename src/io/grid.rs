@@ -6,7 +6,7 @@
 //! documentation (sections *Lines*, *Delimiter*, *Rows* and *Numbers*); what
 //! the header means is the caller's.
 
-use crate::error::{Error, ErrorCode, Problem};
+use crate::error::{Error, ErrorCode, Problems};
 
 /// Most problems listed in one [`Error`]; if there are more, the last entry
 /// says how many there were in total.
@@ -151,42 +151,10 @@ pub struct Row {
     pub cells: Vec<String>,
 }
 
-/// Problems collected so far, and how many there were in all.
-#[derive(Default)]
-pub struct Problems {
-    list: Vec<Problem>,
-    /// How many problems were pushed (listed or not).
-    pub total: usize,
-}
-
-impl Problems {
-    /// Add an `invalid_table` problem.
-    pub fn push(&mut self, path: String, message: String) {
-        self.total += 1;
-        if self.list.len() < MAX_PROBLEMS {
-            self.list
-                .push(Problem::new(ErrorCode::InvalidTable, path, message));
-        }
-    }
-
-    /// The error listing the problems (at most [`MAX_PROBLEMS`]).
-    pub fn into_error(mut self) -> Error {
-        if self.total > self.list.len() {
-            self.list.truncate(MAX_PROBLEMS - 1);
-            let shown = self.list.len();
-            self.list.push(Problem::new(
-                ErrorCode::InvalidTable,
-                "",
-                format!(
-                    "{} problems in the table in all; only the first {shown} are listed",
-                    self.total
-                ),
-            ));
-        }
-        Error {
-            problems: self.list,
-        }
-    }
+/// A collector for the problems of one pasted text: `invalid_table`
+/// problems, at most [`MAX_PROBLEMS`] listed.
+pub fn problems() -> Problems {
+    Problems::capped(MAX_PROBLEMS, ErrorCode::InvalidTable, "the table")
 }
 
 /// How numbers are written in this table.

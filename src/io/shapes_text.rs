@@ -26,7 +26,7 @@
 //! `/rows/{r}`, `/rows/{r}/{c}`, `/rows` and `""` (the whole text), as for
 //! derivative tables; messages name the line.
 
-use super::grid::{self, parse_number, Problems};
+use super::grid::{self, parse_number};
 use crate::error::{join, Error, ErrorCode};
 use serde_json::{Map, Value};
 
@@ -158,10 +158,11 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
     let line = grid.header_line;
     let format = grid.number_format(decimal_comma)?;
     let header = &grid.header;
-    let mut problems = Problems::default();
+    let mut problems = grid::problems();
     if !is_station_heading(&header[0]) {
         problems.push(
-            "/header/0".into(),
+ErrorCode::InvalidTable,
+            "/header/0",
             format!(
                 "line {line}: the first column must be the station x (m), headed \"x\"; found \"{}\"",
                 header[0]
@@ -175,6 +176,7 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
         let path = join("/header", c);
         let Some((name, component)) = mode_column(heading) else {
             problems.push(
+ErrorCode::InvalidTable,
                 path,
                 format!(
                     "line {line}, column {}: \"{heading}\" is not \"mode:heave\", \"mode:sway\" or \"mode:torsion\"",
@@ -195,6 +197,7 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
         };
         if modes[m].components.iter().any(|(k, _)| *k == component) {
             problems.push(
+                ErrorCode::InvalidTable,
                 path,
                 format!(
                     "line {line}: \"{name}:{}\" appears twice (column {})",
@@ -207,7 +210,7 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
         modes[m].components.push((component, Vec::new()));
         columns.push((m, modes[m].components.len() - 1));
     }
-    if problems.total > 0 {
+    if !problems.is_empty() {
         return Err(problems.into_error());
     }
     if modes.is_empty() {
@@ -223,6 +226,7 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
         let row_path = join("/rows", r);
         if row.cells.len() != ncols {
             problems.push(
+ErrorCode::InvalidTable,
                 row_path,
                 format!(
                     "line {}: {} cells but the header (line {line}) has {ncols} columns; every row needs one value per column",
@@ -237,6 +241,7 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
                 Ok(x) => x,
                 Err(why) => {
                     problems.push(
+                        ErrorCode::InvalidTable,
                         join(&row_path, c),
                         format!("line {}, column \"{}\": {why}", row.line, header[c]),
                     );
@@ -247,6 +252,7 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
                 if let Some(&before) = stations.last() {
                     if x <= before {
                         problems.push(
+ErrorCode::InvalidTable,
                             join(&row_path, 0),
                             format!(
                                 "line {}: station x = {x} is not greater than {before} before it; stations must increase strictly",
@@ -264,14 +270,15 @@ pub fn parse_shapes(text: &str, decimal_comma: Option<bool>) -> Result<ParsedSha
     }
     if grid.rows.len() < 2 {
         problems.push(
-            "/rows".into(),
+            ErrorCode::InvalidTable,
+            "/rows",
             format!(
                 "{} station row(s) after the header (line {line}); at least 2 are needed",
                 grid.rows.len()
             ),
         );
     }
-    if problems.total > 0 {
+    if !problems.is_empty() {
         return Err(problems.into_error());
     }
     Ok(ParsedShapes {

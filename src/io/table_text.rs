@@ -45,7 +45,8 @@
 //!   delimiters) are ignored; an empty cell within the columns, or a row with
 //!   fewer or more cells, is an error. At least two data rows are needed.
 //!   The reduced velocity must be positive and strictly increasing down the
-//!   table (no duplicates).
+//!   table (no duplicates); at most 1 000 rows. These are the rules of every
+//!   derivative table, JSON or text ([`crate::derivatives::table_rules`]).
 //! * **Numbers.** Decimal numbers with an optional sign (`+`, `-` or the
 //!   Unicode minus `−`) and exponent (`1e-3`, `2.5E+2`). NaN and infinities
 //!   are rejected. *Decimal comma* (`0,25`): with tab, semicolon or space
@@ -57,7 +58,8 @@
 //!
 //! # Errors
 //!
-//! Every problem has code [`ErrorCode::InvalidTable`] and a JSON-pointer-like
+//! Every problem has code [`ErrorCode::InvalidTable`] (more than 1 000 rows:
+//! [`ErrorCode::TooLarge`], as in the case format) and a JSON-pointer-like
 //! `path`: `/header/{c}` for a header cell (0-based column index c),
 //! `/header` for the header as a whole, `/rows/{r}` for a data row and
 //! `/rows/{r}/{c}` for a cell (0-based data-row index r, counting only data
@@ -71,8 +73,10 @@
 
 use serde_json::{Map, Value};
 
-use super::grid::{self, parse_number, Problems};
+use super::grid::{self, parse_number};
 use crate::derivatives::index_of;
+use crate::derivatives::table_rules::{self, Order, RowCount};
+use crate::error::Problems;
 use crate::error::{join, Error, ErrorCode};
 
 pub use super::grid::MAX_PROBLEMS;
@@ -224,9 +228,9 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
         ));
     }
 
-    let mut problems = Problems::default();
+    let mut problems = grid::problems();
     let names = read_header(&header, header_line, &mut problems);
-    if problems.total > 0 {
+    if !problems.is_empty() {
         return Err(problems.into_error());
     }
     let vr_col = names
@@ -238,13 +242,36 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
     let warnings = grid.warnings(&format);
     let decimal_comma = format.decimal_comma;
 
-    // Cells.
+    // Cells: every one read first, then the reduced velocities checked by
+    // the rules every table obeys; problems are listed row by row, cell by
+    // cell.
+    let parsed: Vec<Option<Vec<Result<f64, String>>>> = rows
+        .iter()
+        .map(|row| {
+            (row.cells.len() == ncols)
+                .then(|| row.cells.iter().map(|c| parse_number(c, &format)).collect())
+        })
+        .collect();
+    // the reduced velocities read, with their row
+    let (vr_rows, vr_values): (Vec<usize>, Vec<f64>) = parsed
+        .iter()
+        .enumerate()
+        .filter_map(|(r, cells)| match cells.as_ref()?[vr_col] {
+            Ok(v) => Some((r, v)),
+            Err(_) => None,
+        })
+        .unzip();
+    let mut vr_fault: Vec<Option<(Order, usize)>> = vec![None; rows.len()];
+    for (i, fault) in table_rules::reduced_velocity_faults(&vr_values) {
+        // (the row before is the one of the value before)
+        vr_fault[vr_rows[i]] = Some((fault, i.saturating_sub(1)));
+    }
     let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(rows.len()); ncols];
-    let mut previous_vr: Option<(f64, usize, String)> = None;
-    for (r, row) in rows.iter().enumerate() {
+    for (r, (row, cells)) in rows.iter().zip(&parsed).enumerate() {
         let row_path = join("/rows", r);
-        if row.cells.len() != ncols {
+        let Some(cells) = cells else {
             problems.push(
+                ErrorCode::InvalidTable,
                 row_path,
                 format!(
                     "line {}: the row has {} cell{} but the header (line {header_line}) has {} \
@@ -257,14 +284,14 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
                 ),
             );
             continue;
-        }
-        for (c, cell) in row.cells.iter().enumerate() {
+        };
+        for (c, (cell, value)) in row.cells.iter().zip(cells).enumerate() {
             let path = join(&row_path, c);
             let at = format!("line {}, column \"{}\"", row.line, header[c]);
-            let v = match parse_number(cell, &format) {
-                Ok(v) => v,
+            let v = match value {
+                Ok(v) => *v,
                 Err(why) => {
-                    problems.push(path, format!("{at}: {why}"));
+                    problems.push(ErrorCode::InvalidTable, path, format!("{at}: {why}"));
                     continue;
                 }
             };
@@ -272,47 +299,53 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
             if c != vr_col {
                 continue;
             }
-            if v <= 0.0 {
-                problems.push(
-                    path,
-                    format!("{at}: reduced velocity \"{cell}\" must be positive"),
-                );
-            } else if let Some((pv, pline, ptext)) = &previous_vr {
-                if v == *pv {
-                    problems.push(
-                        path,
-                        format!(
-                            "{at}: reduced velocity \"{cell}\" repeats the value \"{ptext}\" of \
-                             line {pline}; reduced velocities must increase strictly from row to \
-                             row (no duplicates)"
-                        ),
-                    );
-                } else if v < *pv {
-                    problems.push(
-                        path,
-                        format!(
-                            "{at}: reduced velocity \"{cell}\" is less than \"{ptext}\" on line \
-                             {pline}; reduced velocities must increase strictly from row to row \
-                             (sort the table by reduced velocity)"
-                        ),
-                    );
+            let Some((fault, before)) = vr_fault[r] else {
+                continue;
+            };
+            let prev = &rows[vr_rows[before]];
+            let (pline, ptext) = (prev.line, &prev.cells[vr_col]);
+            let message = match fault {
+                Order::NotPositive => {
+                    format!("{at}: reduced velocity \"{cell}\" must be positive")
                 }
-            }
-            previous_vr = Some((v, row.line, cell.clone()));
+                Order::Repeats => format!(
+                    "{at}: reduced velocity \"{cell}\" repeats the value \"{ptext}\" of \
+                     line {pline}; reduced velocities must increase strictly from row to \
+                     row (no duplicates)"
+                ),
+                Order::Decreases => format!(
+                    "{at}: reduced velocity \"{cell}\" is less than \"{ptext}\" on line \
+                     {pline}; reduced velocities must increase strictly from row to row \
+                     (sort the table by reduced velocity)"
+                ),
+            };
+            problems.push(ErrorCode::InvalidTable, path, message);
         }
     }
-    if rows.len() < 2 {
-        problems.push(
-            "/rows".to_string(),
+    match table_rules::row_count(rows.len()) {
+        Some(RowCount::TooFew) => problems.push(
+            ErrorCode::InvalidTable,
+            "/rows",
             format!(
                 "the table has {} data row{} after the header (line {header_line}); at least 2 \
                  are needed",
                 rows.len(),
                 if rows.len() == 1 { "" } else { "s" }
             ),
-        );
+        ),
+        Some(RowCount::TooMany) => problems.push(
+            ErrorCode::TooLarge,
+            "/rows",
+            format!(
+                "the table has {} data rows after the header (line {header_line}); at most {} \
+                 are accepted",
+                rows.len(),
+                table_rules::MAX_ROWS
+            ),
+        ),
+        None => {}
     }
-    if problems.total > 0 {
+    if !problems.is_empty() {
         return Err(problems.into_error());
     }
 
@@ -343,6 +376,7 @@ fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -
         let number = c + 1;
         let name = if h.is_empty() {
             problems.push(
+                ErrorCode::InvalidTable,
                 path,
                 format!(
                     "line {header_line}, column {number}: the header cell is empty; every \
@@ -358,6 +392,7 @@ fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -
                     name.clone()
                 };
                 problems.push(
+                    ErrorCode::InvalidTable,
                     path,
                     format!(
                         "line {header_line}, column {number} \"{h}\" repeats column {} \"{}\" \
@@ -372,6 +407,7 @@ fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -
             }
         } else {
             problems.push(
+                ErrorCode::InvalidTable,
                 path,
                 format!(
                     "line {header_line}, column {number} \"{h}\" is not a known column name; \
@@ -382,9 +418,10 @@ fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -
         };
         names.push(name);
     }
-    let header_ok = problems.total == 0;
+    let header_ok = problems.is_empty();
     if !names.iter().any(|n| n == REDUCED_VELOCITY) {
         problems.push(
+            ErrorCode::InvalidTable,
             "/header".to_string(),
             format!(
                 "line {header_line}: the header has no reduced-velocity column; name one U/NB, \
@@ -394,6 +431,7 @@ fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -
     }
     if header_ok && !names.iter().any(|n| !n.is_empty() && n != REDUCED_VELOCITY) {
         problems.push(
+            ErrorCode::InvalidTable,
             "/header".to_string(),
             format!(
                 "line {header_line}: the header has no derivative column; add at least one of \

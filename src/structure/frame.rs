@@ -35,6 +35,18 @@ pub fn member_axes(a: [f64; 3], b: [f64; 3]) -> [[f64; 3]; 3] {
     [x, y, z]
 }
 
+/// Length of the member from `a` to `b`, m.
+pub fn member_length(a: [f64; 3], b: [f64; 3]) -> f64 {
+    norm([b[0] - a[0], b[1] - a[1], b[2] - a[2]])
+}
+
+/// Length of the member's projection on the horizontal plane (x, z), m:
+/// zero for a vertical member, which carries no deck loads.
+pub fn horizontal_length(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let (dx, dz) = (b[0] - a[0], b[2] - a[2]);
+    (dx * dx + dz * dz).sqrt()
+}
+
 fn norm(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
@@ -64,7 +76,7 @@ pub fn build(f: &Frame, set_override: Option<usize>) -> (Vec<ModeProps>, Vec<Aer
     for mem in &f.members {
         let (a, b) = (f.nodes[mem.i], f.nodes[mem.j]);
         let t = member_axes(a, b);
-        let half = 0.5 * norm([b[0] - a[0], b[1] - a[1], b[2] - a[2]]);
+        let half = 0.5 * member_length(a, b);
         let grp = g.group(mem.set, mem.width);
         for node in [mem.i, mem.j] {
             for (k, fm) in f.modes.iter().enumerate() {

@@ -3,6 +3,7 @@
 //! behind the generalized aerodynamic matrices (step 2).
 
 pub mod frame;
+pub mod mass;
 pub mod modal;
 pub mod section;
 pub mod suspension;

@@ -32,10 +32,10 @@ pub mod band;
 pub mod document;
 pub mod eigen;
 pub mod element;
+pub mod equivalent_modal;
 pub mod line;
 pub mod subspace;
 
-use crate::case::{Modal, ModalMode, ModeHeader};
 use line::{Field, LineModel};
 
 /// The parameters of `suspension_bridge` (SI units; see
@@ -295,36 +295,6 @@ pub fn family_modes(
 }
 
 impl BridgeModes {
-    /// The equivalent modal model, with derivative set `set` and deck width
-    /// `width` on every interval.
-    pub fn modal(&self, set: usize, width: f64, damping_ratio: f64) -> Modal {
-        let n = self.stations.len();
-        Modal {
-            stations: self.stations.clone(),
-            interval_sets: vec![set; n - 1],
-            interval_widths: vec![width; n - 1],
-            modes: self
-                .modes
-                .iter()
-                .map(|bm| {
-                    let mut shape = vec![[0.0; 3]; n];
-                    for (k, v) in bm.shape.iter().enumerate() {
-                        shape[k][bm.family.dof()] = *v;
-                    }
-                    ModalMode {
-                        header: ModeHeader {
-                            name: bm.name.clone(),
-                            frequency_hz: bm.frequency_hz,
-                            damping_ratio,
-                        },
-                        generalized_mass: bm.generalized_mass,
-                        shape,
-                    }
-                })
-                .collect(),
-        }
-    }
-
     /// Key of a family's shape in a modal mode (`heave`, `sway`, `torsion`).
     pub fn shape_key(family: Family) -> &'static str {
         ["heave", "sway", "torsion"][family.dof()]
