@@ -4,7 +4,7 @@
 
 use super::limits::{MAX_MEMBERS, MAX_NODES};
 use super::parse_modes::{mode_list, parse_header};
-use super::ranges::MAX_MAG;
+use super::ranges::{DECK_WIDTH_M, MAX_MAG};
 use super::reader::{number_array, show, type_name, Obj, Problems, Range};
 use super::set_names::SetNames;
 use super::structure_checks::{check_member_geometry, check_portions, check_unique_names};
@@ -218,7 +218,7 @@ fn parse_member(
         p,
         "width",
         "member deck width in m",
-        Range::Between(1e-3, 1e4),
+        DECK_WIDTH_M,
         deck_width,
     );
     let set = match mo.get("derivatives") {

@@ -5,7 +5,7 @@
 
 use super::limits::MAX_STATIONS;
 use super::parse_modes::{mode_list, parse_header};
-use super::ranges::MAX_MAG;
+use super::ranges::{DECK_WIDTH_M, MAX_MAG};
 use super::reader::{number, number_array, show, type_name, Obj, Problems, Range};
 use super::set_names::SetNames;
 use super::structure_checks::{check_increasing_stations, check_portions, check_unique_names};
@@ -60,7 +60,7 @@ pub fn parse_modal(
         p,
         "width",
         "deck width of this model in m",
-        Range::Between(1e-3, 1e4),
+        DECK_WIDTH_M,
         deck_width,
     );
     let intervals = n - 1;
@@ -292,7 +292,7 @@ fn parse_segments(
             p,
             "width",
             "deck width of the segment in m",
-            Range::Between(1e-3, 1e4),
+            DECK_WIDTH_M,
             default_width,
         );
         let (Some(from), Some(to), Some(set), Some(width)) = (from, to, set, width) else {

@@ -1037,4 +1037,25 @@ mod tests {
             .to_string()
             .starts_with("invalid_table at /rows/1/0: line 3"));
     }
+
+    /// The rows obey the rules of every derivative table, those of the case
+    /// format's JSON tables too: at most 1 000 rows.
+    #[test]
+    fn more_rows_than_a_case_accepts_are_too_large() {
+        let table = |rows: usize| {
+            let mut text = String::from("U/NB\tH1\n");
+            for i in 1..=rows {
+                text.push_str(&format!("{i}\t-0.5\n"));
+            }
+            text
+        };
+        let max = crate::derivatives::table_rules::MAX_ROWS;
+        let ok = parse_table(&table(max), &TableTextOptions::default()).unwrap();
+        assert_eq!(ok.reduced_velocity.len(), max);
+        let e = parse_err(&table(max + 1));
+        assert_eq!(e.problems.len(), 1, "{e}");
+        assert_eq!(e.problems[0].code, ErrorCode::TooLarge);
+        assert_eq!(e.problems[0].path, "/rows");
+        has(&e.problems[0], &["1001 data rows", "at most 1000"]);
+    }
 }
