@@ -176,7 +176,10 @@ fn oracle_vector(rel: &str) -> (oracle::OraclePoint, Vec<Complex64>) {
         a0[i * m + i] -= kb * kb * md.generalized_mass;
     }
     let lambda = Complex64::new(1.0 / pt.velocity, 0.0);
-    (pt, qep::quadratic_eigenvector(&a2, &a1, &a0, m, lambda))
+    (
+        pt,
+        qep::quadratic_eigenvector(&a2, &a1, &a0, m, lambda).unwrap(),
+    )
 }
 
 fn participation_vector(m: &Mechanism) -> Vec<Complex64> {

@@ -92,10 +92,10 @@ pub fn polish(sys: &FlutterSystem, u0: f64, k0: f64) -> (f64, f64) {
 /// component is 1 with phase 0.
 pub fn eigenvector(sys: &FlutterSystem, u: f64, k: f64) -> Vec<Complex64> {
     let m = sys.m();
-    let mut f = flutter_matrix(sys, u, k);
-    let mut v = null_vector(&mut f, m);
+    let f = flutter_matrix(sys, u, k);
     // degenerate matrices only (never seen on a converged flutter point):
     // keep the result finite rather than fail the whole analysis
+    let mut v = null_vector(&f, m).unwrap_or_else(|_| vec![Complex64::new(0.0, 0.0); m]);
     for z in v.iter_mut() {
         if !(z.re.is_finite() && z.im.is_finite()) {
             *z = Complex64::new(0.0, 0.0);

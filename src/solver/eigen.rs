@@ -125,7 +125,8 @@ impl EigenSolver {
             // natural frequency, which start from the same guess (eqs. 22-23).
             let near = order.iter().filter(|(d, _)| *d <= 0.5 * target.norm());
             let own = |r: Complex64| {
-                quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r)[mode].norm()
+                quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r)
+                    .map_or(0.0, |x| x[mode].norm())
             };
             return near
                 .map(|&(_, r)| (own(r), r))
@@ -135,9 +136,11 @@ impl EigenSolver {
         if d2 > self.ambiguity_ratio * d1 {
             return r1;
         }
-        let x1 = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r1);
-        let x2 = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r2);
-        if mac(&x2, shape) > mac(&x1, shape) {
+        let shape_mac = |r: Complex64| {
+            quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r)
+                .map_or(0.0, |x| mac(&x, shape))
+        };
+        if shape_mac(r2) > shape_mac(r1) {
             r2
         } else {
             r1
@@ -176,7 +179,8 @@ impl PointSolver for EigenSolver {
             }
             let g = p.im - k;
             if g.abs() <= self.tol * p.im {
-                let x = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, p);
+                let x = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, p)
+                    .map_err(|_| PointFailure::NoConvergence { iterations: it })?;
                 self.vectors[mode] = Some(x);
                 return Ok(p);
             }
