@@ -3,7 +3,8 @@
 //! - [`pkf`]: the paper's determinant iteration (steps 1-15, eqs. 19-23).
 //! - [`eigen`]: a second solver, the quadratic eigenproblem in p at fixed K
 //!   with a per-mode iteration on K; modes tracked by continuity and shape.
-//! - [`oracle`]: an exact, slow reference for tests (method-notes §7).
+//! - `oracle`: an exact, slow reference for tests (method-notes §7), built
+//!   only with the `oracle` feature (tests and benches turn it on).
 //!
 //! [`sweep`] steps the wind speed and [`flutter`] locates and refines the
 //! crossing δ = 0.
@@ -11,6 +12,7 @@
 pub mod determinant;
 pub mod eigen;
 pub mod flutter;
+#[cfg(feature = "oracle")]
 pub mod oracle;
 pub mod pkf;
 pub mod qep;
