@@ -19,9 +19,20 @@
 //!
 //! The library replaced a hand-written balancing, Householder-Hessenberg and
 //! single-shift complex QR (and two LUs, a complete-pivoting null vector and
-//! inverse iteration); the flutter results agree with it to round-off
-//! (tests/validation.rs, tests/reference.rs) and the speed of the eigen
-//! solver is recorded in BENCHMARKS.md ("eigen solver").
+//! inverse iteration). Flutter speeds and frequencies of the eigen solver
+//! moved by ≤ 1e-14 relative on every example and validation case, and
+//! both solvers agree with an independent numpy/scipy reference to 1e-8
+//! (tests/validation.rs). The price is speed (BENCHMARKS.md, "eigen solver",
+//! 2026-12-18, release CLI, `method: "eigen"`): 1.42× the instructions on
+//! the 3-mode case (a) (339 M → 481 M, callgrind), 2.0-2.6× the CPU time on
+//! the 12-18-mode cases (b) 6.5 → 17 s, (c) 3.45 → 7.3 s, (d) 1.9 → 3.9 s.
+//! `Schur::try_new` (the only entry point with an iteration limit) always
+//! accumulates and forms Q, which the eigenvalues do not need, and does no
+//! balancing; the SVD eigenvector costs more than an LU null vector. nalgebra
+//! also has no exceptional shifts: on an exact cyclic permutation matrix it
+//! can stall and report `NoConvergence` (see the tests), which flutter
+//! matrices have not shown. A crate with a Q-free, balanced complex Schur
+//! (faer, LAPACK's `zhseqr`) would win the speed back; not tried yet.
 //!
 //! The slices these functions take and return are dense and row-major:
 //! entry (i, j) of an n×n matrix is `a[i*n + j]`.
