@@ -14,21 +14,44 @@ use crate::solver::{Method, PointFailure, PointSolver};
 use crate::structure;
 use serde_json::Value;
 
-/// Analyse a case given as JSON; the result document as JSON.
+/// Analyse a case given as JSON; the result document as JSON. Natively on
+/// every core ([`available_threads`]), as [`analyze_on`].
 pub fn analyze(v: &Value) -> Result<Value, Error> {
-    let case = parse_case(v)?;
-    analyze_checked(&case, &|method, m| method.solver(m)).map(|(_, json)| json)
+    analyze_on(v, available_threads())
 }
 
-/// Analyse a parsed case.
+/// [`analyze`] on up to `threads` threads (the sweep's modes run in
+/// parallel, [`sweep::run_threads`]): the same result, bit for bit, for any
+/// number of threads. wasm32 always uses one.
+pub fn analyze_on(v: &Value, threads: usize) -> Result<Value, Error> {
+    let case = parse_case(v)?;
+    analyze_checked(&case, &|method, m| method.solver(m), threads).map(|(_, json)| json)
+}
+
+/// Analyse a parsed case, natively on every core.
 pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
-    analyze_checked(case, &|method, m| method.solver(m)).map(|(a, _)| a)
+    analyze_case_on(case, available_threads())
+}
+
+/// [`analyze_case`] on up to `threads` threads (same result for any number).
+pub fn analyze_case_on(case: &Case, threads: usize) -> Result<Analysis, Error> {
+    analyze_checked(case, &|method, m| method.solver(m), threads).map(|(a, _)| a)
 }
 
 /// Analyse a parsed case with point solvers made by `make_solver(method, m)`
-/// for a structure of m modes (tests use it to inject a failing solver).
+/// for a structure of m modes (tests use it to inject a failing solver), on
+/// one thread.
 pub fn analyze_case_with(case: &Case, make_solver: &MakeSolver) -> Result<Analysis, Error> {
-    analyze_checked(case, make_solver).map(|(a, _)| a)
+    analyze_checked(case, make_solver, 1).map(|(a, _)| a)
+}
+
+/// The cores of this machine (`std::thread::available_parallelism`), 1 on
+/// wasm32 or when unknown.
+pub fn available_threads() -> usize {
+    if cfg!(target_arch = "wasm32") {
+        return 1;
+    }
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 /// Makes the point solver of a structure: `(method, number of modes)`.
@@ -36,7 +59,11 @@ pub type MakeSolver = dyn Fn(Method, usize) -> Box<dyn PointSolver>;
 
 /// The analysis and its result document (built once: the finiteness check
 /// needs it anyway).
-fn analyze_checked(case: &Case, make_solver: &MakeSolver) -> Result<(Analysis, Value), Error> {
+fn analyze_checked(
+    case: &Case,
+    make_solver: &MakeSolver,
+    threads: usize,
+) -> Result<(Analysis, Value), Error> {
     let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
     let mut warnings = Vec::new();
     let main = analyze_structure(
@@ -47,6 +74,7 @@ fn analyze_checked(case: &Case, make_solver: &MakeSolver) -> Result<(Analysis, V
         &mut warnings,
         "",
         make_solver,
+        threads,
     );
     let profile = (!case.incidence.is_empty()).then(|| {
         case.incidence
@@ -63,6 +91,7 @@ fn analyze_checked(case: &Case, make_solver: &MakeSolver) -> Result<(Analysis, V
                     &mut w,
                     &label,
                     make_solver,
+                    threads,
                 );
                 for mut x in w {
                     x.path.get_or_insert_with(|| join("/incidence", i));
@@ -96,6 +125,7 @@ fn analyze_checked(case: &Case, make_solver: &MakeSolver) -> Result<(Analysis, V
                         &mut warnings,
                         &label,
                         make_solver,
+                        threads,
                     ),
                 }
             })
@@ -206,10 +236,11 @@ fn analyze_structure(
     warnings: &mut Vec<Warning>,
     label: &str,
     make_solver: &MakeSolver,
+    threads: usize,
 ) -> StructureResult {
     let sys = structure::build(case, structure_, set_override);
     let mut solver = make_solver(case.method, sys.m());
-    let sw = sweep::run(&sys, speeds, solver.as_mut());
+    let sw = sweep::run_threads(&sys, speeds, solver.as_mut(), threads);
     let (onset, crossings) = flutter::locate_with_crossings(&sys, &sw, solver.as_mut());
     // profile angles report no modes, so their other modes are not refined
     let curves_shown = set_override.is_none();

@@ -53,7 +53,7 @@ pub struct ShapeIntegrals {
     pub ab: [[Vec<f64>; 3]; 3],
     pub support: [Vec<usize>; 3],
     /// [`OneTermPlan`], made on first use after the last [`Self::add_point`].
-    plan: std::cell::OnceCell<Option<OneTermPlan>>,
+    plan: std::sync::OnceLock<Option<OneTermPlan>>,
 }
 
 /// When every entry (i, j) has at most one non-zero ∫φᵢᵃφⱼᵇ over the nine
@@ -97,7 +97,7 @@ impl ShapeIntegrals {
             m,
             ab: [[z(), z(), z()], [z(), z(), z()], [z(), z(), z()]],
             support: [Vec::new(), Vec::new(), Vec::new()],
-            plan: std::cell::OnceCell::new(),
+            plan: std::sync::OnceLock::new(),
         }
     }
 

@@ -9,7 +9,7 @@ use std::io::Read;
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --modes] CASE.json   (use - to read the case from standard input)
+    "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --modes] [--threads N] CASE.json   (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -24,6 +24,9 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
   --modes        print the case with its suspension_bridge structure replaced by
                  the equivalent modal structure (computed frequencies, masses
                  and shapes), to edit or store; no flutter analysis
+  --threads N    run the sweep's modes on N threads (default: the environment
+                 variable PKFLUTTER_THREADS, else every core); the result is
+                 the same for any N
 The case format is described in docs/case-format.md, the results in
 docs/results.md; examples are in examples/.";
 
@@ -40,8 +43,20 @@ enum Output {
 fn main() -> ExitCode {
     let mut output = Output::Json;
     let mut file: Option<String> = None;
-    for arg in std::env::args().skip(1) {
+    let mut threads: Option<usize> = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
         match arg.as_str() {
+            "--threads" => match thread_count("--threads", args.next().as_deref()) {
+                Ok(n) => threads = Some(n),
+                Err(e) => return usage_error(&e),
+            },
+            other if other.starts_with("--threads=") => {
+                match thread_count("--threads", Some(&other["--threads=".len()..])) {
+                    Ok(n) => threads = Some(n),
+                    Err(e) => return usage_error(&e),
+                }
+            }
             "--csv" | "--summary-csv" | "--mechanism-csv" | "--modes" => {
                 let wanted = match arg.as_str() {
                     "--csv" => Output::CurvesCsv,
@@ -97,6 +112,21 @@ fn main() -> ExitCode {
     if output == Output::Modes {
         return print_modes(&text, &file);
     }
+    let threads = match threads {
+        Some(n) => n,
+        None => match std::env::var("PKFLUTTER_THREADS") {
+            Ok(v) => match thread_count("PKFLUTTER_THREADS", Some(&v)) {
+                Ok(n) => n,
+                Err(e) => return usage_error(&e),
+            },
+            Err(std::env::VarError::NotPresent) => pkflutter::analysis::available_threads(),
+            Err(std::env::VarError::NotUnicode(_)) => {
+                return usage_error(
+                    &thread_count("PKFLUTTER_THREADS", Some("(not UTF-8)")).unwrap_err(),
+                )
+            }
+        },
+    };
     let case = match pkflutter::case::parse_case_text(&text) {
         Ok(c) => c,
         Err(e) => {
@@ -107,7 +137,7 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    match pkflutter::analyze_case(&case) {
+    match pkflutter::analysis::analyze_case_on(&case, threads) {
         Ok(a) if output == Output::CurvesCsv => {
             print!("{}", a.to_csv());
             ExitCode::SUCCESS
@@ -132,6 +162,31 @@ fn main() -> ExitCode {
             ExitCode::from(1)
         }
     }
+}
+
+/// Most threads accepted: far above any core count, low enough that a typo
+/// does not try to start millions.
+const MAX_THREADS: usize = 1024;
+
+/// The number of threads given by `what` (`--threads` or PKFLUTTER_THREADS).
+fn thread_count(what: &str, value: Option<&str>) -> Result<usize, String> {
+    let Some(v) = value else {
+        return Err(format!(
+            "{what} needs a number of threads (1 to {MAX_THREADS})"
+        ));
+    };
+    match v.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_THREADS).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "{what} must be a whole number of threads from 1 to {MAX_THREADS}, got \"{v}\""
+        )),
+    }
+}
+
+/// A bad option: the message and the usage, status 2.
+fn usage_error(message: &str) -> ExitCode {
+    eprintln!("pkflutter: {message}\n{USAGE}");
+    ExitCode::from(2)
 }
 
 /// `--modes`: the equivalent modal case, or the problems (status 2).

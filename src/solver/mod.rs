@@ -17,6 +17,8 @@ pub mod qep;
 pub mod real_linear;
 pub mod sweep;
 
+use std::any::Any;
+
 use num_complex::Complex64;
 
 use crate::aero::FlutterSystem;
@@ -48,6 +50,25 @@ pub trait PointSolver {
     /// points were shared out between modes): a solver that remembers roots
     /// keeps only those on the mode's curve. Nothing to do by default.
     fn keep(&mut self, _mode: usize, _u: f64, _p: Complex64) {}
+
+    /// A copy of this solver for another thread, or `None` (the default):
+    /// the sweep then runs on one thread. Only a solver whose root for a
+    /// mode depends on nothing but the calls made for that mode (its memory
+    /// kept per mode, its buffers scratch) may fork: the sweep then gives
+    /// each thread whole modes and its results are those of one thread, bit
+    /// for bit ([`sweep::run_threads`]).
+    fn fork(&self) -> Option<Box<dyn PointSolver + Send>> {
+        None
+    }
+
+    /// Move what a fork has learnt about `mode` out of it, to give it to the
+    /// solver it was forked from ([`Self::put_mode`]).
+    fn take_mode(&mut self, _mode: usize) -> Option<Box<dyn Any + Send>> {
+        None
+    }
+
+    /// Take back the state of `mode` from a fork ([`Self::take_mode`]).
+    fn put_mode(&mut self, _mode: usize, _state: Box<dyn Any + Send>) {}
 }
 
 /// Which solver a case asks for.

@@ -5,6 +5,7 @@ use super::real_linear::{Jacobian, RootMemory};
 use super::{PointFailure, PointSolver};
 use crate::aero::FlutterSystem;
 use num_complex::Complex64;
+use std::any::Any;
 
 /// Root finder on the normalised flutter determinant F(p) of eq. 15, K = Im p
 /// updated at every step (step 11: "the next K1 corresponds to the previous
@@ -164,6 +165,33 @@ impl PointSolver for PkfSolver {
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
         if let Some(m) = self.memory.get_mut(mode) {
             m.keep(u, p);
+        }
+    }
+
+    /// The memory is per mode and the workspace scratch: a mode's roots
+    /// depend only on the calls for it, so forks give the same roots.
+    fn fork(&self) -> Option<Box<dyn PointSolver + Send>> {
+        Some(Box::new(PkfSolver {
+            evaluations: 0,
+            ..self.clone()
+        }))
+    }
+
+    /// The mode's memory, with the evaluations the fork has counted since
+    /// the last take (so that the solver forked from counts them all).
+    fn take_mode(&mut self, mode: usize) -> Option<Box<dyn Any + Send>> {
+        let memory = self.memory.get(mode).copied().unwrap_or_default();
+        Some(Box::new((memory, std::mem::take(&mut self.evaluations))))
+    }
+
+    fn put_mode(&mut self, mode: usize, state: Box<dyn Any + Send>) {
+        if let Ok(state) = state.downcast::<(RootMemory, u64)>() {
+            let (memory, evaluations) = *state;
+            if self.memory.len() <= mode {
+                self.memory.resize(mode + 1, RootMemory::default());
+            }
+            self.memory[mode] = memory;
+            self.evaluations += evaluations;
         }
     }
 }

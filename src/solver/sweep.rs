@@ -122,58 +122,239 @@ pub fn speeds(u_min: f64, u_max: f64, u_step: f64) -> Vec<f64> {
 /// 14 508 (higher degrees amplify the roots' own round-off).
 const EXTRAPOLATION_POINTS: usize = 4;
 
-/// Run every mode across `speeds` (steps 4-15). After a failed point a mode
-/// restarts from its last converged root, prorated.
+/// Run every mode across `speeds` (steps 4-15) on one thread. After a
+/// failed point a mode restarts from its last converged root, prorated.
 pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) -> Sweep {
+    run_threads(sys, speeds, solver, 1)
+}
+
+/// [`run`] on up to `threads` threads, with the same result bit for bit.
+///
+/// The modes are independent of one another once each holds a root: the
+/// starting values of a mode come from its own curve (eqs. 20-23) and a
+/// solver that forks ([`PointSolver::fork`]) keeps its memory per mode. Only
+/// the first roots are shared out between modes ([`separate_first_roots`]).
+/// So the speeds are stepped for all modes together until every mode holds
+/// a root (usually the first speed alone); then each thread takes whole
+/// modes, one after the other, and runs each across the remaining speeds
+/// with its own fork of the solver. The modes' states go back to `solver`
+/// and the failures are listed in the one-thread order (speed, then mode).
+/// A solver that does not fork, `threads` ≤ 1 and wasm32 (no threads) run
+/// speed by speed on the calling thread.
+pub fn run_threads(
+    sys: &FlutterSystem,
+    speeds: &[f64],
+    solver: &mut dyn PointSolver,
+    threads: usize,
+) -> Sweep {
     let m = sys.m();
     let mut sweep = Sweep {
         curves: vec![ModeCurve::default(); m],
         failures: Vec::new(),
     };
-    for (k, &u) in speeds.iter().enumerate() {
-        let mut results = Vec::with_capacity(m);
-        let mut starts = Vec::with_capacity(m);
-        for mode in 0..m {
-            let c = &sweep.curves[mode];
-            let n = c.p.len();
-            // converged points at the speeds just before this one
-            let run = (1..=n.min(EXTRAPOLATION_POINTS))
-                .take_while(|&j| c.index[n - j] + j == k)
-                .count();
-            let (p1, p2) = if run >= 2 {
-                // a fixed buffer: this runs for every mode at every speed
-                let mut points = [(0.0, Complex64::new(0.0, 0.0)); EXTRAPOLATION_POINTS];
-                for (slot, j) in points.iter_mut().zip(n - run..n) {
-                    *slot = (c.velocity[j], c.p[j]);
-                }
-                extrapolated_guesses(&points[..run], u)
-            } else if n >= 1 {
-                prorated_guesses(c.p[n - 1], c.velocity[n - 1], u)
-            } else {
-                initial_guesses(sys, mode, u)
-            };
-            starts.push((p1, p2));
-            results.push(solver.solve(sys, u, mode, p1, p2));
-        }
-        separate_first_roots(sys, u, solver, &sweep.curves, &starts, &mut results);
-        for (mode, result) in results.into_iter().enumerate() {
-            match result {
-                Ok(p) => {
-                    solver.keep(mode, u, p);
-                    let c = &mut sweep.curves[mode];
-                    c.velocity.push(u);
-                    c.p.push(p);
-                    c.index.push(k);
-                }
-                Err(reason) => sweep.failures.push(Failure {
-                    mode,
-                    velocity: u,
-                    reason,
-                }),
+    let mut k = 0;
+    while k < speeds.len() && sweep.curves.iter().any(|c| c.p.is_empty()) {
+        step_all(sys, speeds, k, solver, &mut sweep);
+        k += 1;
+    }
+    let threads = if cfg!(target_arch = "wasm32") {
+        1
+    } else {
+        threads.min(m)
+    };
+    let forks = if threads > 1 && k < speeds.len() {
+        (1..threads)
+            .map(|_| solver.fork())
+            .collect::<Option<Vec<_>>>()
+    } else {
+        None
+    };
+    match forks {
+        Some(forks) => run_modes_on_threads(sys, speeds, k, solver, forks, &mut sweep),
+        None => {
+            for k in k..speeds.len() {
+                step_all(sys, speeds, k, solver, &mut sweep);
             }
         }
     }
     sweep
+}
+
+/// One speed (index `k`) for every mode, the first roots shared out.
+fn step_all(
+    sys: &FlutterSystem,
+    speeds: &[f64],
+    k: usize,
+    solver: &mut dyn PointSolver,
+    sweep: &mut Sweep,
+) {
+    let (m, u) = (sys.m(), speeds[k]);
+    let mut results = Vec::with_capacity(m);
+    let mut starts = Vec::with_capacity(m);
+    for mode in 0..m {
+        let (p1, p2) = starting_values(sys, &sweep.curves[mode], mode, k, u);
+        starts.push((p1, p2));
+        results.push(solver.solve(sys, u, mode, p1, p2));
+    }
+    separate_first_roots(sys, u, solver, &sweep.curves, &starts, &mut results);
+    for (mode, result) in results.into_iter().enumerate() {
+        record(
+            solver,
+            mode,
+            k,
+            u,
+            result,
+            &mut sweep.curves[mode],
+            &mut sweep.failures,
+        );
+    }
+}
+
+/// Starting values for `mode` at speed index `k` from its curve so far.
+fn starting_values(
+    sys: &FlutterSystem,
+    c: &ModeCurve,
+    mode: usize,
+    k: usize,
+    u: f64,
+) -> (Complex64, Complex64) {
+    let n = c.p.len();
+    // converged points at the speeds just before this one
+    let run = (1..=n.min(EXTRAPOLATION_POINTS))
+        .take_while(|&j| c.index[n - j] + j == k)
+        .count();
+    if run >= 2 {
+        // a fixed buffer: this runs for every mode at every speed
+        let mut points = [(0.0, Complex64::new(0.0, 0.0)); EXTRAPOLATION_POINTS];
+        for (slot, j) in points.iter_mut().zip(n - run..n) {
+            *slot = (c.velocity[j], c.p[j]);
+        }
+        extrapolated_guesses(&points[..run], u)
+    } else if n >= 1 {
+        prorated_guesses(c.p[n - 1], c.velocity[n - 1], u)
+    } else {
+        initial_guesses(sys, mode, u)
+    }
+}
+
+/// The outcome of one point: on the mode's curve, or a failure.
+fn record(
+    solver: &mut dyn PointSolver,
+    mode: usize,
+    k: usize,
+    u: f64,
+    result: Result<Complex64, PointFailure>,
+    c: &mut ModeCurve,
+    failures: &mut Vec<Failure>,
+) {
+    match result {
+        Ok(p) => {
+            solver.keep(mode, u, p);
+            c.velocity.push(u);
+            c.p.push(p);
+            c.index.push(k);
+        }
+        Err(reason) => failures.push(Failure {
+            mode,
+            velocity: u,
+            reason,
+        }),
+    }
+}
+
+/// One mode (which holds a root) across the speeds from index `from` on.
+fn run_mode(
+    sys: &FlutterSystem,
+    speeds: &[f64],
+    from: usize,
+    mode: usize,
+    solver: &mut dyn PointSolver,
+    c: &mut ModeCurve,
+    failures: &mut Vec<Failure>,
+) {
+    for (k, &u) in speeds.iter().enumerate().skip(from) {
+        let (p1, p2) = starting_values(sys, c, mode, k, u);
+        let result = solver.solve(sys, u, mode, p1, p2);
+        record(solver, mode, k, u, result, c, failures);
+    }
+}
+
+/// A mode's curve and failures from the speeds a thread ran it over.
+type ModeRun = (usize, ModeCurve, Vec<Failure>);
+
+/// The speeds from index `from` on, whole modes on each thread: the calling
+/// thread with `solver`, one more thread per fork; modes are handed out in
+/// order as threads become free.
+fn run_modes_on_threads(
+    sys: &FlutterSystem,
+    speeds: &[f64],
+    from: usize,
+    solver: &mut dyn PointSolver,
+    forks: Vec<Box<dyn PointSolver + Send>>,
+    sweep: &mut Sweep,
+) {
+    let m = sys.m();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let curves = &sweep.curves;
+    let work = |s: &mut dyn PointSolver| -> Vec<ModeRun> {
+        let mut done = Vec::new();
+        loop {
+            let mode = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            if mode >= m {
+                return done;
+            }
+            let mut c = curves[mode].clone();
+            let mut failures = Vec::new();
+            run_mode(sys, speeds, from, mode, s, &mut c, &mut failures);
+            done.push((mode, c, failures));
+        }
+    };
+    let work = &work;
+    let (mine, theirs) = std::thread::scope(|scope| {
+        let handles: Vec<_> = forks
+            .into_iter()
+            .map(|mut fork| {
+                scope.spawn(move || {
+                    let done = work(fork.as_mut());
+                    (fork, done)
+                })
+            })
+            .collect();
+        let mine = work(solver);
+        let theirs: Vec<_> = handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect();
+        (mine, theirs)
+    });
+    let mut later = Vec::new();
+    let mut put = |(mode, c, failures): ModeRun| {
+        sweep.curves[mode] = c;
+        later.extend(
+            failures
+                .into_iter()
+                .map(|f| (speed_index(speeds, from, f.velocity), f)),
+        );
+    };
+    for run in mine {
+        put(run);
+    }
+    for (mut fork, runs) in theirs {
+        for run in runs {
+            if let Some(state) = fork.take_mode(run.0) {
+                solver.put_mode(run.0, state);
+            }
+            put(run);
+        }
+    }
+    // the one-thread order: by speed, then by mode
+    later.sort_by_key(|(k, f)| (*k, f.mode));
+    sweep.failures.extend(later.into_iter().map(|(_, f)| f));
+}
+
+/// Index of speed `u` in `speeds` (from `from` on, where it was taken).
+fn speed_index(speeds: &[f64], from: usize, u: f64) -> usize {
+    from + speeds[from..].iter().position(|&s| s == u).unwrap_or(0)
 }
 
 /// Two modes with (nearly) equal natural frequencies start from the same
@@ -227,6 +408,107 @@ fn separate_first_roots(
                 let (p1, p2) = starts[mode];
                 results[mode] = solver.solve(sys, u, mode, p1, p2);
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::parse_case_text;
+    use crate::solver::pkf::PkfSolver;
+    use std::any::Any;
+
+    /// The pK-F solver made to fail at chosen (mode, speed) points; it forks
+    /// as pK-F does.
+    #[derive(Clone)]
+    struct Failing {
+        inner: PkfSolver,
+        at: Vec<(usize, f64)>,
+        forks: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+    }
+
+    impl PointSolver for Failing {
+        fn solve(
+            &mut self,
+            sys: &FlutterSystem,
+            u: f64,
+            mode: usize,
+            p1: Complex64,
+            p2: Complex64,
+        ) -> Result<Complex64, PointFailure> {
+            if self.at.contains(&(mode, u)) {
+                return Err(PointFailure::NoConvergence { iterations: 0 });
+            }
+            self.inner.solve(sys, u, mode, p1, p2)
+        }
+        fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
+            self.inner.keep(mode, u, p);
+        }
+        fn fork(&self) -> Option<Box<dyn PointSolver + Send>> {
+            let mut f = self.clone();
+            f.inner.evaluations = 0;
+            self.forks
+                .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            Some(Box::new(f))
+        }
+        fn take_mode(&mut self, mode: usize) -> Option<Box<dyn Any + Send>> {
+            self.inner.take_mode(mode)
+        }
+        fn put_mode(&mut self, mode: usize, state: Box<dyn Any + Send>) {
+            self.inner.put_mode(mode, state);
+        }
+    }
+
+    /// Curves, failures (in their order) and the evaluation count are the
+    /// same on 1 to 4 threads, with failures at the first speeds (a mode
+    /// without a root keeps the modes together) and later on.
+    #[test]
+    fn threads_give_the_one_thread_sweep_bit_for_bit() {
+        let text = include_str!("../../examples/suspension-bridge-parameters.json");
+        let case = parse_case_text(text).unwrap();
+        let sys = crate::structure::build(&case, &case.structure, None);
+        let speeds = speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+        let m = sys.m();
+        assert!(m >= 6 && speeds.len() > 40);
+        let at = vec![
+            (1, speeds[0]),
+            (1, speeds[1]),
+            (4, speeds[0]),
+            (0, speeds[10]),
+            (m - 1, speeds[10]),
+            (2, speeds[11]),
+            (3, speeds[30]),
+        ];
+        let solver = Failing {
+            inner: PkfSolver::new(m),
+            at,
+            forks: Default::default(),
+        };
+        let mut one = solver.clone();
+        let reference = run(&sys, &speeds, &mut one);
+        assert_eq!(reference.failures.len(), 7);
+        assert_eq!(reference.failures[0].mode, 1);
+        for threads in 2..=4 {
+            let mut one = one.clone();
+            let mut s = solver.clone();
+            let sw = run_threads(&sys, &speeds, &mut s, threads);
+            assert!(sw == reference, "{threads} threads");
+            // (really on threads: one fork per thread but the caller's)
+            let forks = solver.forks.swap(0, std::sync::atomic::Ordering::Relaxed);
+            assert_eq!(forks, threads - 1);
+            assert_eq!(s.inner.evaluations, one.inner.evaluations);
+            // and the memory came back: the same next solve
+            let u = speeds[speeds.len() - 1] + 0.1;
+            for mode in 0..m {
+                let c = &sw.curves[mode];
+                let p = c.p[c.p.len() - 1];
+                let (g1, g2) = prorated_guesses(p, c.velocity[c.velocity.len() - 1], u);
+                let a = one.inner.solve(&sys, u, mode, g1, g2);
+                let b = s.inner.solve(&sys, u, mode, g1, g2);
+                assert!(a == b, "mode {mode}");
+            }
+            assert_eq!(s.inner.evaluations, one.inner.evaluations);
         }
     }
 }
