@@ -4,13 +4,17 @@
 //! WebAssembly benchmark js/bench.mjs and for profiling the CLI):
 //! (a) Luling-like profile, (b) 18-mode modal, (c) 12-mode modal,
 //! (d) 2000-member frame (assembly alone and the whole run), (e) the exact
-//! oracle on (a). Each whole run is `pkflutter::api::analyze` on the case
+//! oracle on (a). Each whole run is `pkflutter::analysis::analyze_on(case, 1)` on the case
 //! JSON (parse, build, sweep, refine, Scanlan), as the wasm `analyze` does.
 //!
 //! Extra modes (arguments after `--`):
 //! - `--write-cases`: only write target/bench-cases/*.json and exit;
 //! - `--scaling`: print the scaling table (median of repeated runs, not
 //!   criterion) and write target/bench-results/native-scaling.json;
+//! - `--large`: a space frame of 20 000 members and 24 modes (400 speeds),
+//!   generated here (and written to target/bench-cases/l-frame-20000.json,
+//!   not committed): reading, assembly and the whole analysis, on one
+//!   thread (CPU time) and on every core (wall time);
 //! - `--counts`: print the point solves and flutter-determinant evaluations
 //!   of each headline case (exact counts, independent of the machine).
 //!
@@ -27,7 +31,7 @@ use criterion::Criterion;
 use num_complex::Complex64;
 use pkflutter::aero::FlutterSystem;
 use pkflutter::analysis::analyze_case_with;
-use pkflutter::case::{parse_case, Case};
+use pkflutter::case::{parse_case, parse_case_text, Case};
 use pkflutter::solver::pkf::PkfSolver;
 use pkflutter::solver::{oracle, Method, PointFailure, PointSolver};
 use pkflutter::structure;
@@ -124,8 +128,10 @@ fn oracle_profile(case: &Case) -> usize {
         .count()
 }
 
+/// On one thread: the times are the CPU time of this thread (and the
+/// one-core numbers are what is compared with wasm).
 fn analyze(v: &Value) -> Value {
-    pkflutter::api::analyze(v).expect("analysis runs")
+    pkflutter::analysis::analyze_on(v, 1).expect("analysis runs")
 }
 
 fn benches(c: &mut Criterion<CpuTime>) {
@@ -312,6 +318,60 @@ impl PointSolver for Counting {
     }
 }
 
+/// `--large`: the 20 000-member, 24-mode frame. Medians of 3 (one warm-up).
+fn large() {
+    let v = cases::frame(24, 20_000, 400);
+    let dir = target_dir().join("bench-cases");
+    write_json(&dir, "l-frame-20000", &v);
+    let text = serde_json::to_string(&v).unwrap();
+    let case = parsed(&v);
+    let median3 = |f: &mut dyn FnMut() -> f64| {
+        f();
+        let mut t: Vec<f64> = (0..3).map(|_| f()).collect();
+        t.sort_by(f64::total_cmp);
+        t[1]
+    };
+    let cpu = |f: &mut dyn FnMut()| {
+        let s = cpu_ns();
+        f();
+        (cpu_ns() - s) as f64 * 1e-6
+    };
+    let wall = |f: &mut dyn FnMut()| {
+        let s = Instant::now();
+        f();
+        s.elapsed().as_secs_f64() * 1e3
+    };
+    let read = median3(&mut || cpu(&mut || drop(black_box(parse_case_text(&text).unwrap()))));
+    let asm = median3(&mut || {
+        cpu(&mut || drop(black_box(structure::build(&case, &case.structure, None))))
+    });
+    let one = median3(&mut || cpu(&mut || drop(black_box(analyze(&v)))));
+    let text_one = median3(&mut || {
+        cpu(&mut || {
+            let c = parse_case_text(&text).unwrap();
+            drop(black_box(pkflutter::analysis::analyze_case_on(&c, 1)))
+        })
+    });
+    let threads = pkflutter::analysis::available_threads();
+    let all = median3(&mut || {
+        wall(&mut || {
+            let c = parse_case_text(&text).unwrap();
+            drop(black_box(pkflutter::analysis::analyze_case_on(&c, threads)))
+        })
+    });
+    println!(
+        "frame, 20 000 members, 24 modes, 400 speeds ({} MB of case JSON)",
+        text.len() / 1_000_000
+    );
+    println!("| step | ms |");
+    println!("|---|---:|");
+    println!("| reading the case text (CPU) | {read:.1} |");
+    println!("| assembly, `structure::build` (CPU) | {asm:.1} |");
+    println!("| analysis of the parsed JSON value, 1 thread (CPU) | {one:.1} |");
+    println!("| from the case text, 1 thread (CPU) | {text_one:.1} |");
+    println!("| from the case text, {threads} threads (wall) | {all:.1} |");
+}
+
 fn counts() {
     println!("| case | point solves | determinant evaluations | per solve |");
     println!("|---|---:|---:|---:|");
@@ -350,6 +410,10 @@ fn main() {
     }
     if args.iter().any(|a| a == "--counts") {
         counts();
+        return;
+    }
+    if args.iter().any(|a| a == "--large") {
+        large();
         return;
     }
     let mut c = Criterion::default()

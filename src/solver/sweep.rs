@@ -157,25 +157,18 @@ pub fn run_threads(
         step_all(sys, speeds, k, solver, &mut sweep);
         k += 1;
     }
-    let threads = if cfg!(target_arch = "wasm32") {
-        1
-    } else {
-        threads.min(m)
-    };
-    let forks = if threads > 1 && k < speeds.len() {
-        (1..threads)
-            .map(|_| solver.fork())
-            .collect::<Option<Vec<_>>>()
-    } else {
-        None
-    };
-    match forks {
-        Some(forks) => run_modes_on_threads(sys, speeds, k, solver, forks, &mut sweep),
-        None => {
-            for k in k..speeds.len() {
-                step_all(sys, speeds, k, solver, &mut sweep);
-            }
+    #[cfg(not(target_arch = "wasm32"))]
+    if threads.min(m) > 1 && k < speeds.len() {
+        let forks = (1..threads.min(m)).map(|_| solver.fork()).collect();
+        if let Some(forks) = forks {
+            run_modes_on_threads(sys, speeds, k, solver, forks, &mut sweep);
+            return sweep;
         }
+    }
+    #[cfg(target_arch = "wasm32")]
+    let _ = threads; // no threads in wasm32-unknown-unknown
+    for k in k..speeds.len() {
+        step_all(sys, speeds, k, solver, &mut sweep);
     }
     sweep
 }
@@ -262,6 +255,7 @@ fn record(
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// One mode (which holds a root) across the speeds from index `from` on.
 fn run_mode(
     sys: &FlutterSystem,
@@ -279,9 +273,11 @@ fn run_mode(
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// A mode's curve and failures from the speeds a thread ran it over.
 type ModeRun = (usize, ModeCurve, Vec<Failure>);
 
+#[cfg(not(target_arch = "wasm32"))]
 /// The speeds from index `from` on, whole modes on each thread: the calling
 /// thread with `solver`, one more thread per fork; modes are handed out in
 /// order as threads become free.
@@ -352,6 +348,7 @@ fn run_modes_on_threads(
     sweep.failures.extend(later.into_iter().map(|(_, f)| f));
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// Index of speed `u` in `speeds` (from `from` on, where it was taken).
 fn speed_index(speeds: &[f64], from: usize, u: f64) -> usize {
     from + speeds[from..].iter().position(|&s| s == u).unwrap_or(0)
