@@ -45,13 +45,17 @@ pub fn analyze_case_with(case: &Case, make_solver: &MakeSolver) -> Result<Analys
     analyze_checked(case, make_solver, 1).map(|(a, _)| a)
 }
 
-/// The cores of this machine (`std::thread::available_parallelism`), 1 on
-/// wasm32 or when unknown.
+/// The cores of this machine (`std::thread::available_parallelism`), 1 when
+/// unknown.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn available_threads() -> usize {
-    if cfg!(target_arch = "wasm32") {
-        return 1;
-    }
     std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// One: wasm32-unknown-unknown has no threads.
+#[cfg(target_arch = "wasm32")]
+pub fn available_threads() -> usize {
+    1
 }
 
 /// Makes the point solver of a structure: `(method, number of modes)`.
