@@ -177,9 +177,30 @@ fn benches(c: &mut Criterion<CpuTime>) {
     c.bench_function("e_oracle_profile/lowest", |bn| {
         bn.iter(|| oracle_profile(black_box(&a_case)))
     });
+    // the sensitivity group (issue 12): `api::sensitivity` on (a)-(d), the
+    // analysis and the exact derivatives of its flutter point; the summary
+    // prints each over the case's "analyze"
+    for (stem, v) in [
+        ("a_luling_profile", &a),
+        ("b_modal_18", &b),
+        ("c_modal_12", &cc),
+        ("d_frame_2000", &d),
+    ] {
+        c.bench_function(&format!("sensitivity/{stem}"), |bn| {
+            bn.iter(|| pkflutter::api::sensitivity(black_box(v)).expect("sensitivities run"))
+        });
+    }
 }
 
-const NAMES: [&str; 10] = [
+/// (sensitivity, analysis) pairs whose ratio the summary prints.
+const SENSITIVITY_RATIOS: [(&str, &str); 4] = [
+    ("sensitivity/a_luling_profile", "a_luling_profile/analyze"),
+    ("sensitivity/b_modal_18", "b_modal_18/analyze"),
+    ("sensitivity/c_modal_12", "c_modal_12/analyze"),
+    ("sensitivity/d_frame_2000", "d_frame_2000/analyze"),
+];
+
+const NAMES: [&str; 14] = [
     "a_luling_profile/analyze",
     "b_modal_18/analyze",
     "b_modal_18/mechanism",
@@ -190,6 +211,10 @@ const NAMES: [&str; 10] = [
     "d_frame_2000/validate_text",
     "d_frame_2000/analyze_text",
     "e_oracle_profile/lowest",
+    "sensitivity/a_luling_profile",
+    "sensitivity/b_modal_18",
+    "sensitivity/c_modal_12",
+    "sensitivity/d_frame_2000",
 ];
 
 /// Criterion's median point estimate in ms, from its saved estimates.
@@ -210,6 +235,12 @@ fn summary() {
         if let Some(ms) = median_ms(name) {
             println!("  {name:<34} {ms:>10.3}");
             out.insert(name.into(), json!(ms));
+        }
+    }
+    println!("\nsensitivity / analysis (issue 12: at most 1.2):");
+    for (sens, run) in SENSITIVITY_RATIOS {
+        if let (Some(x), Some(y)) = (median_ms(sens), median_ms(run)) {
+            println!("  {sens:<34} {:>10.3}", x / y);
         }
     }
     out.insert("machine".into(), json!(machine()));

@@ -447,6 +447,7 @@ const TEXT_OUT = 1;
  */
 const FUNCTIONS = {
   analyze: { raw: "analyzeText", args: [[DOC, ""]], out: JSON_OUT },
+  sensitivity: { raw: "sensitivityText", args: [[DOC, ""]], out: JSON_OUT },
   validate: { raw: "validateText", args: [[DOC, ""]], out: JSON_OUT },
   scanlanCriterion: { raw: "scanlanCriterionText", args: [[DOC, ""]], out: JSON_OUT },
   bridgeModes: { raw: "bridgeModesText", args: [[DOC, ""]], out: JSON_OUT },

@@ -4,6 +4,7 @@ import pk from "./node.cjs";
 
 export const {
   analyze,
+  sensitivity,
   validate,
   scanlanCriterion,
   bridgeModes,

@@ -413,6 +413,44 @@ export interface AnalysisResult extends StructureResult {
   version: string;
 }
 
+/** The derivative of the flutter speed and frequency with respect to one
+ * input of the case (sensitivity(); docs/results.md). */
+export interface InputSensitivity {
+  /** JSON pointer of the input in the case, e.g. "/derivatives/deck/table/A2/3". */
+  path: string;
+  /** The input's value, as written in the case (or its default). */
+  value: number;
+  /** dU_f/dθ in m/s per unit of the input. */
+  d_velocity: number;
+  /** Flutter frequency's derivative in Hz per unit of the input. */
+  d_frequency: number;
+  /** value / U_f · dU_f/dθ: the relative change of U_f per relative change of the input. */
+  elasticity: number;
+}
+
+/** One derivative curve of one set scaled by 1 + ε along its whole length. */
+export interface CurveSensitivity {
+  set: string;
+  /** "H1" … "A6" (the case's convention and simiu-scanlan name them alike). */
+  derivative: string;
+  /** dU_f/dε in m/s (a 10 % error moves U_f by about 0.1·d_velocity). */
+  d_velocity: number;
+  /** (1/U_f)·dU_f/dε. */
+  elasticity: number;
+}
+
+/** Exact sensitivities at the flutter point, each list sorted by |elasticity|. */
+export interface Sensitivity {
+  inputs: InputSensitivity[];
+  curves: CurveSensitivity[];
+}
+
+/** sensitivity(): the result document with its sensitivities; null (and a
+ * warning "sensitivity_unavailable") when there is no flutter point. */
+export interface SensitivityResult extends AnalysisResult {
+  sensitivity: Sensitivity | null;
+}
+
 /** Machine-readable class of a problem (`error.code`). */
 export type ErrorCode =
   | "invalid_json"
@@ -532,6 +570,7 @@ export interface DerivativeCurves {
 /** The names of the functions a worker pool can call. */
 export type FunctionName =
   | "analyze"
+  | "sensitivity"
   | "validate"
   | "scanlanCriterion"
   | "bridgeModes"
@@ -553,6 +592,12 @@ export type CaseInput = Case | string;
  * Throws a PkflutterError for an invalid case (every problem in
  * `error.problems`) or a failed computation. */
 export declare function analyze(c: CaseInput): AnalysisResult;
+/** Analyse a case and differentiate its flutter speed and frequency with
+ * respect to every input (table cells, coefficients, modes, masses, air
+ * density, deck width) and every derivative curve, exactly (implicit
+ * differentiation of the flutter determinant): the result document with
+ * `sensitivity` (as `pkflutter --sensitivity`). */
+export declare function sensitivity(c: CaseInput): SensitivityResult;
 /** Every problem of a case, `[]` when it is valid. Never throws for a bad
  * case, not even for `undefined` or a value JSON cannot hold. */
 export declare function validate(c: CaseInput): Problem[];
@@ -599,6 +644,7 @@ export declare function version(): string;
 /** The package's functions by name (what `Pool.call` takes). */
 export interface Functions {
   analyze: typeof analyze;
+  sensitivity: typeof sensitivity;
   validate: typeof validate;
   scanlanCriterion: typeof scanlanCriterion;
   bridgeModes: typeof bridgeModes;

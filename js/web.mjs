@@ -35,6 +35,7 @@ const api = createApi(raw, () => !loaded);
 
 export const {
   analyze,
+  sensitivity,
   validate,
   scanlanCriterion,
   bridgeModes,

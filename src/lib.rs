@@ -29,6 +29,7 @@ pub mod export;
 pub mod io;
 pub mod mechanism;
 pub mod result;
+pub mod sensitivity;
 pub mod solver;
 pub mod structure;
 #[cfg(target_arch = "wasm32")]

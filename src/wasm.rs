@@ -58,6 +58,13 @@ pub fn analyze_text(case: Option<String>) -> Result<String, JsValue> {
     text::analyze(case.as_deref()).map_err(throw)
 }
 
+/// The result document of a case with its sensitivities.
+#[wasm_bindgen(js_name = sensitivityText)]
+pub fn sensitivity_text(case: Option<String>) -> Result<String, JsValue> {
+    install_panic_hook();
+    text::sensitivity(case.as_deref()).map_err(throw)
+}
+
 /// Every problem of a case as a JSON array, `[]` when it is valid.
 #[wasm_bindgen(js_name = validateText)]
 pub fn validate_text(case: Option<String>) -> String {

@@ -148,6 +148,28 @@ fn every_result_validates() {
     }
 }
 
+/// `pkflutter --sensitivity` documents (the result with `sensitivity`, an
+/// object or null) validate too.
+#[test]
+fn every_sensitivity_document_validates() {
+    let schema = result_schema();
+    for (name, case) in examples() {
+        let doc =
+            pkflutter::sensitivity::sensitivity(&case).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(doc["sensitivity"].is_object(), "{name}: no sensitivity");
+        assert_valid(
+            &schema,
+            &doc,
+            &format!("the sensitivity document of {name}"),
+        );
+    }
+    let mut none = examples()[0].1.clone();
+    none["wind"]["u_max"] = json!(none["wind"]["u_min"].as_f64().unwrap() * 1.5);
+    let doc = pkflutter::sensitivity::sensitivity(&none).unwrap();
+    assert!(doc["sensitivity"].is_null());
+    assert_valid(&schema, &doc, "a sensitivity document without flutter");
+}
+
 /// The four arrays of every curve have one entry per converged speed.
 fn check_curves(result: &Value, what: &str) {
     let mut structures = vec![result];

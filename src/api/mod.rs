@@ -20,6 +20,7 @@ use crate::structure;
 use serde_json::{json, Map, Value};
 
 pub use crate::analysis::analyze;
+pub use crate::sensitivity::sensitivity;
 
 /// Every problem of a case; empty when it is valid.
 pub fn validate(v: &Value) -> Vec<Problem> {

@@ -1,7 +1,9 @@
 //! `pkflutter CASE.json` (or `-` for standard input) prints the result JSON;
 //! `--csv` prints the pre- and postflutter curves instead, `--summary-csv`
 //! the summary per structure and mode, `--mechanism-csv` the flutter
-//! mechanism (all three: `src/export`).
+//! mechanism (all three: `src/export`); `--sensitivity` adds to the result
+//! JSON the derivatives of the flutter speed with respect to every input
+//! (`src/sensitivity`).
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
@@ -9,7 +11,7 @@ use std::io::Read;
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --modes] CASE.json   (use - to read the case from standard input)
+    "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --sensitivity | --modes] CASE.json   (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -21,6 +23,10 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
                  print the flutter mechanism as CSV instead: participation,
                  work per cycle of each derivative term, energy shares and
                  the deck motion at every flutter point (docs/results.md)
+  --sensitivity  print the result JSON with its \"sensitivity\": dU_f and df_f
+                 per unit of every input (table cells, coefficients, modes,
+                 masses, air density, deck width) and per derivative curve,
+                 exact at the flutter point (docs/results.md)
   --modes        print the case with its suspension_bridge structure replaced by
                  the equivalent modal structure (computed frequencies, masses
                  and shapes), to edit or store; no flutter analysis
@@ -34,6 +40,7 @@ enum Output {
     CurvesCsv,
     SummaryCsv,
     MechanismCsv,
+    Sensitivity,
     Modes,
 }
 
@@ -42,15 +49,16 @@ fn main() -> ExitCode {
     let mut file: Option<String> = None;
     for arg in std::env::args().skip(1) {
         match arg.as_str() {
-            "--csv" | "--summary-csv" | "--mechanism-csv" | "--modes" => {
+            "--csv" | "--summary-csv" | "--mechanism-csv" | "--sensitivity" | "--modes" => {
                 let wanted = match arg.as_str() {
                     "--csv" => Output::CurvesCsv,
                     "--summary-csv" => Output::SummaryCsv,
                     "--mechanism-csv" => Output::MechanismCsv,
+                    "--sensitivity" => Output::Sensitivity,
                     _ => Output::Modes,
                 };
                 if output != Output::Json && output != wanted {
-                    eprintln!("pkflutter: give one of --csv, --summary-csv, --mechanism-csv and --modes\n{USAGE}");
+                    eprintln!("pkflutter: give one of --csv, --summary-csv, --mechanism-csv, --sensitivity and --modes\n{USAGE}");
                     return ExitCode::from(2);
                 }
                 output = wanted;
@@ -107,6 +115,23 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    if output == Output::Sensitivity {
+        // the text was read as a case, so it is JSON
+        let input: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
+        return match pkflutter::sensitivity::sensitivity_of_case(&case, &input) {
+            Ok((doc, _)) => {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&doc).expect("serializable")
+                );
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("pkflutter: {e}");
+                ExitCode::from(1)
+            }
+        };
+    }
     match pkflutter::analyze_case(&case) {
         Ok(a) if output == Output::CurvesCsv => {
             print!("{}", a.to_csv());

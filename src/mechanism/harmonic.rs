@@ -88,12 +88,30 @@ pub fn polish(sys: &FlutterSystem, u0: f64, k0: f64) -> (f64, f64) {
     best
 }
 
-/// The right null vector v of F(U, iK), scaled so that its largest
-/// component is 1 with phase 0.
+/// The right null vector v of F(U, iK) (F v = 0), scaled so that its
+/// largest component is 1 with phase 0.
 pub fn eigenvector(sys: &FlutterSystem, u: f64, k: f64) -> Vec<Complex64> {
-    let m = sys.m();
     let mut f = flutter_matrix(sys, u, k);
-    let mut v = null_vector(&mut f, m);
+    scaled_null_vector(&mut f, sys.m())
+}
+
+/// The left null vector w of F(U, iK) (wᵀ F = 0, no conjugation: the null
+/// vector of Fᵀ), scaled as [`eigenvector`]. F is [`flutter_matrix`], whose
+/// rows are divided by Kg_i: wᵢ/Kgᵢ is the left null vector of the unscaled
+/// matrix of eq. 15. With v it gives the derivatives of the determinant,
+/// ∂det F/∂x ∝ wᵀ (∂F/∂x) v at a simple root (the sensitivities,
+/// [`crate::sensitivity`]).
+pub fn left_eigenvector(sys: &FlutterSystem, u: f64, k: f64) -> Vec<Complex64> {
+    let m = sys.m();
+    let f = flutter_matrix(sys, u, k);
+    let mut t: Vec<Complex64> = (0..m * m).map(|e| f[(e % m) * m + e / m]).collect();
+    scaled_null_vector(&mut t, m)
+}
+
+/// The null vector of the m×m matrix `f` (overwritten), finite, scaled so
+/// that its largest component is exactly 1 + 0i.
+fn scaled_null_vector(f: &mut [Complex64], m: usize) -> Vec<Complex64> {
+    let mut v = null_vector(f, m);
     // degenerate matrices only (never seen on a converged flutter point):
     // keep the result finite rather than fail the whole analysis
     for z in v.iter_mut() {
