@@ -129,8 +129,11 @@ fn table_cells(
     }
 }
 
-/// The quasi-steady coefficients by name, with a setter.
-const COEFFICIENTS: [(&str, fn(&mut QuasiSteady) -> &mut f64); 6] = [
+/// A quasi-steady coefficient's field.
+type Field = fn(&mut QuasiSteady) -> &mut f64;
+
+/// The quasi-steady coefficients by name, with their fields.
+const COEFFICIENTS: [(&str, Field); 6] = [
     ("cl", |q| &mut q.cl),
     ("cd", |q| &mut q.cd),
     ("cm", |q| &mut q.cm),
@@ -259,7 +262,7 @@ fn modes(
                 .pointer("/structure/modal/modes")
                 .and_then(Value::as_array);
             let mut computed = Vec::new();
-            for i in 0..n {
+            for (i, part) in parts.iter().enumerate() {
                 header(base, i, out);
                 let has_mass = raw_modes
                     .and_then(|m| m.get(i))
@@ -268,7 +271,7 @@ fn modes(
                 if has_mass {
                     let path = join(&join(&join(base, "modes"), i), "generalized_mass");
                     let value = given(input, &path, sys.modes[i].generalized_mass);
-                    out.push(partial(path, value, parts[i][2]));
+                    out.push(partial(path, value, part[2]));
                 } else {
                     computed.push(i);
                 }
@@ -324,11 +327,11 @@ fn modes(
         }
         Structure::Frame(_) => {
             let base = "/structure/frame";
-            for i in 0..n {
+            for (i, part) in parts.iter().enumerate() {
                 header(base, i, out);
                 let path = join(&join(&join(base, "modes"), i), "generalized_mass");
                 let value = given(input, &path, sys.modes[i].generalized_mass);
-                out.push(partial(path, value, parts[i][2]));
+                out.push(partial(path, value, part[2]));
             }
         }
     }

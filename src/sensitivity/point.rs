@@ -193,7 +193,8 @@ impl Linearised {
         let (a, b, c, d) = (self.g_u.re, self.g_k.re, self.g_u.im, self.g_k.im);
         let det = a * d - b * c;
         // singular to round-off: the flutter curve is tangent to the range
-        if !(det.abs() > 1e-13 * (a * d).abs().max((b * c).abs())) || !det.is_finite() {
+        let singular = det.abs() <= 1e-13 * (a * d).abs().max((b * c).abs());
+        if singular || !det.is_finite() {
             return None;
         }
         let (r, s) = (-g_theta.re, -g_theta.im);
