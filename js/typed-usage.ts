@@ -13,10 +13,12 @@ import init, {
   PkflutterError,
   summaryCsv,
   scanlanCriterion,
+  sensitivity,
   theodorsenTable,
   validate,
   version,
   type AnalysisResult,
+  type InputSensitivity,
   type Case,
   type DerivativeCurves,
   type DerivativeTable,
@@ -124,6 +126,11 @@ export async function flutterSpeeds(): Promise<string[]> {
     const phases: number[] = result.flutter.participation.map((p: Participation) => p.phase_deg);
     lines.push(`${top?.derivative} ${share} ${phases} ${result.flutter.deck_motion.torsion.edge_amplitude_m.length}`);
     lines.push(mechanismCsv(result).split("\n")[0] ?? "");
+  }
+  const sens = sensitivity(flatPlate).sensitivity;
+  if (sens) {
+    const top: InputSensitivity | undefined = sens.inputs[0];
+    lines.push(`${top?.path} ${top?.elasticity} ${sens.curves[0]?.derivative}`);
   }
   const shapes: ParsedShapes = parseShapes("x\tT1 torsion\n0\t0\n100\t1\n200\t0\n", { decimalComma: false });
   lines.push(`${shapes.stations.length} stations, ${shapes.modes.map((m) => m.name)}`);
