@@ -85,7 +85,7 @@ fn prints_the_summary_csv_and_refuses_two_formats() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr)
-        .contains("one of --csv, --summary-csv, --mechanism-csv and --modes"));
+        .contains("one of --csv, --summary-csv, --mechanism-csv, --sensitivity and --modes"));
     let help = bin().arg("--help").output().unwrap();
     assert!(String::from_utf8_lossy(&help.stdout).contains("--summary-csv"));
 }
