@@ -6,6 +6,9 @@
 //! (d) 2000-member frame (assembly alone and the whole run), (e) the exact
 //! oracle on (a). Each whole run is `pkflutter::api::analyze` on the case
 //! JSON (parse, build, sweep, refine, Scanlan), as the wasm `analyze` does.
+//! The `sensitivity/` group runs `pkflutter::api::sensitivity` (the same
+//! analysis plus the exact derivatives of its flutter point, issue 12) on
+//! (a)-(d); the summary prints each over its case's `analyze`.
 //!
 //! Extra modes (arguments after `--`):
 //! - `--write-cases`: only write target/bench-cases/*.json and exit;
