@@ -124,6 +124,7 @@ fn analyze_checked(case: &Case, make_solver: &MakeSolver) -> Result<(Analysis, V
         margin,
         stages,
         structure_modes: case.structure_modes.as_ref().map(|m| m.to_json()),
+        uncertainty: crate::uncertainty::for_case(case),
         warnings,
         version: env!("CARGO_PKG_VERSION"),
     };

@@ -29,8 +29,10 @@ pub mod export;
 pub mod io;
 pub mod mechanism;
 pub mod result;
+pub mod sensitivity;
 pub mod solver;
 pub mod structure;
+pub mod uncertainty;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

@@ -141,6 +141,10 @@ pub struct Analysis {
     /// ([`crate::structure::suspension::BridgeModes::to_json`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub structure_modes: Option<serde_json::Value>,
+    /// Monte Carlo (and first-order) uncertainty of the flutter speed when
+    /// the case has an `uncertainty` block; absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<crate::uncertainty::UncertaintyResult>,
     pub warnings: Vec<Warning>,
     /// pkflutter version that computed this.
     pub version: &'static str,

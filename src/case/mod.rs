@@ -8,6 +8,7 @@ pub mod parse;
 pub mod parse_bridge;
 pub mod parse_structure;
 pub mod reader;
+pub mod uncertainty;
 
 use crate::derivatives::{Convention, Source};
 use crate::solver::Method;
@@ -278,4 +279,6 @@ pub struct Case {
     /// The computed modes when the main structure is a `suspension_bridge`
     /// (then `structure` is its equivalent modal model).
     pub structure_modes: Option<crate::structure::suspension::BridgeModes>,
+    /// The `uncertainty` block (issue 12), when the case has one.
+    pub uncertainty: Option<uncertainty::UncertaintySpec>,
 }

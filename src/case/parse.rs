@@ -27,6 +27,7 @@ const TOP_KEYS: &[&str] = &[
     "incidence",
     "design_speed",
     "stages",
+    "uncertainty",
 ];
 
 /// Parse case text (JSON). Invalid JSON gives `invalid_json` with the line
@@ -100,7 +101,9 @@ pub fn parse_case(v: &Value) -> Result<Case, Error> {
     let mut p = Problems::default();
     let case = parse_inner(&mut p, v);
     match case {
-        Some(c) if p.is_empty() => check_run_size(&c).map(|()| c),
+        Some(c) if p.is_empty() => check_run_size(&c)
+            .and_then(|()| super::uncertainty::check_run_size(&c))
+            .map(|()| c),
         _ => {
             if p.is_empty() {
                 p.push(ErrorCode::InvalidInput, "", "the case is invalid");
@@ -228,6 +231,7 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
         None => Some(Vec::new()),
         Some(list) => parse_stages(p, list, &names, deck_width.unwrap_or(1.0)),
     };
+    let uncertainty = super::uncertainty::parse_uncertainty(p, top.get("uncertainty"));
     Some(Case {
         name,
         air_density: air_density?,
@@ -242,6 +246,7 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
         incidence: incidence?,
         design_speed,
         stages: stages?,
+        uncertainty,
     })
 }
 

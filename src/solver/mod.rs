@@ -10,6 +10,7 @@
 
 pub mod determinant;
 pub mod eigen;
+pub mod first_crossing;
 pub mod flutter;
 pub mod oracle;
 pub mod pkf;

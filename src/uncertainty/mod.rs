@@ -1,0 +1,92 @@
+//! How sure is the flutter speed (issue 12, "Uncertainty"): the case's
+//! `uncertainty` block ([`crate::case::uncertainty`]) says how uncertain the
+//! inputs are; [`perturbation`] draws them ([`sampler`]: one counter-based
+//! stream per sample), [`monte_carlo`] computes each sample's flutter speed
+//! by the fast path ([`crate::solver::first_crossing`]), [`summary`] turns
+//! the samples into the result's `monte_carlo` object, and [`fosm`] gives
+//! the first-order estimate from the exact sensitivities.
+
+pub mod fosm;
+pub mod monte_carlo;
+pub mod perturbation;
+pub mod sampler;
+pub mod summary;
+
+use crate::case::uncertainty::UncertaintySpec;
+use crate::case::Case;
+use crate::derivatives::Source;
+use crate::solver::first_crossing::FirstCrossing;
+use serde::Serialize;
+
+/// The spec with what the model needs to know of the case's sets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UncertaintyModel {
+    pub spec: UncertaintySpec,
+    /// Names of the table sets (their curves are perturbed).
+    pub table_sets: Vec<String>,
+    /// Names of the quasi-steady sets (their coefficients are perturbed).
+    pub quasi_steady_sets: Vec<String>,
+}
+
+impl UncertaintyModel {
+    /// The model of a case with an `uncertainty` block.
+    pub fn of(case: &Case) -> Option<Self> {
+        let spec = case.uncertainty.clone()?;
+        let named = |f: fn(&Source) -> bool| {
+            case.set_names
+                .iter()
+                .zip(&case.sets)
+                .filter(|(_, s)| f(s))
+                .map(|(n, _)| n.clone())
+                .collect()
+        };
+        Some(UncertaintyModel {
+            spec,
+            table_sets: named(|s| matches!(s, Source::Table(_))),
+            quasi_steady_sets: named(|s| matches!(s, Source::QuasiSteady(_))),
+        })
+    }
+}
+
+/// The result's top-level `uncertainty` object.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UncertaintyResult {
+    /// First-order estimate; null until the sensitivities are wired in.
+    pub fosm: Option<fosm::Fosm>,
+    pub monte_carlo: summary::MonteCarloSummary,
+}
+
+/// What the summary needs of the case.
+pub fn range_of(case: &Case, spec: &UncertaintySpec) -> summary::Range {
+    let speeds = crate::solver::sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+    summary::Range {
+        seed: spec.seed,
+        u_min: speeds.first().copied().unwrap_or(case.wind.u_min),
+        u_max: speeds.last().copied().unwrap_or(case.wind.u_max),
+        design_speed: case.design_speed,
+    }
+}
+
+/// Summarize samples of `case` (its `uncertainty` block gives the seed).
+pub fn summarize(
+    case: &Case,
+    samples: &[FirstCrossing],
+) -> Result<summary::MonteCarloSummary, crate::Error> {
+    let spec = monte_carlo::spec_of(case)?;
+    Ok(summary::summarize(samples, range_of(case, spec)))
+}
+
+/// The `uncertainty` result of a case: `None` without an `uncertainty`
+/// block; otherwise every sample of the Monte Carlo run, summarized.
+pub fn for_case(case: &Case) -> Option<UncertaintyResult> {
+    let spec = case.uncertainty.as_ref()?;
+    let samples = monte_carlo::samples(case, 0, spec.samples).ok()?;
+    Some(UncertaintyResult {
+        // TODO(issue 12, after merging the sensitivity branch): the lead sets
+        // `fosm: <the sensitivity of the main flutter point>.map(|s|
+        // fosm::fosm(&s, &UncertaintyModel::of(case)?, u_f))`, u_f the main
+        // structure's flutter speed; null until then (no flutter: null).
+        fosm: None,
+        monte_carlo: summary::summarize(&samples, range_of(case, spec)),
+    })
+}
