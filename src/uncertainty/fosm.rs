@@ -44,7 +44,7 @@ pub fn fosm(s: &Sensitivity, model: &UncertaintyModel, u_f: f64) -> Fosm {
     let curves: f64 = s
         .curves
         .iter()
-        .filter(|c| model.table_sets.iter().any(|t| *t == c.set))
+        .filter(|c| model.table_sets.contains(&c.set))
         .map(|c| {
             term(
                 c.elasticity,

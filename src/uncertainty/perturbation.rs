@@ -16,8 +16,8 @@
 //!   theory, not a measurement with scatter. (To give a flat plate scatter,
 //!   tabulate it with `theodorsenTable` and use the table.)
 //! - Each **mode**: natural frequency (`frequency_cov`), damping ratio
-//!   (`damping_cov`, further truncated so that it stays positive and below
-//!   1) and generalized mass (`mass_cov`). A section model's modes take their
+//!   (`damping_cov`, further truncated so that it stays above zero and
+//!   below one) and generalized mass (`mass_cov`). A section model's modes take their
 //!   masses from the section's `mass` (heave, sway) and `inertia` (torsion):
 //!   those two get one factor each, shared by the modes that use them.
 //!
