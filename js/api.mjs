@@ -495,6 +495,23 @@ const FUNCTIONS = {
     out: JSON_OUT,
   },
   importFrame: { raw: "importFrameText", args: [[ENC, "/text"]], out: JSON_OUT },
+  uncertaintySamples: {
+    raw: "uncertaintySamplesText",
+    args: [
+      [DOC, ""],
+      [ENC, "/start"],
+      [ENC, "/count"],
+    ],
+    out: JSON_OUT,
+  },
+  uncertaintySummary: {
+    raw: "uncertaintySummaryText",
+    args: [
+      [DOC, ""],
+      [DOC, "/samples"],
+    ],
+    out: JSON_OUT,
+  },
   version: { raw: "version", args: [], out: TEXT_OUT },
 };
 

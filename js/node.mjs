@@ -16,6 +16,8 @@ export const {
   mechanismCsv,
   parseShapes,
   importFrame,
+  uncertaintySamples,
+  uncertaintySummary,
   version,
   PkflutterError,
   init,

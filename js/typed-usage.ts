@@ -14,9 +14,13 @@ import init, {
   summaryCsv,
   scanlanCriterion,
   theodorsenTable,
+  uncertaintySamples,
+  uncertaintySummary,
   validate,
   version,
   type AnalysisResult,
+  type MonteCarloSummary,
+  type UncertaintySample,
   type Case,
   type DerivativeCurves,
   type DerivativeTable,
@@ -148,6 +152,15 @@ export async function flutterSpeeds(): Promise<string[]> {
   const scanlan: (Scanlan | null)[] = scanlanCriterion(pasted);
   lines.push(scanlan.map((s) => s?.velocity_m_s ?? "-").join(", "));
 
+  // A Monte Carlo run in two chunks, summarized as analyze would.
+  const uncertain: Case = { ...flatPlate, uncertainty: { samples: 20, per_derivative: { A2: 0.25 } } };
+  const chunks: UncertaintySample[] = [
+    ...uncertaintySamples(uncertain, 0, 10).samples,
+    ...uncertaintySamples(uncertain, 10, 10).samples,
+  ];
+  const mc: MonteCarloSummary = uncertaintySummary(uncertain, chunks);
+  lines.push(`${mc.mean_m_s} ${mc.quantiles.p95} ${analyze(uncertain).uncertainty?.monte_carlo.p_below_design}`);
+
   // The Node build has the same functions and types, without init.
   const sameResult: AnalysisResult = nodeBuild.analyze(flatPlate);
   lines.push(String(sameResult.flutter?.frequency_hz));
@@ -199,6 +212,10 @@ export function rejectedAtCompileTime(): void {
   void pool.call("analyse", [flatPlate]);
   // @ts-expect-error theodorsenTable takes reduced velocities and a convention
   void pool.call("theodorsenTable", [[2, 4]]);
+  // @ts-expect-error samples is a number
+  analyze({ ...flatPlate, uncertainty: { samples: "1000" } });
+  // @ts-expect-error uncertaintySamples takes start and count
+  uncertaintySamples(flatPlate, 0);
   // @ts-expect-error the option is size
   createPool({ workers: 2 });
 }

@@ -251,6 +251,29 @@ export interface Case {
   design_speed?: number;
   /** Construction stages analysed with the same sets and wind. */
   stages?: Stage[];
+  /** Uncertainty of the inputs: the result then carries `uncertainty`. */
+  uncertainty?: UncertaintySpec;
+}
+
+/** The case's `uncertainty` block (docs/case-format.md, "Uncertainty"):
+ * coefficients of variation (standard deviation / mean) of the inputs,
+ * every field optional. */
+export interface UncertaintySpec {
+  /** Every derivative curve of every table set, and every static
+   * coefficient of a quasi-steady set; default 0.1, 0 to 0.3. */
+  derivatives_cov?: number;
+  /** Every natural frequency; default 0.02, 0 to 0.3. */
+  frequency_cov?: number;
+  /** Every damping ratio; default 0.3, 0 to 1. */
+  damping_cov?: number;
+  /** Every generalized mass (a section's mass and inertia); default 0, 0 to 0.3. */
+  mass_cov?: number;
+  /** Monte Carlo samples; default 1000, 1 to 100 000. */
+  samples?: number;
+  /** Default 1; a whole number from 0 to 2^53. */
+  seed?: number;
+  /** CoV overrides of single curves (`"A2": 0.25`) or quasi-steady coefficients (`"dcm_dalpha": 0.2`). */
+  per_derivative?: { [name: string]: number };
 }
 
 /** The flutter point: the lowest speed where some mode's δ crosses zero. */
@@ -408,9 +431,53 @@ export interface AnalysisResult extends StructureResult {
   stages?: StageResult[];
   /** The computed modes, when the structure is a suspension_bridge. */
   structure_modes?: StructureModes;
+  /** Present when the case has an `uncertainty` block. */
+  uncertainty?: UncertaintyResult;
   warnings: ResultWarning[];
   /** pkflutter version that computed this. */
   version: string;
+}
+
+/** One Monte Carlo sample's flutter outcome (uncertaintySamples). */
+export type UncertaintySample =
+  | { outcome: "flutter"; velocity_m_s: number }
+  | { outcome: "no_flutter" | "below_range"; velocity_m_s: null };
+
+/** uncertaintySamples(): samples start .. start + count of a case's run. */
+export interface UncertaintySamples {
+  start: number;
+  count: number;
+  seed: number;
+  samples: UncertaintySample[];
+}
+
+/** The Monte Carlo summary (docs/results.md, "Uncertainty"). Mean, std and
+ * histogram are over the samples that flutter in the wind range. */
+export interface MonteCarloSummary {
+  samples: number;
+  seed: number;
+  mean_m_s: number | null;
+  std_m_s: number | null;
+  /** Over every sample ranked; null where the quantile falls on a sample
+   * whose speed lies outside the range. */
+  quantiles: { p05: number | null; p50: number | null; p95: number | null };
+  /** counts[i] speeds in [edges[i], edges[i+1]) (the last bin closed). */
+  histogram: { edges: number[]; counts: number[] };
+  /** Samples without flutter up to wind.u_max. */
+  no_flutter: number;
+  /** Samples already unstable at wind.u_min. */
+  below_range: number;
+  /** Fraction of samples with U_f below the design speed; null when the
+   * case has none or it cannot be told. */
+  p_below_design: number | null;
+}
+
+/** The result's `uncertainty`. */
+export interface UncertaintyResult {
+  /** First-order estimate from the exact sensitivities (null until they are
+   * part of the result). */
+  fosm: { mean_m_s: number; std_m_s: number } | null;
+  monte_carlo: MonteCarloSummary;
 }
 
 /** Machine-readable class of a problem (`error.code`). */
@@ -544,6 +611,8 @@ export type FunctionName =
   | "mechanismCsv"
   | "parseShapes"
   | "importFrame"
+  | "uncertaintySamples"
+  | "uncertaintySummary"
   | "version";
 
 /** A case object or its JSON text. */
@@ -593,6 +662,14 @@ export declare function mechanismCsv(result: AnalysisResult | string): string;
 export declare function parseShapes(text: string, options?: ParseShapesOptions | null): ParsedShapes;
 /** A frame model (`{frame}`) from the text of a JSON file. */
 export declare function importFrame(text: string): ImportedFrame;
+/** Samples start .. start + count of the case's Monte Carlo run (its
+ * `uncertainty` block), for a pool of workers to split the run: sample i
+ * depends only on the case and i. */
+export declare function uncertaintySamples(c: CaseInput, start: number, count: number): UncertaintySamples;
+/** The Monte Carlo summary of collected samples (the `samples` arrays of
+ * uncertaintySamples concatenated, in any order): the same as `analyze`
+ * gives in `uncertainty.monte_carlo` when every sample is there. */
+export declare function uncertaintySummary(c: CaseInput, samples: UncertaintySample[] | string): MonteCarloSummary;
 /** The version of pkflutter (the package's and the crate's), e.g. "0.1.0". */
 export declare function version(): string;
 
@@ -611,5 +688,7 @@ export interface Functions {
   mechanismCsv: typeof mechanismCsv;
   parseShapes: typeof parseShapes;
   importFrame: typeof importFrame;
+  uncertaintySamples: typeof uncertaintySamples;
+  uncertaintySummary: typeof uncertaintySummary;
   version: typeof version;
 }

@@ -47,5 +47,7 @@ export const {
   mechanismCsv,
   parseShapes,
   importFrame,
+  uncertaintySamples,
+  uncertaintySummary,
   version,
 } = api;

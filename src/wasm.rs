@@ -154,6 +154,27 @@ pub fn import_frame_text(text: Option<String>) -> Result<String, JsValue> {
     text::import_frame(text.as_deref()).map_err(throw)
 }
 
+/// Samples start..start+count of a case's Monte Carlo run (issue 12).
+#[wasm_bindgen(js_name = uncertaintySamplesText)]
+pub fn uncertainty_samples_text(
+    case: Option<String>,
+    start: Option<String>,
+    count: Option<String>,
+) -> Result<String, JsValue> {
+    install_panic_hook();
+    text::uncertainty_samples(case.as_deref(), start.as_deref(), count.as_deref()).map_err(throw)
+}
+
+/// The Monte Carlo summary of collected samples.
+#[wasm_bindgen(js_name = uncertaintySummaryText)]
+pub fn uncertainty_summary_text(
+    case: Option<String>,
+    samples: Option<String>,
+) -> Result<String, JsValue> {
+    install_panic_hook();
+    text::uncertainty_summary(case.as_deref(), samples.as_deref()).map_err(throw)
+}
+
 /// The version of pkflutter (the crate's version), e.g. `"0.1.0"`.
 #[wasm_bindgen]
 pub fn version() -> String {

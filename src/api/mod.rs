@@ -7,6 +7,7 @@ pub mod args;
 pub mod derivative_curves;
 pub mod frame_import;
 pub mod text;
+pub mod uncertainty;
 
 use crate::case::parse::parse_table;
 use crate::case::parse_case;
@@ -20,6 +21,7 @@ use crate::structure;
 use serde_json::{json, Map, Value};
 
 pub use crate::analysis::analyze;
+pub use uncertainty::{uncertainty_samples, uncertainty_summary};
 
 /// Every problem of a case; empty when it is valid.
 pub fn validate(v: &Value) -> Vec<Problem> {

@@ -110,6 +110,39 @@ pub fn parse_table(text: Option<&str>, options: Option<&str>) -> Result<String, 
     })))
 }
 
+/// [`super::uncertainty_samples`]: samples `start` .. `start + count` of
+/// the case's Monte Carlo run (`start`, `count`: JSON numbers).
+pub fn uncertainty_samples(
+    case_text: Option<&str>,
+    start: Option<&str>,
+    count: Option<&str>,
+) -> Result<String, Error> {
+    let c = case(case_text)?;
+    let number = |arg: Option<&str>, name: &str, path: &str| {
+        args::encoded(arg, name, path).map(|v| v.unwrap_or(Value::Null))
+    };
+    let start = number(start, "start", "/start")?;
+    let count = number(count, "count", "/count")?;
+    super::uncertainty_samples(&c, &start, &count).map(|v| to_text(&v))
+}
+
+/// [`super::uncertainty_summary`]: the `monte_carlo` summary of samples
+/// (an array of samples as [`uncertainty_samples`] gives them, or its
+/// JSON text).
+pub fn uncertainty_summary(
+    case_text: Option<&str>,
+    samples: Option<&str>,
+) -> Result<String, Error> {
+    let c = case(case_text)?;
+    let s = document(
+        samples,
+        "samples",
+        "/samples",
+        "an array of samples as uncertaintySamples returns them, or its JSON text",
+    )?;
+    super::uncertainty_summary(&c, &s).map(|v| to_text(&v))
+}
+
 /// The crate's version, e.g. `"0.1.0"`.
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
