@@ -21,6 +21,8 @@ import { WindCard } from "./views/wind.js";
 import { JsonCard } from "./views/json-editor.js";
 import { CurvesCard, ModesResult, Profile, Stages, Summary, Warnings } from "./views/results.js";
 import { MechanismCard } from "./views/mechanism.js";
+import { SensitivityCard } from "./views/tornado.js";
+import { UncertaintyCard } from "./views/uncertainty.js";
 import { ExportCard } from "./views/exports.js";
 import { PrintFacts } from "./views/print.js";
 
@@ -169,6 +171,8 @@ function App({ store }) {
           <${Warnings} />
           <${ModesResult} />
           <${MechanismCard} />
+          <${SensitivityCard} />
+          <${UncertaintyCard} />
           <${Profile} />
           <${Stages} />
           <${CurvesCard} />

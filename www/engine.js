@@ -10,16 +10,23 @@ import { createPool } from "./pkflutter/js/worker.mjs";
 /** @type {import('./pkflutter/js/worker.mjs').Pool | null} */
 let pool = null;
 
+/** One worker per logical core the browser reports (1 to 64, the pool's limit). */
+function workerCount() {
+  const n = Math.floor(Number(globalThis.navigator?.hardwareConcurrency) || 1);
+  return Math.max(1, Math.min(64, n));
+}
+
 /**
  * Compile the WebAssembly module once, instantiate it on the main thread and
- * hand the same compiled module to the analysis worker (no second fetch or
- * compile there).
+ * hand the same compiled module to the workers (no second fetch or compile
+ * there). The pool has `navigator.hardwareConcurrency` workers: an analysis
+ * takes one, a Monte Carlo run spreads its chunks of samples over all.
  */
 export async function start() {
   const url = new URL("./pkflutter/pkg/pkflutter_bg.wasm", import.meta.url);
   const module = await WebAssembly.compileStreaming(fetch(url));
   await init({ module_or_path: module });
-  pool = createPool({ size: 1, wasm: module });
+  pool = createPool({ size: workerCount(), wasm: module });
   return pk;
 }
 
@@ -33,6 +40,23 @@ export { pk };
 export function analyzeInWorker(caseText, signal) {
   if (!pool) throw new Error("the analysis worker is not started");
   return pool.analyze(caseText, { signal });
+}
+
+/** The number of workers in the pool (0 before start). */
+export function workers() {
+  return pool ? pool.size : 0;
+}
+
+/**
+ * Any of the package's functions in a worker (`pool.call`); rejects with an
+ * AbortError when `signal` aborts.
+ * @template {import('./pkflutter/js/types.js').FunctionName} N
+ * @param {N} name @param {Parameters<import('./pkflutter/js/types.js').Functions[N]>} args @param {AbortSignal} signal
+ * @returns {Promise<ReturnType<import('./pkflutter/js/types.js').Functions[N]>>}
+ */
+export function callInWorker(name, args, signal) {
+  if (!pool) throw new Error("the analysis workers are not started");
+  return pool.call(name, args, { signal });
 }
 
 // A module of one function using a v128 (the test of the wasm-feature-detect

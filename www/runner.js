@@ -2,8 +2,14 @@
 // JSON text to the worker pool; one run at a time, cancellable. The status
 // line (its own subscription, so the ticker re-renders nothing else) says
 // what happens.
+//
+// The run is the deterministic analysis with its exact sensitivities (the
+// package's `sensitivity`, a result document with `sensitivity` added; plain
+// `analyze` when the package has no such function). The case's `uncertainty`
+// block is left out of it: its Monte Carlo samples are the Uncertainty card's
+// own run (mc-runner.js), spread over every worker, with progress and Cancel.
 
-import { analyzeInWorker } from "./engine.js";
+import { analyzeInWorker, callInWorker, pk } from "./engine.js";
 
 /** @typedef {import('./state/store.js').Store} Store */
 
@@ -43,11 +49,11 @@ export function run(store) {
     () => store.setStatus(`Running… ${((performance.now() - t0) / 1000).toFixed(1)} s (Cancel stops it)`),
     250,
   );
-  analyzeInWorker(text, mine.signal).then(
-    (result) => {
+  deterministic(text, mine.signal).then(
+    ({ result, sensitivityError }) => {
       if (controller !== mine) return;
       finish(store);
-      store.set({ result, resultCaseText: text, resultUnit: unit, runError: null });
+      store.set({ result, sensitivityError, resultCaseText: text, resultUnit: unit, runError: null });
       store.setStatus(`${note ? note + " " : ""}Done in ${((performance.now() - t0) / 1000).toFixed(2)} s.`);
       note = "";
     },
@@ -60,6 +66,41 @@ export function run(store) {
       store.setStatus("The analysis stopped with an error (see above the inputs).");
     },
   );
+}
+
+/**
+ * The case without its `uncertainty` block: the main run is deterministic.
+ * @param {string} caseText
+ */
+export function withoutUncertainty(caseText) {
+  const c = JSON.parse(caseText);
+  if (!c || typeof c !== "object" || !("uncertainty" in c)) return caseText;
+  delete c.uncertainty;
+  return JSON.stringify(c);
+}
+
+/**
+ * The analysis with sensitivities when the package computes them; if that
+ * fails where a plain analysis does not, the analysis and why the
+ * sensitivities failed (shown by the sensitivity card).
+ * @param {string} caseText @param {AbortSignal} signal
+ * @returns {Promise<{result: any, sensitivityError: string | null}>}
+ */
+async function deterministic(caseText, signal) {
+  const text = withoutUncertainty(caseText);
+  if (!("sensitivity" in pk))
+    return {
+      result: await analyzeInWorker(text, signal),
+      sensitivityError: "this build of pkflutter has no sensitivity()",
+    };
+  try {
+    const result = await callInWorker(/** @type {any} */ ("sensitivity"), /** @type {any} */ ([text]), signal);
+    return { result, sensitivityError: null };
+  } catch (e) {
+    if (signal.aborted) throw e;
+    const result = await analyzeInWorker(text, signal);
+    return { result, sensitivityError: String(e instanceof Error ? e.message : e) };
+  }
 }
 
 /** @param {Store} store */

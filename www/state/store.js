@@ -23,8 +23,13 @@ const HISTORY = 200;
  *   stash: Record<string, any>, problems: Problem[], result: any, resultCaseText: string | null,
  *   resultUnit: string, runError: {message: string, problems?: Problem[]} | null, running: boolean,
  *   examples: {file: string, name: string}[], undo: string[], redo: string[], version: string,
- *   notes: Record<string, string>
+ *   notes: Record<string, string>, sensitivityError: string | null, mc: McState | null
  * }} State
+ * @typedef {{
+ *   running: boolean, done: number, total: number, workers: number, error: string | null, cancelled: boolean,
+ *   caseText?: string, unit?: string, samples?: any[], summary?: any, fosm?: any,
+ *   flutterSpeed?: number | null, designSpeed?: number | null, seconds?: number
+ * }} McState the Uncertainty card's Monte Carlo run (mc-runner.js): the run under way, and the last one finished
  */
 
 export class Store {
@@ -49,6 +54,8 @@ export class Store {
       redo: [],
       version: "",
       notes: {},
+      sensitivityError: null,
+      mc: null,
     };
     this.status = "";
     /** @type {Set<() => void>} */

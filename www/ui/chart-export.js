@@ -1,5 +1,7 @@
 // Chart downloads: PNG from uPlot's canvas (with title and legend on
-// white), SVG built from the spec's own numbers.
+// white), SVG built from the spec's own numbers; for the charts that are SVG
+// on the page (ui/svg-charts.js), the element's own text and that text drawn
+// on a canvas.
 
 import { download, slug } from "./dom.js";
 
@@ -58,7 +60,7 @@ export async function exportPng(fig) {
 
 // --- SVG: built from the spec's numbers -----------------------------------------
 
-function niceTicks(lo, hi, n = 6) {
+export function niceTicks(lo, hi, n = 6) {
   if (!(hi > lo)) return [lo];
   const span = hi - lo;
   const step0 = span / n;
@@ -70,7 +72,7 @@ function niceTicks(lo, hi, n = 6) {
   return out;
 }
 
-function tickLabel(t) {
+export function tickLabel(t) {
   return String(Number(t.toPrecision(6)));
 }
 
@@ -272,4 +274,51 @@ export function chartSvg(spec) {
 export function exportSvg(fig) {
   const spec = fig._chart.spec;
   download(`pkflutter-${slug(spec.id)}.svg`, chartSvg(spec), "image/svg+xml");
+}
+
+// --- charts that are SVG on the page (ui/svg-charts.js) -------------------------
+
+/** The text of an SVG element, as a standalone file. @param {SVGSVGElement} svg */
+export function svgText(svg) {
+  return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(svg) + "\n";
+}
+
+/** @param {SVGSVGElement} svg @param {string} id */
+export function exportSvgElement(svg, id) {
+  download(`pkflutter-${slug(id)}.svg`, svgText(svg), "image/svg+xml");
+}
+
+/**
+ * The SVG element drawn on a canvas at twice its size, as a PNG blob.
+ * @param {SVGSVGElement} svg @returns {Promise<Blob>}
+ */
+export function svgPngBlob(svg) {
+  const w = Number(svg.getAttribute("width")) || 720;
+  const h = Number(svg.getAttribute("height")) || 400;
+  const url = URL.createObjectURL(new Blob([svgText(svg)], { type: "image/svg+xml" }));
+  return new Promise((resolve, reject) => {
+    const img = new Image();
+    img.onload = () => {
+      const c = document.createElement("canvas");
+      c.width = 2 * w;
+      c.height = 2 * h;
+      const ctx = c.getContext("2d");
+      URL.revokeObjectURL(url);
+      if (!ctx) return reject(new Error("this browser gives no 2D canvas to draw the PNG on"));
+      ctx.fillStyle = "#fff";
+      ctx.fillRect(0, 0, c.width, c.height);
+      ctx.drawImage(img, 0, 0, c.width, c.height);
+      c.toBlob((b) => (b ? resolve(b) : reject(new Error("the canvas gave no PNG"))), "image/png");
+    };
+    img.onerror = () => {
+      URL.revokeObjectURL(url);
+      reject(new Error("the chart could not be drawn as an image"));
+    };
+    img.src = url;
+  });
+}
+
+/** @param {SVGSVGElement} svg @param {string} id */
+export async function exportSvgPng(svg, id) {
+  download(`pkflutter-${slug(id)}.png`, await svgPngBlob(svg));
 }

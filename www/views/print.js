@@ -38,6 +38,17 @@ export function PrintFacts() {
     ],
     ["Wind range", `${w.u_min} to ${w.u_max} ${w.unit || "m/s"}, step ${w.u_step}; method ${c.method || "pkf"}`],
     ...(c.design_speed !== undefined ? [["Design wind speed", `${c.design_speed} ${w.unit || "m/s"}`]] : []),
+    ...(c.uncertainty && typeof c.uncertainty === "object"
+      ? [
+          [
+            "Uncertainty (CoV; empty: default)",
+            ["derivatives_cov", "frequency_cov", "damping_cov", "mass_cov", "samples", "seed", "per_derivative"]
+              .filter((k) => c.uncertainty[k] !== undefined)
+              .map((k) => `${k} ${JSON.stringify(c.uncertainty[k])}`)
+              .join("; ") || "every default",
+          ],
+        ]
+      : []),
     ["Computed with", `pkflutter ${store.state.version}`],
   ];
   return html`<div class="card printonly" id="print-case">

@@ -1,0 +1,136 @@
+// The Uncertainty card's Monte Carlo run: the case's samples split into
+// chunks spread over every worker of the pool (the package's
+// `uncertaintySamples(case, start, count)`: sample i depends only on the case
+// and i, so the split changes nothing), collected in order and summarized by
+// the core (`uncertaintySummary`: what `analyze` gives in
+// `uncertainty.monte_carlo`). Beside it one analysis of the same case with
+// its block cut to a single sample gives the core's first-order estimate
+// (`uncertainty.fosm`), the deterministic flutter speed and the design speed
+// in m/s; its one Monte Carlo sample is not used. Cancel aborts every chunk
+// (the pool ends the busy workers and starts new ones).
+
+import { callInWorker, pk, workers } from "./engine.js";
+
+/** @typedef {import('./state/store.js').Store} Store */
+/** @typedef {import('./state/store.js').McState} McState */
+
+/** uncertainty.samples when the case does not say (docs/case-format.md, "Uncertainty"): needed to split the run. */
+export const DEFAULT_SAMPLES = 1000;
+/** At most this many samples per call, and about this many chunks per worker, for a progress bar that moves. */
+const MAX_CHUNK = 250;
+const CHUNKS_PER_WORKER = 8;
+
+/** @type {AbortController | null} */
+let controller = null;
+
+/** @param {Store} store @param {Partial<McState>} patch */
+function update(store, patch) {
+  store.set({ mc: /** @type {McState} */ ({ ...store.state.mc, ...patch }) });
+}
+
+/** The chunks [start, count] of a run of `total` samples on `n` workers. @param {number} total @param {number} n */
+export function chunks(total, n) {
+  const size = Math.max(1, Math.min(MAX_CHUNK, Math.ceil(total / (n * CHUNKS_PER_WORKER))));
+  /** @type {[number, number][]} */
+  const out = [];
+  for (let start = 0; start < total; start += size) out.push([start, Math.min(size, total - start)]);
+  return out;
+}
+
+/** @param {Store} store */
+export function runUncertainty(store) {
+  const s = store.state;
+  if (s.local.size) return store.setStatus("Fix the inputs marked in red first (they were not applied).");
+  if (s.problems.length) {
+    store.setStatus("The case has input errors: see the list above the inputs.");
+    document.getElementById("error")?.scrollIntoView({ block: "nearest" });
+    return;
+  }
+  if (controller) controller.abort();
+  const mine = new AbortController();
+  controller = mine;
+  const c = JSON.parse(s.caseText);
+  // no block: every default (the core's "uncertainty": {})
+  const spec = c.uncertainty && typeof c.uncertainty === "object" ? c.uncertainty : {};
+  c.uncertainty = spec;
+  const text = JSON.stringify(c);
+  const one = JSON.stringify({ ...c, uncertainty: { ...spec, samples: 1 } });
+  const total = spec.samples === undefined ? DEFAULT_SAMPLES : spec.samples;
+  const n = workers();
+  const list = chunks(total, n);
+  const unit = (c.wind && c.wind.unit) === "km/h" ? "km/h" : "m/s";
+  const t0 = performance.now();
+  /** @type {any[][]} */
+  const parts = new Array(list.length);
+  let done = 0;
+  update(store, { running: true, done: 0, total, workers: n, error: null, cancelled: false });
+  store.setStatus(`Monte Carlo: ${total} samples on ${n} worker${n === 1 ? "" : "s"}…`);
+  const point = callInWorker("analyze", [one], mine.signal);
+  const samples = list.map(([start, count], i) =>
+    callInWorker("uncertaintySamples", [text, start, count], mine.signal).then((r) => {
+      parts[i] = r.samples;
+      done += count;
+      if (controller === mine) update(store, { done });
+    }),
+  );
+  Promise.all([point, ...samples]).then(
+    ([result]) => {
+      if (controller !== mine) return;
+      controller = null;
+      const all = parts.flat();
+      let summary;
+      try {
+        summary = pk.uncertaintySummary(text, all);
+      } catch (e) {
+        return failed(store, e);
+      }
+      const r = /** @type {any} */ (result);
+      const seconds = (performance.now() - t0) / 1000;
+      update(store, {
+        running: false,
+        caseText: s.caseText,
+        unit,
+        samples: all,
+        summary,
+        fosm: r.uncertainty ? r.uncertainty.fosm : null,
+        flutterSpeed: r.flutter ? r.flutter.velocity_m_s : null,
+        designSpeed: r.design_speed_m_s === undefined ? null : r.design_speed_m_s,
+        seconds,
+      });
+      store.setStatus(`Monte Carlo: ${total} samples in ${seconds.toFixed(2)} s on ${n} worker${n === 1 ? "" : "s"}.`);
+    },
+    (e) => {
+      if (controller !== mine) return;
+      controller = null;
+      mine.abort(); // the other chunks
+      if (!(e instanceof DOMException && e.name === "AbortError")) failed(store, e);
+    },
+  );
+}
+
+/** @param {Store} store @param {unknown} e */
+function failed(store, e) {
+  const err = /** @type {any} */ (e);
+  const first = err && Array.isArray(err.problems) && err.problems[0];
+  const message = first ? `${first.path ? first.path + ": " : ""}${first.message}` : String(err && err.message);
+  update(store, { running: false, error: message });
+  store.setStatus("The Monte Carlo run stopped with an error (see the Uncertainty card).");
+}
+
+/** Is a Monte Carlo run going on? */
+export function uncertaintyRunning() {
+  return controller !== null;
+}
+
+/** @param {Store} store */
+export function cancelUncertainty(store) {
+  if (!controller) return;
+  const c = controller;
+  controller = null;
+  c.abort();
+  const mc = store.state.mc;
+  update(store, { running: false, cancelled: true });
+  store.setStatus(
+    `Monte Carlo cancelled after ${mc ? mc.done : 0} of ${mc ? mc.total : 0} samples. The previous run (if any) is still shown.`,
+  );
+}
