@@ -151,6 +151,21 @@ fn benches(c: &mut Criterion<CpuTime>) {
     c.bench_function("b_modal_18/mechanism", |bn| {
         bn.iter(|| pkflutter::mechanism::compute(black_box(&b_sys), &b_case.structure, bu, bk))
     });
+    // issue 12: Monte Carlo samples of (b) by the fast path, 20 per
+    // iteration (one chunk, as a worker computes it; the default CoVs);
+    // per-sample cost = this / 20, target ≤ 0.5 × b_modal_18/analyze
+    let mut b_unc = b.clone();
+    b_unc["uncertainty"] = json!({ "samples": 1000 });
+    let b_unc = parsed(&b_unc);
+    let mut next = 0usize;
+    c.bench_function(MC_CHUNK, |bn| {
+        bn.iter(|| {
+            let start = next % (1000 - MC_SAMPLES);
+            next += MC_SAMPLES;
+            pkflutter::uncertainty::monte_carlo::samples(black_box(&b_unc), start, MC_SAMPLES)
+                .expect("samples run")
+        })
+    });
     c.bench_function("c_modal_12/analyze", |bn| {
         bn.iter(|| analyze(black_box(&cc)))
     });
@@ -179,10 +194,15 @@ fn benches(c: &mut Criterion<CpuTime>) {
     });
 }
 
-const NAMES: [&str; 10] = [
+/// The Monte Carlo chunk benchmark and its size.
+const MC_CHUNK: &str = "b_modal_18/mc_20_samples";
+const MC_SAMPLES: usize = 20;
+
+const NAMES: [&str; 11] = [
     "a_luling_profile/analyze",
     "b_modal_18/analyze",
     "b_modal_18/mechanism",
+    MC_CHUNK,
     "c_modal_12/analyze",
     "d_frame_2000/assembly",
     "d_frame_2000/analyze",
@@ -211,6 +231,14 @@ fn summary() {
             println!("  {name:<34} {ms:>10.3}");
             out.insert(name.into(), json!(ms));
         }
+    }
+    if let (Some(chunk), Some(one)) = (median_ms(MC_CHUNK), median_ms("b_modal_18/analyze")) {
+        let per = chunk / MC_SAMPLES as f64;
+        println!(
+            "  Monte Carlo sample of (b): {per:.3} ms = {:.2} × one analysis (target ≤ 0.5)",
+            per / one
+        );
+        out.insert("b_modal_18/mc_sample".into(), json!(per));
     }
     out.insert("machine".into(), json!(machine()));
     write_json(

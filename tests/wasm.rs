@@ -435,3 +435,44 @@ fn derivative_curves_shapes_and_frames_through_the_raw_exports() {
     let err = import_frame_text(Some("\"{\\\"nodes\\\": \"".into())).unwrap_err();
     assert_eq!(problems(&err)[0].0, "invalid_json");
 }
+
+/// Issue 12: the Monte Carlo samples of every case with an `uncertainty`
+/// block, computed here in three chunks through the raw exports and
+/// summarized, give the native result's `uncertainty.monte_carlo` bit for
+/// bit (every number equal, not merely close): each sample draws from its
+/// own ChaCha20 stream with pure-Rust `libm` transforms, the same on both
+/// targets.
+#[wasm_bindgen_test]
+fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
+    let mut checked = 0;
+    for e in entries() {
+        let text = e["case"].as_str().unwrap();
+        let case: Value = serde_json::from_str(text).unwrap();
+        let Some(n) = case["uncertainty"]["samples"].as_u64() else {
+            continue;
+        };
+        let want = &e["result"]["uncertainty"]["monte_carlo"];
+        assert!(want.is_object(), "{}: native gives no summary", e["file"]);
+        let mut samples = Vec::new();
+        for (start, count) in [(0, n / 3), (n / 3, n / 2 - n / 3), (n / 2, n - n / 2)] {
+            let chunk = pkflutter::wasm::uncertainty_samples_text(
+                Some(text.to_string()),
+                Some(start.to_string()),
+                Some(count.to_string()),
+            )
+            .unwrap_or_else(|err| panic!("{}: {err:?}", e["file"]));
+            let chunk: Value = serde_json::from_str(&chunk).unwrap();
+            samples.extend(chunk["samples"].as_array().unwrap().iter().cloned());
+        }
+        let got = pkflutter::wasm::uncertainty_summary_text(
+            Some(text.to_string()),
+            Some(Value::Array(samples).to_string()),
+        )
+        .unwrap_or_else(|err| panic!("{}: {err:?}", e["file"]));
+        let got: Value = serde_json::from_str(&got).unwrap();
+        assert_eq!(&got, want, "{}", e["file"]);
+        checked += 1;
+    }
+    assert!(checked > 0, "no case with an uncertainty block in the dump");
+    console_log!("{checked} Monte Carlo runs match native bit for bit");
+}
