@@ -73,7 +73,7 @@ export function Histogram({ title, xLabel, edges, counts, marks }) {
   const pad = (xhi - xlo) * 0.03;
   xlo -= pad;
   xhi += pad;
-  const top = Math.max(1, ...counts);
+  const top = Math.max(1, ...counts) * 1.15; // headroom for the marks' labels
   const X = (/** @type {number} */ x) => ml + ((x - xlo) / (xhi - xlo)) * pw;
   const Y = (/** @type {number} */ y) => mt + ph - (y / top) * ph;
   const yTicks = niceTicks(0, top, 5).filter((t) => Number.isInteger(t));

@@ -108,8 +108,8 @@ export function SensitivityCard() {
                   <tr>
                     <th scope="col">Input</th>
                     <th scope="col">Value</th>
-                    <th scope="col">dU_f/dθ (m/s per unit)</th>
-                    <th scope="col">df_f/dθ (Hz per unit)</th>
+                    <th scope="col">dU_f/dθ<br />m/s per unit</th>
+                    <th scope="col">df_f/dθ<br />Hz per unit</th>
                     <th scope="col">Elasticity</th>
                   </tr>
                 </thead>
