@@ -26,23 +26,23 @@ try {
     await page.addInitScript((n) => Object.defineProperty(navigator, "hardwareConcurrency", { get: () => n }), workers);
     const c = { ...example, uncertainty: { samples: SAMPLES, seed: 1 } };
     await page.goto(`${base}#case=${Buffer.from(JSON.stringify(c)).toString("base64url")}`);
-    await page.waitForFunction(() => window.pkflutterPage && window.pkflutterPage.store.state.result, null, {
+    await page.waitForFunction(() => globalThis.pkflutterPage && globalThis.pkflutterPage.store.state.result, null, {
       timeout: 60000,
     });
     const seconds = [];
     for (let run = 0; run <= RUNS; run++) {
       const seed = run + 1;
-      await page.evaluate((s) => window.pkflutterPage.store.commit((cc) => (cc.uncertainty.seed = s)), seed);
+      await page.evaluate((s) => globalThis.pkflutterPage.store.commit((cc) => (cc.uncertainty.seed = s)), seed);
       await page.click('[data-testid="mc-run"]');
       await page.waitForFunction(
         (s) => {
-          const mc = window.pkflutterPage.store.state.mc;
+          const mc = globalThis.pkflutterPage.store.state.mc;
           return mc && !mc.running && mc.summary && mc.summary.seed === s;
         },
         seed,
         { timeout: 120000 },
       );
-      const mc = await page.evaluate(() => window.pkflutterPage.store.state.mc);
+      const mc = await page.evaluate(() => globalThis.pkflutterPage.store.state.mc);
       assert.equal(mc.workers, workers);
       if (run === 0) {
         assert.deepEqual(
