@@ -21,6 +21,7 @@ use crate::structure;
 use serde_json::{json, Map, Value};
 
 pub use crate::analysis::analyze;
+pub use crate::sensitivity::sensitivity;
 pub use uncertainty::{uncertainty_samples, uncertainty_summary};
 
 /// Every problem of a case; empty when it is valid.
