@@ -253,3 +253,39 @@ test(
     await context.close();
   },
 );
+
+/**
+ * Every row's link, with every row shown: an input's focuses the field of
+ * its path, a curve's a field of its set (the column's first cell in a table).
+ */
+async function links(page, c) {
+  if (await page.$('[data-testid="sensitivity-all"]')) await page.click('[data-testid="sensitivity-all"]');
+  const sens = await page.evaluate(() => window.pkflutterPage.store.state.result.sensitivity);
+  const targets = await page.$$eval('[data-testid="sensitivity-link"]', (b) => b.map((x) => x.dataset.target));
+  assert.equal(targets.length, sens.inputs.length + sens.curves.length, `${c.name}: every row shown`);
+  for (const [i, p] of targets.entries()) {
+    await page.locator('[data-testid="sensitivity-link"]').nth(i).click();
+    // the focused element's path, or that of the nearest element around it with one (a set's name field)
+    const focused = await page.evaluate(() => {
+      const el = document.activeElement && document.activeElement.closest("[data-path]");
+      return el ? el.getAttribute("data-path") : null;
+    });
+    const input = sens.inputs.find((x) => x.path === p);
+    if (input) assert.equal(focused, p, `${c.name}: the link of ${p} focuses its field`);
+    else {
+      const set = /^\/derivatives\/[^/]+/.exec(p);
+      assert.ok(set && focused && focused.startsWith(set[0]), `${c.name}: the link ${p} focuses ${focused}`);
+      if (p.includes("/table/")) assert.equal(focused, p, `${c.name}: a table curve's link focuses its first cell`);
+    }
+  }
+}
+
+test("every example's sensitivity links go to their fields", { timeout: 10 * 60 * 1000 }, async () => {
+  for (const file of fs.readdirSync(path.join(root, "examples")).filter((f) => f.endsWith(".json"))) {
+    const c = JSON.parse(fs.readFileSync(path.join(root, "examples", file), "utf8"));
+    const { context, page } = await open(c);
+    await links(page, c);
+    assert.deepEqual(page.errors, [], file);
+    await context.close();
+  }
+});

@@ -15,13 +15,24 @@ import { focusPath } from "./error-box.js";
 const SHOWN = 12;
 
 /**
+ * Where a curve's link goes: the column's first cell in a table set, else the set.
+ * @param {any} c the case @param {string} set @param {string} derivative
+ */
+function curvePath(c, set, derivative) {
+  const table = c && c.derivatives && c.derivatives[set] && c.derivatives[set].table;
+  return table && Array.isArray(table[derivative]) && table[derivative].length
+    ? ptrJoin("/derivatives", set, "table", derivative, 0)
+    : ptrJoin("/derivatives", set);
+}
+
+/**
  * Inputs and curves in one list, largest |elasticity| first (each of the
  * core's lists is sorted so; the merge keeps that order).
- * @param {any} sens
+ * @param {any} sens @param {any} c the case the sensitivities are of
  * @returns {{kind: 'input' | 'curve', label: string, path: string, value: number | null,
  *   d_velocity: number, d_frequency: number | null, elasticity: number}[]}
  */
-export function tornadoRows(sens) {
+export function tornadoRows(sens, c) {
   const inputs = (sens.inputs || []).map((/** @type {any} */ x) => ({
     kind: /** @type {const} */ ("input"),
     label: x.path,
@@ -34,8 +45,7 @@ export function tornadoRows(sens) {
   const curves = (sens.curves || []).map((/** @type {any} */ x) => ({
     kind: /** @type {const} */ ("curve"),
     label: `${x.set}: whole ${x.derivative} curve`,
-    // the set's table column when there is one, else the set (focusPath goes up to the nearest field)
-    path: ptrJoin("/derivatives", x.set, "table", x.derivative),
+    path: curvePath(c, x.set, x.derivative),
     value: null,
     d_velocity: x.d_velocity,
     d_frequency: null,
@@ -79,7 +89,8 @@ export function SensitivityCard() {
   const r = store.state.result;
   const [all, setAll] = useState(false);
   const sens = r ? r.sensitivity : undefined;
-  const rows = useMemo(() => (sens ? tornadoRows(sens) : []), [sens]);
+  const resultCase = store.state.resultCaseText;
+  const rows = useMemo(() => (sens ? tornadoRows(sens, JSON.parse(resultCase || "{}")) : []), [sens, resultCase]);
   if (!r) return null;
   const stale = store.resultIsStale();
   const why =
