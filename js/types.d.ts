@@ -440,8 +440,7 @@ export interface AnalysisResult extends StructureResult {
 
 /** One Monte Carlo sample's flutter outcome (uncertaintySamples). */
 export type UncertaintySample =
-  | { outcome: "flutter"; velocity_m_s: number }
-  | { outcome: "no_flutter" | "below_range"; velocity_m_s: null };
+  { outcome: "flutter"; velocity_m_s: number } | { outcome: "no_flutter" | "below_range"; velocity_m_s: null };
 
 /** uncertaintySamples(): samples start .. start + count of a case's run. */
 export interface UncertaintySamples {
