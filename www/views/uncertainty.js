@@ -185,7 +185,12 @@ export function UncertaintyCard() {
           .map(([k, v]) => `${k}: ${v}`)
           .join(", ")
       : "";
-  return html`<div class="card" id="uncertainty-card" data-testid="uncertainty-card">
+  // printed only with a run to show
+  return html`<div
+    class=${mc && mc.summary ? "card" : "card noprint"}
+    id="uncertainty-card"
+    data-testid="uncertainty-card"
+  >
     <h2>Uncertainty of the flutter speed</h2>
     <p class="hint">
       Each derivative curve of each set, each frequency, damping ratio and mass is multiplied by its own factor 1 + ε, ε
