@@ -4,12 +4,13 @@
 // what happens.
 //
 // The run is the deterministic analysis with its exact sensitivities (the
-// package's `sensitivity`, a result document with `sensitivity` added; plain
-// `analyze` when the package has no such function). The case's `uncertainty`
+// package's `sensitivity`: the result document with `sensitivity` added; if
+// that fails, `analyze`, and the sensitivity card says why). The case's `uncertainty`
 // block is left out of it: its Monte Carlo samples are the Uncertainty card's
 // own run (mc-runner.js), spread over every worker, with progress and Cancel.
 
-import { analyzeInWorker, callInWorker, pk } from "./engine.js";
+import { analyzeInWorker, callInWorker } from "./engine.js";
+import { withoutUncertainty } from "./state/store.js";
 
 /** @typedef {import('./state/store.js').Store} Store */
 
@@ -69,17 +70,6 @@ export function run(store) {
 }
 
 /**
- * The case without its `uncertainty` block: the main run is deterministic.
- * @param {string} caseText
- */
-export function withoutUncertainty(caseText) {
-  const c = JSON.parse(caseText);
-  if (!c || typeof c !== "object" || !("uncertainty" in c)) return caseText;
-  delete c.uncertainty;
-  return JSON.stringify(c);
-}
-
-/**
  * The analysis with sensitivities when the package computes them; if that
  * fails where a plain analysis does not, the analysis and why the
  * sensitivities failed (shown by the sensitivity card).
@@ -88,14 +78,8 @@ export function withoutUncertainty(caseText) {
  */
 async function deterministic(caseText, signal) {
   const text = withoutUncertainty(caseText);
-  if (!("sensitivity" in pk))
-    return {
-      result: await analyzeInWorker(text, signal),
-      sensitivityError: "this build of pkflutter has no sensitivity()",
-    };
   try {
-    const result = await callInWorker(/** @type {any} */ ("sensitivity"), /** @type {any} */ ([text]), signal);
-    return { result, sensitivityError: null };
+    return { result: await callInWorker("sensitivity", [text], signal), sensitivityError: null };
   } catch (e) {
     if (signal.aborted) throw e;
     const result = await analyzeInWorker(text, signal);

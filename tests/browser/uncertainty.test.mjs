@@ -161,6 +161,9 @@ test(
     await page.fill('[data-testid="mc-seed"]', "8");
     await page.press('[data-testid="mc-seed"]', "Enter");
     await page.waitForSelector(".mc-result.stale");
+    // the analysis leaves the block out: its result is not stale
+    assert.equal(await page.evaluate(() => window.pkflutterPage.store.resultIsStale()), false);
+    assert.equal((await page.textContent("#result-note")).trim(), "");
     assert.equal(await page.evaluate(() => JSON.parse(window.pkflutterPage.store.state.caseText).uncertainty.seed), 8);
     await page.click('[data-testid="undo"]');
     await page.waitForSelector(".mc-result:not(.stale)");

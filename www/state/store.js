@@ -15,6 +15,27 @@ import { parseNumber } from "../ui/dom.js";
 
 const HISTORY = 200;
 
+/** @type {[string, string] | null} the last case text and its form without `uncertainty` */
+let lastStripped = null;
+
+/**
+ * The case's JSON text without its `uncertainty` block: what the analysis
+ * is run on (runner.js), so that a change of the block alone does not make
+ * the result stale. Remembers the last text it was given.
+ * @param {string} caseText
+ */
+export function withoutUncertainty(caseText) {
+  if (lastStripped && lastStripped[0] === caseText) return lastStripped[1];
+  const c = JSON.parse(caseText);
+  let out = caseText;
+  if (c && typeof c === "object" && "uncertainty" in c) {
+    delete c.uncertainty;
+    out = JSON.stringify(c);
+  }
+  lastStripped = [caseText, out];
+  return out;
+}
+
 /**
  * @typedef {{code?: string, path: string, message: string}} Problem
  * @typedef {{message: string, raw?: string}} LocalEntry
@@ -267,7 +288,10 @@ export class Store {
     this.state.stash[key] = clone(v);
   }
 
+  /** Has the case changed since the result, other than in its `uncertainty` block (which the analysis leaves out)? */
   resultIsStale() {
-    return !!this.state.result && this.state.resultCaseText !== this.state.caseText;
+    const s = this.state;
+    if (!s.result || s.resultCaseText === s.caseText) return false;
+    return s.resultCaseText === null || withoutUncertainty(s.resultCaseText) !== withoutUncertainty(s.caseText);
   }
 }
