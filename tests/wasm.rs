@@ -436,12 +436,44 @@ fn derivative_curves_shapes_and_frames_through_the_raw_exports() {
     assert_eq!(problems(&err)[0].0, "invalid_json");
 }
 
+/// Every number of `got` and `want` the same f64, bit for bit (the dump
+/// went through JSON.parse/JSON.stringify, which writes 0.0 as 0, so the
+/// texts may differ where the numbers do not).
+fn same_bits(got: &Value, want: &Value, path: &str) -> Result<(), String> {
+    match (got, want) {
+        (Value::Number(a), Value::Number(b)) => {
+            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+            if a.to_bits() == b.to_bits() {
+                Ok(())
+            } else {
+                Err(format!("{path}: wasm {a:e}, native {b:e}"))
+            }
+        }
+        (Value::Array(a), Value::Array(b)) if a.len() == b.len() => a
+            .iter()
+            .zip(b)
+            .enumerate()
+            .try_for_each(|(i, (x, y))| same_bits(x, y, &format!("{path}/{i}"))),
+        (Value::Object(a), Value::Object(b)) if a.len() == b.len() => {
+            a.iter().try_for_each(|(k, x)| {
+                let y = b
+                    .get(k)
+                    .ok_or_else(|| format!("{path}/{k}: not in native"))?;
+                same_bits(x, y, &format!("{path}/{k}"))
+            })
+        }
+        (a, b) if a == b => Ok(()),
+        (a, b) => Err(format!("{path}: wasm {a}, native {b}")),
+    }
+}
+
 /// Issue 12: the Monte Carlo samples of every case with an `uncertainty`
 /// block, computed here in three chunks through the raw exports and
-/// summarized, give the native result's `uncertainty.monte_carlo` bit for
-/// bit (every number equal, not merely close): each sample draws from its
-/// own ChaCha20 stream with pure-Rust `libm` transforms, the same on both
-/// targets.
+/// summarized, give the summary of this build's own `analyze` and the
+/// native result's `uncertainty.monte_carlo`, every number bit for bit: the
+/// random draws are the same bits on both targets (ChaCha20, pure-Rust
+/// `libm`), and so, on these cases, are the flutter speeds computed from
+/// them.
 #[wasm_bindgen_test]
 fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
     let mut checked = 0;
@@ -451,8 +483,9 @@ fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
         let Some(n) = case["uncertainty"]["samples"].as_u64() else {
             continue;
         };
+        let file = e["file"].as_str().unwrap();
         let want = &e["result"]["uncertainty"]["monte_carlo"];
-        assert!(want.is_object(), "{}: native gives no summary", e["file"]);
+        assert!(want.is_object(), "{file}: native gives no summary");
         let mut samples = Vec::new();
         for (start, count) in [(0, n / 3), (n / 3, n / 2 - n / 3), (n / 2, n - n / 2)] {
             let chunk = pkflutter::wasm::uncertainty_samples_text(
@@ -460,7 +493,7 @@ fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
                 Some(start.to_string()),
                 Some(count.to_string()),
             )
-            .unwrap_or_else(|err| panic!("{}: {err:?}", e["file"]));
+            .unwrap_or_else(|err| panic!("{file}: {err:?}"));
             let chunk: Value = serde_json::from_str(&chunk).unwrap();
             samples.extend(chunk["samples"].as_array().unwrap().iter().cloned());
         }
@@ -468,9 +501,18 @@ fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
             Some(text.to_string()),
             Some(Value::Array(samples).to_string()),
         )
-        .unwrap_or_else(|err| panic!("{}: {err:?}", e["file"]));
+        .unwrap_or_else(|err| panic!("{file}: {err:?}"));
         let got: Value = serde_json::from_str(&got).unwrap();
-        assert_eq!(&got, want, "{}", e["file"]);
+        let own: Value =
+            serde_json::from_str(&pkflutter::wasm::analyze_text(Some(text.to_string())).unwrap())
+                .unwrap();
+        assert_eq!(
+            got, own["uncertainty"]["monte_carlo"],
+            "{file}: chunks vs analyze"
+        );
+        if let Err(msg) = same_bits(&got, want, "") {
+            panic!("{file}: {msg}");
+        }
         checked += 1;
     }
     assert!(checked > 0, "no case with an uncertainty block in the dump");
