@@ -17,6 +17,8 @@ export const {
   mechanismCsv,
   parseShapes,
   importFrame,
+  uncertaintySamples,
+  uncertaintySummary,
   version,
   PkflutterError,
   init,

@@ -48,5 +48,7 @@ export const {
   mechanismCsv,
   parseShapes,
   importFrame,
+  uncertaintySamples,
+  uncertaintySummary,
   version,
 } = api;

@@ -32,6 +32,7 @@ pub mod result;
 pub mod sensitivity;
 pub mod solver;
 pub mod structure;
+pub mod uncertainty;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

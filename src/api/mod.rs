@@ -7,6 +7,7 @@ pub mod args;
 pub mod derivative_curves;
 pub mod frame_import;
 pub mod text;
+pub mod uncertainty;
 
 use crate::case::parse_case;
 use crate::case::parse_table::parse_table;
@@ -21,6 +22,7 @@ use serde_json::{json, Map, Value};
 
 pub use crate::analysis::analyze;
 pub use crate::sensitivity::sensitivity;
+pub use uncertainty::{uncertainty_samples, uncertainty_summary};
 
 /// Every problem of a case; empty when it is valid.
 pub fn validate(v: &Value) -> Vec<Problem> {

@@ -18,6 +18,7 @@ pub mod ranges;
 pub mod reader;
 pub mod set_names;
 pub mod structure_checks;
+pub mod uncertainty;
 
 use crate::derivatives::{Convention, Source};
 use crate::solver::Method;
@@ -288,4 +289,6 @@ pub struct Case {
     /// The computed modes when the main structure is a `suspension_bridge`
     /// (then `structure` is its equivalent modal model).
     pub structure_modes: Option<crate::structure::suspension::BridgeModes>,
+    /// The `uncertainty` block (issue 12), when the case has one.
+    pub uncertainty: Option<uncertainty::UncertaintySpec>,
 }

@@ -11,6 +11,7 @@
 
 pub mod determinant;
 pub mod eigen;
+pub mod first_crossing;
 pub mod flutter;
 #[cfg(feature = "oracle")]
 pub mod oracle;

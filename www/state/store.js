@@ -15,6 +15,27 @@ import { parseNumber } from "../ui/dom.js";
 
 const HISTORY = 200;
 
+/** @type {[string, string] | null} the last case text and its form without `uncertainty` */
+let lastStripped = null;
+
+/**
+ * The case's JSON text without its `uncertainty` block: what the analysis
+ * is run on (runner.js), so that a change of the block alone does not make
+ * the result stale. Remembers the last text it was given.
+ * @param {string} caseText
+ */
+export function withoutUncertainty(caseText) {
+  if (lastStripped && lastStripped[0] === caseText) return lastStripped[1];
+  const c = JSON.parse(caseText);
+  let out = caseText;
+  if (c && typeof c === "object" && "uncertainty" in c) {
+    delete c.uncertainty;
+    out = JSON.stringify(c);
+  }
+  lastStripped = [caseText, out];
+  return out;
+}
+
 /**
  * @typedef {{code?: string, path: string, message: string}} Problem
  * @typedef {{message: string, raw?: string}} LocalEntry
@@ -23,8 +44,13 @@ const HISTORY = 200;
  *   stash: Record<string, any>, problems: Problem[], result: any, resultCaseText: string | null,
  *   resultUnit: string, runError: {message: string, problems?: Problem[]} | null, running: boolean,
  *   examples: {file: string, name: string}[], undo: string[], redo: string[], version: string,
- *   notes: Record<string, string>
+ *   notes: Record<string, string>, sensitivityError: string | null, mc: McState | null
  * }} State
+ * @typedef {{
+ *   running: boolean, done: number, total: number, workers: number, error: string | null, cancelled: boolean,
+ *   caseText?: string, unit?: string, samples?: any[], summary?: any, fosm?: any,
+ *   flutterSpeed?: number | null, designSpeed?: number | null, seconds?: number
+ * }} McState the Uncertainty card's Monte Carlo run (mc-runner.js): the run under way, and the last one finished
  */
 
 export class Store {
@@ -49,6 +75,8 @@ export class Store {
       redo: [],
       version: "",
       notes: {},
+      sensitivityError: null,
+      mc: null,
     };
     this.status = "";
     /** @type {Set<() => void>} */
@@ -260,7 +288,10 @@ export class Store {
     this.state.stash[key] = clone(v);
   }
 
+  /** Has the case changed since the result, other than in its `uncertainty` block (which the analysis leaves out)? */
   resultIsStale() {
-    return !!this.state.result && this.state.resultCaseText !== this.state.caseText;
+    const s = this.state;
+    if (!s.result || s.resultCaseText === s.caseText) return false;
+    return s.resultCaseText === null || withoutUncertainty(s.resultCaseText) !== withoutUncertainty(s.caseText);
   }
 }
