@@ -145,6 +145,11 @@ fn analyze_checked(
         .design_speed
         .filter(|_| lowest.is_finite())
         .map(|d| lowest / d);
+    let main_point = main
+        .flutter
+        .as_ref()
+        .map(|f| (f.velocity_m_s, f.reduced_frequency));
+    let uncertainty = crate::uncertainty::for_case(case, main_point);
     let analysis = Analysis {
         name: case.name.clone(),
         method: case.method.as_str(),
@@ -158,7 +163,7 @@ fn analyze_checked(
         margin,
         stages,
         structure_modes: case.structure_modes.as_ref().map(|m| m.to_json()),
-        uncertainty: crate::uncertainty::for_case(case),
+        uncertainty,
         warnings,
         version: env!("CARGO_PKG_VERSION"),
     };

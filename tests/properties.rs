@@ -176,7 +176,9 @@ fn check_json(v: &Value, path: &str) -> Result<(), TestCaseError> {
 fn work(c: &Case) -> usize {
     let n = pkflutter::solver::sweep::speeds(c.wind.u_min, c.wind.u_max, c.wind.u_step).len();
     let m = c.structure.mode_count();
-    n * (m * (1 + c.incidence.len())
+    // a Monte Carlo run repeats the main structure's sweep once per sample
+    let samples = c.uncertainty.as_ref().map_or(0, |u| u.samples);
+    n * (m * (1 + c.incidence.len() + samples)
         + c.stages
             .iter()
             .map(|s| s.structure.mode_count())
@@ -242,6 +244,11 @@ fn bases() -> Vec<Value> {
                 if hi > lo {
                     v["wind"]["u_step"] = json!((hi - lo) / 12.0);
                 }
+            }
+            // a few Monte Carlo samples: the block is read and run under
+            // mutation, at the cost of a few analyses
+            if v["uncertainty"].is_object() {
+                v["uncertainty"]["samples"] = json!(3);
             }
             out.push(v);
         }

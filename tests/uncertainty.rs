@@ -222,7 +222,10 @@ fn chunks_give_the_same_samples_and_summary_bit_for_bit() {
         summary.to_string(),
         analysed["uncertainty"]["monte_carlo"].to_string()
     );
-    assert!(analysed["uncertainty"]["fosm"].is_null());
+    // the first-order estimate is there, at the deterministic U_f
+    let fosm = &analysed["uncertainty"]["fosm"];
+    assert_eq!(fosm["mean_m_s"], analysed["flutter"]["velocity_m_s"]);
+    assert!(fosm["std_m_s"].as_f64().is_some_and(|s| s > 0.0), "{fosm}");
 }
 
 #[test]
@@ -471,16 +474,18 @@ fn the_api_checks_its_arguments() {
     );
 }
 
-/// The sensitivities of the main flutter point. TODO(issue 12, after the
-/// merge): return the sensitivity module's result for `case` here (the
-/// function the lead wires into the result's `fosm`), and remove the
-/// `ignore` below.
-fn sensitivity_of(_case: &Case) -> Option<pkflutter::sensitivity::Sensitivity> {
-    None
+/// The sensitivities of the main flutter point, from the JSON the case was
+/// read from (kept in `Case::source` when it has an uncertainty block).
+fn sensitivity_of(case: &Case) -> Option<pkflutter::sensitivity::Sensitivity> {
+    let source = case.source.as_deref()?;
+    let mut c = case.clone();
+    c.uncertainty = None;
+    pkflutter::sensitivity::sensitivity_of_case(&c, source)
+        .ok()?
+        .1
 }
 
 #[test]
-#[ignore = "needs the sensitivity module (issue 12): enable after the merge, see sensitivity_of"]
 fn monte_carlo_agrees_with_fosm_for_small_cov() {
     // every input at 1 % CoV: U_f is then nearly linear in them, so the
     // Monte Carlo mean and std agree with FOSM to well within 5 %; 4000
@@ -490,15 +495,35 @@ fn monte_carlo_agrees_with_fosm_for_small_cov() {
         "samples": 4000, "seed": 2
     });
     for rel in [
-        "examples/table3-box-luling.json",
+        // not table3-box-luling: its flutter point sits just past a row of
+        // its linearly interpolated table, where U_f has a kink in K, so at
+        // 1 % CoV the samples straddle it and the Monte Carlo std is 17 %
+        // above the (correct, one-sided) first-order slope; measured, kept
+        // out of this test of the first-order estimate on smooth cases
+        "examples/flat-plate-section.json",
+        "examples/luling-like-profile.json",
         "examples/quasi-steady-box.json",
         "tests/data/validation/modal-coupled.json",
     ] {
-        let c = with_uncertainty(&load(rel), one_percent.clone());
+        // the range reaches well past U_f (table3-box-luling's ends 1.5 %
+        // above it), so that no sample leaves it
+        let mut v = load(rel);
+        let u_max = v["wind"]["u_max"].as_f64().unwrap();
+        v["wind"]["u_max"] = json!(1.5 * u_max);
+        let c = with_uncertainty(&v, one_percent.clone());
         let u_f = analysed_speed(&c).expect("the case flutters");
         let s = sensitivity_of(&c).expect("the sensitivity module is wired in");
         let model = pkflutter::uncertainty::UncertaintyModel::of(&c).unwrap();
         let f = pkflutter::uncertainty::fosm::fosm(&s, &model, u_f);
+        // the analysis's own `uncertainty.fosm` is this estimate
+        let mut small = c.clone();
+        small.uncertainty.as_mut().unwrap().samples = 1;
+        let analysed = pkflutter::analyze_case(&small).unwrap();
+        assert_eq!(
+            analysed.uncertainty.as_ref().and_then(|u| u.fosm.clone()),
+            Some(f.clone()),
+            "{rel}"
+        );
         let samples = monte_carlo::samples(&c, 0, 4000).unwrap();
         let m = summarize(&c, &samples).unwrap();
         assert_eq!(m.no_flutter + m.below_range, 0, "{rel}");

@@ -291,4 +291,9 @@ pub struct Case {
     pub structure_modes: Option<crate::structure::suspension::BridgeModes>,
     /// The `uncertainty` block (issue 12), when the case has one.
     pub uncertainty: Option<uncertainty::UncertaintySpec>,
+    /// The JSON the case was read from, kept only when it has an
+    /// `uncertainty` block: the first-order estimate needs the
+    /// sensitivities, which read from it which widths and masses were
+    /// written out rather than defaulted ([`crate::sensitivity::at_flutter`]).
+    pub source: Option<std::sync::Arc<serde_json::Value>>,
 }

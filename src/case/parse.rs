@@ -211,6 +211,9 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
         incidence: incidence?,
         design_speed,
         stages: stages?,
+        source: uncertainty
+            .is_some()
+            .then(|| std::sync::Arc::new(v.clone())),
         uncertainty,
     })
 }

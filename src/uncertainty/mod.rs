@@ -51,7 +51,8 @@ impl UncertaintyModel {
 /// The result's top-level `uncertainty` object.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct UncertaintyResult {
-    /// First-order estimate; null until the sensitivities are wired in.
+    /// First-order estimate from the exact sensitivities ([`fosm`]); null
+    /// without a flutter point to differentiate.
     pub fosm: Option<fosm::Fosm>,
     pub monte_carlo: summary::MonteCarloSummary,
 }
@@ -77,16 +78,23 @@ pub fn summarize(
 }
 
 /// The `uncertainty` result of a case: `None` without an `uncertainty`
-/// block; otherwise every sample of the Monte Carlo run, summarized.
-pub fn for_case(case: &Case) -> Option<UncertaintyResult> {
+/// block; otherwise every sample of the Monte Carlo run, summarized, and
+/// the first-order estimate at the main structure's flutter point
+/// `flutter` = (U_f in m/s, K) of the deterministic analysis (FOSM is null
+/// when there is none, or when the sensitivities are not defined there).
+pub fn for_case(case: &Case, flutter: Option<(f64, f64)>) -> Option<UncertaintyResult> {
     let spec = case.uncertainty.as_ref()?;
     let samples = monte_carlo::samples(case, 0, spec.samples).ok()?;
+    let fosm = match (flutter, case.source.as_deref(), UncertaintyModel::of(case)) {
+        (Some((u, k)), Some(source), Some(model)) => {
+            crate::sensitivity::at_flutter(case, source, u, k)
+                .ok()
+                .map(|s| fosm::fosm(&s, &model, u))
+        }
+        _ => None,
+    };
     Some(UncertaintyResult {
-        // TODO(issue 12, after merging the sensitivity branch): the lead sets
-        // `fosm: <the sensitivity of the main flutter point>.map(|s|
-        // fosm::fosm(&s, &UncertaintyModel::of(case)?, u_f))`, u_f the main
-        // structure's flutter speed; null until then (no flutter: null).
-        fosm: None,
+        fosm,
         monte_carlo: summary::summarize(&samples, range_of(case, spec)),
     })
 }

@@ -123,7 +123,7 @@ function McResult({ mc, stale }) {
       "Mean ± std (first order, FOSM)",
       mc.fosm
         ? `${speed(mc.fosm.mean_m_s)} ± ${fmt(sp(mc.fosm.std_m_s), 2)}`
-        : "not given by this build of the core (it needs the exact sensitivities)",
+        : "not defined: no flutter point to differentiate in the range (see the warnings)",
       "mc-fosm",
     ],
     ["Quantiles p05 / p50 / p95", `${speed(q.p05)} / ${speed(q.p50)} / ${speed(q.p95)}`, "mc-quantiles"],
