@@ -99,6 +99,20 @@ pub struct Mechanism {
 /// any |W_d|) are zero up to rounding and left out.
 pub const ZERO_WORK: f64 = 1e-12;
 
+/// Components whose amplitude is at most this fraction of the largest one
+/// are nodes: their phase is round-off (it differed between native and wasm
+/// at a 1.9e-14 node of the suspension-bridge example) and is reported as 0.
+pub const NODE_AMPLITUDE: f64 = 1e-9;
+
+/// The phase of `z`, 0 when |z| ≤ [`NODE_AMPLITUDE`]·`largest`.
+fn phase_or_node(z: Complex64, largest: f64) -> f64 {
+    if z.norm() <= NODE_AMPLITUDE * largest {
+        0.0
+    } else {
+        phase_deg(z)
+    }
+}
+
 fn phase_deg(z: Complex64) -> f64 {
     let d = z.arg().to_degrees();
     if d <= -180.0 {
@@ -114,6 +128,7 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
     let (u, k) = harmonic::polish(sys, u, k);
     let v = harmonic::eigenvector(sys, u, k);
     let omega = u * k / sys.b;
+    let largest = v.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let participation = sys
         .modes
         .iter()
@@ -121,7 +136,7 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
         .map(|(md, z)| Participation {
             mode: md.name.clone(),
             amplitude: z.norm().min(1.0),
-            phase_deg: phase_deg(*z),
+            phase_deg: phase_or_node(*z, largest),
         })
         .collect();
     let ws = energy::structural_damping(sys, &v, omega);
@@ -150,9 +165,14 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
         .collect();
     let deck = deck::shapes(structure);
     let q = deck::motion(&deck, &v);
+    let largest_of = |a: usize| q.iter().map(|z| z[a].norm()).fold(0.0, f64::max);
+    let phases = |a: usize| {
+        let largest = largest_of(a);
+        q.iter().map(|z| phase_or_node(z[a], largest)).collect()
+    };
     let dof = |a: usize| Motion {
         amplitude: q.iter().map(|z| z[a].norm()).collect(),
-        phase_deg: q.iter().map(|z| phase_deg(z[a])).collect(),
+        phase_deg: phases(a),
     };
     let half_b = 0.5 * sys.b;
     Mechanism {
@@ -168,7 +188,7 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
             sway: dof(1),
             torsion: Twist {
                 amplitude: q.iter().map(|z| z[2].norm()).collect(),
-                phase_deg: q.iter().map(|z| phase_deg(z[2])).collect(),
+                phase_deg: phases(2),
                 edge_amplitude_m: q.iter().map(|z| z[2].norm() * half_b).collect(),
             },
         },

@@ -18,7 +18,9 @@ after(() => pools.forEach((p) => p.terminate()));
 test("chunks on this thread and in a pool of two give analyze's summary", async () => {
   const c = uncertain();
   const want = pk.analyze(c).uncertainty;
-  assert.equal(want.fosm, null);
+  // the first-order estimate is the core's, at analyze's own flutter speed
+  assert.equal(want.fosm.mean_m_s, pk.analyze({ ...c, uncertainty: undefined }).flutter.velocity_m_s);
+  assert.ok(want.fosm.std_m_s > 0);
   const one = pk.uncertaintySamples(c, 0, 24);
   assert.deepEqual([one.start, one.count, one.seed, one.samples.length], [0, 24, 4, 24]);
   assert.deepEqual(pk.uncertaintySummary(c, one.samples), want.monte_carlo);
