@@ -100,9 +100,20 @@ pub struct Mechanism {
 pub const ZERO_WORK: f64 = 1e-12;
 
 /// Components whose amplitude is at most this fraction of the largest one
-/// are nodes: their phase is round-off (it differed between native and wasm
-/// at a 1.9e-14 node of the suspension-bridge example) and is reported as 0.
+/// are nodes: their amplitude and phase are round-off (they differed between
+/// native and wasm at a 1.9e-14 node of the suspension-bridge example) and
+/// are reported as 0.
 pub const NODE_AMPLITUDE: f64 = 1e-9;
+
+/// |z|, 0 when |z| ≤ [`NODE_AMPLITUDE`]·`largest` (round-off, which also
+/// differed between native and wasm at 1.7e-14).
+fn amplitude_or_node(z: Complex64, largest: f64) -> f64 {
+    if z.norm() <= NODE_AMPLITUDE * largest {
+        0.0
+    } else {
+        z.norm()
+    }
+}
 
 /// The phase of `z`, 0 when |z| ≤ [`NODE_AMPLITUDE`]·`largest`.
 fn phase_or_node(z: Complex64, largest: f64) -> f64 {
@@ -135,7 +146,7 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
         .zip(&v)
         .map(|(md, z)| Participation {
             mode: md.name.clone(),
-            amplitude: z.norm().min(1.0),
+            amplitude: amplitude_or_node(*z, largest).min(1.0),
             phase_deg: phase_or_node(*z, largest),
         })
         .collect();
@@ -170,8 +181,14 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
         let largest = largest_of(a);
         q.iter().map(|z| phase_or_node(z[a], largest)).collect()
     };
+    let amplitudes = |a: usize| {
+        let largest = largest_of(a);
+        q.iter()
+            .map(|z| amplitude_or_node(z[a], largest))
+            .collect::<Vec<f64>>()
+    };
     let dof = |a: usize| Motion {
-        amplitude: q.iter().map(|z| z[a].norm()).collect(),
+        amplitude: amplitudes(a),
         phase_deg: phases(a),
     };
     let half_b = 0.5 * sys.b;
@@ -187,9 +204,9 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
             heave: dof(0),
             sway: dof(1),
             torsion: Twist {
-                amplitude: q.iter().map(|z| z[2].norm()).collect(),
+                amplitude: amplitudes(2),
                 phase_deg: phases(2),
-                edge_amplitude_m: q.iter().map(|z| z[2].norm() * half_b).collect(),
+                edge_amplitude_m: amplitudes(2).iter().map(|a| a * half_b).collect(),
             },
         },
     }
