@@ -18,7 +18,7 @@
 //! of [`super::pkf`] solves, but with no dependence on the secant's choice of
 //! branch near coalescence.
 
-use super::qep::{mac, quadratic_eigenvalues, quadratic_eigenvector};
+use super::qep::{mac, quadratic_eigenvalues, quadratic_eigenvector, refine_quadratic_eigenpair};
 use super::{PointFailure, PointSolver};
 use crate::aero::system::{AeroMatrices, FlutterSystem};
 use num_complex::Complex64;
@@ -33,13 +33,37 @@ pub struct EigenSolver {
     /// Eigenvector x of each mode at its last converged point (shape memory
     /// for the MAC test).
     vectors: Vec<Option<Vec<Complex64>>>,
+    /// Per mode, where its last Schur form put it: q = p·U (p scaled to a
+    /// frequency, so that roots can be compared across speeds) and the
+    /// distance in q to the nearest other root there.
+    anchors: Vec<Option<Anchor>>,
     /// Converged when |ΔK| ≤ tol·K.
     pub tol: f64,
     pub max_iterations: usize,
     /// Two roots are "similarly close" to the prediction, and the MAC decides,
     /// when the second-nearest is within this factor of the nearest distance.
     pub ambiguity_ratio: f64,
+    /// Refine the followed root by Newton steps on the m×m matrix (the
+    /// default) where the Schur form's roots show it is the one [`Self::select`]
+    /// would pick; `false` computes every step's roots by a Schur form.
+    pub tracking: bool,
+    /// Schur forms computed (the whole 2m×2m companion), for benchmarks.
+    pub schur_count: u64,
 }
+
+/// A root's position in q = p·U and its distance to the nearest other root
+/// of the same Schur form.
+#[derive(Debug, Clone, Copy)]
+struct Anchor {
+    q: Complex64,
+    gap: f64,
+}
+
+/// A tracked root must show this MAC with the mode's stored shape.
+const TRACKING_MAC: f64 = 0.9;
+/// Newton steps allowed per refinement (from a start within 1e-6 it takes
+/// 2-3).
+const NEWTON_STEPS: usize = 8;
 
 impl EigenSolver {
     pub fn new(m: usize) -> Self {
@@ -49,15 +73,19 @@ impl EigenSolver {
             a1: vec![Complex64::new(0.0, 0.0); m * m],
             a0: vec![Complex64::new(0.0, 0.0); m * m],
             vectors: vec![None; m],
+            anchors: vec![None; m],
             tol: 1e-12,
             max_iterations: 200,
             ambiguity_ratio: 2.0,
+            tracking: true,
+            schur_count: 0,
         }
     }
 
     /// Forget the stored mode shapes (e.g. before a new, unrelated sweep).
     pub fn reset(&mut self) {
         self.vectors.iter_mut().for_each(|v| *v = None);
+        self.anchors.iter_mut().for_each(|a| *a = None);
     }
 
     /// The eigenvector stored for `mode` at its last converged point.
@@ -71,6 +99,8 @@ impl EigenSolver {
                 tol: self.tol,
                 max_iterations: self.max_iterations,
                 ambiguity_ratio: self.ambiguity_ratio,
+                tracking: self.tracking,
+                schur_count: self.schur_count,
                 ..EigenSolver::new(m)
             };
         }
@@ -147,6 +177,66 @@ impl EigenSolver {
     }
 }
 
+impl EigenSolver {
+    /// The root of `mode` at speed `u` and the current K by Newton steps
+    /// from `start` (with eigenvector estimate `x0`), or `None` when it cannot
+    /// be shown to be the root [`Self::select`] would pick from the full set
+    /// (the caller then computes the Schur form).
+    ///
+    /// Accepted only if the mode has a shape and an anchor, and with
+    /// a = |qᵣ − q_anchor|, b = |qᵣ − q_start| (q = p·U) and g the anchor's
+    /// gap: a + (1 + ambiguity_ratio)·b ≤ g/2, and MAC(x, shape) ≥ 0.9.
+    /// Then every other root, which was at least g from the anchor, is still
+    /// more than `ambiguity_ratio`·b from the start unless it moved by more
+    /// than g/2 since the anchor, while this root moved by at most g/2: the
+    /// nearest root to the start, unambiguously, which is what `select`
+    /// returns. A new anchor (one Schur form) is made whenever this fails.
+    fn track(
+        &self,
+        u: f64,
+        mode: usize,
+        start: Complex64,
+        x0: &[Complex64],
+    ) -> Option<(Complex64, Vec<Complex64>)> {
+        let anchor = self.anchors[mode]?;
+        let shape = self.vector(mode)?;
+        let m = shape.len();
+        let (r, x) =
+            refine_quadratic_eigenpair(&self.a2, &self.a1, &self.a0, m, start, x0, NEWTON_STEPS)
+                .ok()?;
+        let a = (r * u - anchor.q).norm();
+        let b = (r - start).norm() * u;
+        let within = a + (1.0 + self.ambiguity_ratio) * b <= 0.5 * anchor.gap;
+        (within && r.im > 0.0 && mac(&x, shape) >= TRACKING_MAC).then_some((r, x))
+    }
+
+    /// All roots by the Schur form, the mode's root picked by [`Self::select`],
+    /// and the mode's anchor set from them.
+    fn schur_root(
+        &mut self,
+        u: f64,
+        mode: usize,
+        target: Complex64,
+    ) -> Result<Complex64, super::qep::QepError> {
+        let m = self.a0.len().isqrt();
+        self.schur_count += 1;
+        let roots = quadratic_eigenvalues(&self.a2, &self.a1, &self.a0, m)?;
+        let p = self.select(&roots, target, mode, m);
+        let own = roots.iter().position(|&r| r == p);
+        let gap = roots
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| Some(j) != own)
+            .map(|(_, r)| (r - p).norm())
+            .fold(f64::INFINITY, f64::min);
+        self.anchors[mode] = Some(Anchor {
+            q: p * u,
+            gap: gap * u,
+        });
+        Ok(p)
+    }
+}
+
 impl PointSolver for EigenSolver {
     /// Root p = K(δ + i) of eq. 15 for `mode` at speed `u`, starting from
     /// `p1` (`p2` is not needed: the eigenproblem yields every root at once).
@@ -168,20 +258,44 @@ impl PointSolver for EigenSolver {
         let mut target = p1;
         // previous (K, Im p(K) − K), for the secant safeguard
         let mut prev: Option<(f64, f64)> = None;
+        // eigenvector estimate at `target` for the Newton steps: the mode's
+        // shape at its last point, then each step's own vector. Before the
+        // mode's first converged point (no shape) every step takes the Schur
+        // form, whose `select` then looks at the mode's own component.
+        let mut estimate: Option<Vec<Complex64>> = if self.tracking {
+            self.vectors[mode].clone()
+        } else {
+            None
+        };
         for it in 0..self.max_iterations {
             self.fill(sys, u, k);
-            let roots = quadratic_eigenvalues(&self.a2, &self.a1, &self.a0, m)
-                .map_err(|_| PointFailure::NoConvergence { iterations: it })?;
-            let p = self.select(&roots, target, mode, m);
+            let tracked = estimate
+                .as_deref()
+                .and_then(|x0| self.track(u, mode, target, x0));
+            let (p, x) = match tracked {
+                Some((p, x)) => (p, Some(x)),
+                None => {
+                    let p = self
+                        .schur_root(u, mode, target)
+                        .map_err(|_| PointFailure::NoConvergence { iterations: it })?;
+                    (p, None)
+                }
+            };
             if p.im.is_nan() || p.im <= 0.0 {
                 return Err(PointFailure::FrequencyCollapsed);
             }
             let g = p.im - k;
             if g.abs() <= self.tol * p.im {
-                let x = quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, p)
-                    .map_err(|_| PointFailure::NoConvergence { iterations: it })?;
+                let x = match x {
+                    Some(x) => x,
+                    None => quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, p)
+                        .map_err(|_| PointFailure::NoConvergence { iterations: it })?,
+                };
                 self.vectors[mode] = Some(x);
                 return Ok(p);
+            }
+            if x.is_some() {
+                estimate = x;
             }
             // fixed point K ← Im p; when that contracts slowly (or not at
             // all), a secant step on g(K) = Im p(K) − K towards the same root
@@ -303,6 +417,8 @@ mod tests {
         // the torsion branch of the eigen solver crosses δ = 0 where pK-F does
         let sys = bridge();
         let mut eig = EigenSolver::new(2);
+        let mut schur = EigenSolver::new(2);
+        schur.tracking = false;
         let mut pkf = PkfSolver::new(2);
         let mut last = [None::<Complex64>; 2];
         let mut last_p = [None::<Complex64>; 2];
@@ -316,6 +432,12 @@ mod tests {
                     None => initial_guesses(&sys, mode, u),
                 };
                 let pe = eig.solve(&sys, u, mode, g1, g2).unwrap();
+                // Newton-tracked and Schur-only: the same root to round-off
+                let ps = schur.solve(&sys, u, mode, g1, g2).unwrap();
+                assert!(
+                    (pe - ps).norm() <= 1e-12 * ps.norm(),
+                    "U={u}, mode {mode}: tracked {pe} vs Schur {ps}"
+                );
                 let (h1, h2) = match last_p[mode] {
                     Some(p) => (p * (u_prev / u), p * (u_prev / u) * 1.01),
                     None => initial_guesses(&sys, mode, u),
@@ -334,6 +456,14 @@ mod tests {
             u_prev = u;
         }
         assert!(crossed, "the flat-plate section flutters below 152.5 m/s");
+        // a Schur form at each mode's first point and where tracking could
+        // not show the root to be select's; every K step otherwise
+        assert!(
+            4 * eig.schur_count < schur.schur_count,
+            "Schur forms: tracked {}, Schur-only {}",
+            eig.schur_count,
+            schur.schur_count
+        );
     }
 
     #[test]

@@ -242,6 +242,75 @@ pub fn quadratic_eigenvector(
     null_vector(&quadratic_matrix(a2, a1, a0, m, lambda), m)
 }
 
+/// Newton's method for one eigenpair of (λ² A2 + λ A1 + A0) x = 0 (m×m
+/// complex, row-major) from a nearby estimate (λ0, x0): the nonlinear
+/// inverse iteration of Ruhe (1973), i.e. Newton on
+/// [P(λ) u = 0, wᴴu = 1] with w = x0:
+///
+/// ```text
+/// z = P(λ)⁻¹ P′(λ) u,   λ ← λ − 1/(wᴴz),   u ← z/(wᴴz),   P′(λ) = 2λ A2 + A1,
+/// ```
+///
+/// one LU of the m×m matrix P(λ) (nalgebra's, partial pivoting) per step,
+/// quadratically convergent to a simple eigenvalue. It stops when a step
+/// is below 1e-13 |λ| (the eigenvalue then carries the LU's round-off, about
+/// what the Schur form gives) and returns λ with the unit eigenvector u
+/// normalised by [`normalize`]; after `max_steps` steps, a singular P(λ), a
+/// zero x0 or a non-finite value it returns [`QepError::NoConvergence`].
+/// It converges to *an* eigenvalue near λ0, not necessarily the nearest:
+/// the caller decides whether it is the one it wanted
+/// ([`super::eigen::EigenSolver`] checks it against the roots of its last
+/// Schur form).
+pub fn refine_quadratic_eigenpair(
+    a2: &[Complex64],
+    a1: &[Complex64],
+    a0: &[Complex64],
+    m: usize,
+    lambda0: Complex64,
+    x0: &[Complex64],
+    max_steps: usize,
+) -> Result<(Complex64, Vec<Complex64>), QepError> {
+    assert!(a2.len() == m * m && a1.len() == m * m && a0.len() == m * m && x0.len() == m);
+    let w: Vec<Complex64> = x0.to_vec();
+    let wx: Complex64 = w.iter().map(|z| z.norm_sqr()).sum::<f64>().into();
+    if m == 0 || !lambda0.is_finite() || !finite(x0) || wx.re == 0.0 {
+        return Err(QepError::NoConvergence);
+    }
+    let mut u: Vec<Complex64> = x0.iter().map(|z| z / wx).collect();
+    let mut lambda = lambda0;
+    let mut y = DMatrix::from_element(m, 1, ZERO);
+    for _ in 0..max_steps {
+        let p = DMatrix::from_row_slice(m, m, &quadratic_matrix(a2, a1, a0, m, lambda));
+        // y = P′(λ) u
+        for i in 0..m {
+            let row = i * m..(i + 1) * m;
+            y[i] = a2[row.clone()]
+                .iter()
+                .zip(&a1[row])
+                .zip(&u)
+                .map(|((b2, b1), uj)| (b2 * (2.0 * lambda) + b1) * uj)
+                .sum();
+        }
+        if !p.lu().solve_mut(&mut y) {
+            return Err(QepError::NoConvergence);
+        }
+        let wz: Complex64 = w.iter().zip(y.iter()).map(|(a, b)| a.conj() * b).sum();
+        let step = wz.inv();
+        if !step.is_finite() || !finite(y.as_slice()) {
+            return Err(QepError::NoConvergence);
+        }
+        lambda -= step;
+        for (ui, zi) in u.iter_mut().zip(y.iter()) {
+            *ui = zi * step;
+        }
+        if step.norm() <= 1e-13 * lambda.norm() {
+            normalize(&mut u);
+            return Ok((lambda, u));
+        }
+    }
+    Err(QepError::NoConvergence)
+}
+
 /// Modal assurance criterion of two complex vectors,
 /// MAC = |aᴴb|² / ((aᴴa)(bᴴb)) ∈ [0, 1]; 1 for parallel vectors.
 pub fn mac(a: &[Complex64], b: &[Complex64]) -> f64 {
@@ -523,6 +592,44 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn newton_refinement_reaches_the_schur_eigenvalue_it_starts_near() {
+        let mut rng = Lcg(7);
+        for m in [1usize, 2, 5, 12] {
+            let a2: Vec<Complex64> = (0..m * m)
+                .map(|i| if i % (m + 1) == 0 { c(1.0, 0.0) } else { ZERO })
+                .collect();
+            let a1: Vec<Complex64> = (0..m * m).map(|_| rng.complex() * 0.1).collect();
+            let a0: Vec<Complex64> = (0..m * m)
+                .map(|i| {
+                    if i % (m + 1) == 0 {
+                        c((1 + i) as f64, 0.0)
+                    } else {
+                        rng.complex() * 0.2
+                    }
+                })
+                .collect();
+            for &l in &quadratic_eigenvalues(&a2, &a1, &a0, m).unwrap() {
+                let x = quadratic_eigenvector(&a2, &a1, &a0, m, l).unwrap();
+                // start 1e-4 off, with a perturbed vector
+                let start = l * c(1.0 + 1e-4, -1e-4);
+                let x0: Vec<Complex64> = x.iter().map(|z| z + rng.complex() * 1e-3).collect();
+                let (r, y) = refine_quadratic_eigenpair(&a2, &a1, &a0, m, start, &x0, 8).unwrap();
+                assert!((r - l).norm() <= 1e-13 * l.norm(), "m={m}: {r} vs {l}");
+                assert!((mac(&x, &y) - 1.0).abs() < 1e-12, "m={m}: MAC");
+            }
+        }
+        // no vector or a non-finite start: an error, not a panic
+        let one = [ONE];
+        assert!(refine_quadratic_eigenpair(&one, &one, &one, 1, ONE, &[ZERO], 8).is_err());
+        let nan = c(f64::NAN, 0.0);
+        assert!(refine_quadratic_eigenpair(&one, &one, &one, 1, nan, &one, 8).is_err());
+        // an exact eigenvalue as the start: P(λ) singular, reported
+        let a0 = [c(-1.0, 0.0)];
+        let zero = [ZERO];
+        assert!(refine_quadratic_eigenpair(&one, &zero, &a0, 1, ONE, &one, 8).is_err());
     }
 
     #[test]
