@@ -17,6 +17,23 @@
 //! a root of eq. 15 with K = Im p, the same equation the secant iteration
 //! of [`super::pkf`] solves, but with no dependence on the secant's choice of
 //! branch near coalescence.
+//!
+//! **Schur forms only where needed.** The 2m roots come from a Schur form of
+//! the 2m×2m companion matrix ([`super::qep`]), the costly step. Once a mode
+//! has a converged point, each K step (and the first step at the next speed)
+//! instead refines the root from the previous estimate by Newton steps on
+//! the m×m matrix P(p) (one LU each, [`refine_quadratic_eigenpair`]). The
+//! Newton root is used only if the mode's last Schur form shows it to be the
+//! root the selection above would pick (`EigenSolver::track`: measured in
+//! q = p·U, its distance a from the root of that Schur form and its distance
+//! b from the start satisfy a + 3b ≤ g/2, g the distance there to the
+//! nearest other root, so that the nearest-root rule with its factor-2
+//! ambiguity test picks it as long as no other root moved by g/2 since;
+//! and its eigenvector keeps a MAC ≥ 0.9 with the mode's stored shape); otherwise
+//! that step computes the Schur form and selects from all roots as before,
+//! which also renews the mode's reference. A mode's first point always uses
+//! Schur forms. `tracking = false` gives the Schur form at every step, the
+//! comparison the tests use. See [`super::qep`] for what this saved.
 
 use super::qep::{mac, quadratic_eigenvalues, quadratic_eigenvector, refine_quadratic_eigenpair};
 use super::{PointFailure, PointSolver};
