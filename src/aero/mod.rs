@@ -2,6 +2,7 @@
 //! (eqs. 4-6), and generalized over the modes (eq. 9).
 
 pub mod coefficients;
+pub mod family_blocks;
 pub mod member;
 pub mod system;
 

@@ -10,6 +10,7 @@
 //! trapezoid rule).
 
 use super::coefficients::per_length;
+use super::family_blocks::FamilyBlocks;
 use crate::derivatives::Source;
 
 /// One mode's structural properties.
@@ -47,13 +48,22 @@ impl ModeProps {
 /// about (m/3)² entries, and [`FlutterSystem::aero_into`] only visits the
 /// block. Skipping the zeros is exact: a +0.0 entry adds ±0.0, which leaves
 /// every sum as it was.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct ShapeIntegrals {
     pub m: usize,
     pub ab: [[Vec<f64>; 3]; 3],
     pub support: [Vec<usize>; 3],
     /// [`OneTermPlan`], made on first use after the last [`Self::add_point`].
     plan: std::sync::OnceLock<Option<OneTermPlan>>,
+    /// [`FamilyBlocks`], made on first use after the last [`Self::add_point`].
+    blocks: std::sync::OnceLock<Option<FamilyBlocks>>,
+}
+
+/// Equal integrals are equal whatever has been derived from them yet.
+impl PartialEq for ShapeIntegrals {
+    fn eq(&self, other: &Self) -> bool {
+        self.m == other.m && self.ab == other.ab && self.support == other.support
+    }
 }
 
 /// When every entry (i, j) has at most one non-zero ∫φᵢᵃφⱼᵇ over the nine
@@ -98,7 +108,16 @@ impl ShapeIntegrals {
             ab: [[z(), z(), z()], [z(), z(), z()], [z(), z(), z()]],
             support: [Vec::new(), Vec::new(), Vec::new()],
             plan: std::sync::OnceLock::new(),
+            blocks: std::sync::OnceLock::new(),
         }
+    }
+
+    /// The integrals sorted into mode families ([`FamilyBlocks`]), or None
+    /// when a mode has more than one degree of freedom.
+    pub fn family_blocks(&self) -> Option<&FamilyBlocks> {
+        self.blocks
+            .get_or_init(|| FamilyBlocks::of(&self.ab, &self.support, self.m))
+            .as_ref()
     }
 
     fn one_term_plan(&self) -> Option<&OneTermPlan> {
@@ -119,6 +138,7 @@ impl ShapeIntegrals {
             return;
         }
         self.plan.take();
+        self.blocks.take();
         // nz[a*m ..][..count[a]]: modes with a non-zero a-component here
         let mut nz = vec![0usize; 3 * m];
         let mut count = [0usize; 3];

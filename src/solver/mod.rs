@@ -13,6 +13,7 @@ pub mod determinant;
 pub mod eigen;
 pub mod first_crossing;
 pub mod flutter;
+pub mod lanes;
 #[cfg(feature = "oracle")]
 pub mod oracle;
 pub mod pkf;
