@@ -79,16 +79,9 @@ fn restride(a: &mut [f64], m: usize, n: usize) {
     if n == m {
         return;
     }
-    // element by element, the last first (each moves to a higher index):
-    // for the small odd m where this runs, copy_within and fill cost a call
-    // per row (measured: 300 instructions per 3×3)
     for r in (0..m).rev() {
-        for j in (0..m).rev() {
-            a[r * n + j] = a[r * m + j];
-        }
-        for j in m..n {
-            a[r * n + j] = 0.0;
-        }
+        a.copy_within(r * m..(r + 1) * m, r * n);
+        a[r * n + m..(r + 1) * n].fill(0.0);
     }
 }
 
