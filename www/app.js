@@ -11,6 +11,7 @@ import { Store } from "./state/store.js";
 import { caseFromHash, dropHash, loadSavedCase } from "./state/persist.js";
 import { importFrame } from "./state/edits.js";
 import { start, pk, wasmSimdSupported } from "./engine.js";
+import { LARGE, check, openLargeCase } from "./state/large.js";
 import { run, cancel, noteForNextRun } from "./runner.js";
 import { Toolbar } from "./views/toolbar.js";
 import { ErrorBox, errorItems } from "./views/error-box.js";
@@ -94,13 +95,26 @@ async function loadExample(store, file) {
   }
 }
 
-/** A case (or a frame model) from a file the user chose or dropped. @param {Store} store @param {File} file */
+/**
+ * A case (or a frame model) from a file the user chose or dropped. A large
+ * one (state/large.js) is read and checked in the case worker, with
+ * progress; the main thread never parses it.
+ * @param {Store} store @param {File} file
+ */
 async function importFile(store, file) {
   let text;
+  store.set({ loading: { phase: `Reading the file ${file.name} (${(file.size / 1e6).toFixed(1)} MB)` } });
   try {
     text = await file.text();
   } catch (e) {
     return store.setLocal("", `${file.name}: cannot read (${e instanceof Error ? e.message : e}).`);
+  } finally {
+    store.set({ loading: null });
+  }
+  if (text.length > LARGE) {
+    if (!(await openLargeCase(store, text, file.name))) return;
+    noteForNextRun(`Opened ${file.name} (${(text.length / 1e6).toFixed(1)} MB: read in a worker).`);
+    return run(store);
   }
   let v;
   try {
@@ -125,6 +139,31 @@ function Status() {
   const [, bump] = useReducer((/** @type {number} */ x) => x + 1, 0);
   useEffect(() => store.subscribeStatus(() => bump(1)), [store]);
   return html`<span id="status" data-testid="status" class="status" aria-live="polite">${store.status}</span>`;
+}
+
+/**
+ * What the page is waiting for (reading a file, the case worker, the
+ * analysis), with an indeterminate progress bar: the workers do not report
+ * fractions of an analysis.
+ */
+function Progress() {
+  const s = useStore().state;
+  const what = s.loading || s.busy;
+  const phase = what ? what.phase : s.checking ? "Checking the case (in a worker)" : null;
+  if (!phase) return null;
+  return html`<div class="run-progress" data-testid="run-progress" role="status">
+    <progress aria-label="Work under way"></progress>
+    <span data-testid="run-phase">${phase}…</span>
+  </div>`;
+}
+
+/** Why the case is not kept in this browser, if it is not. */
+function StorageNote() {
+  const why = useStore().state.storage;
+  if (!why) return null;
+  return html`<p class="storage-note" data-testid="storage-note" role="alert">
+    ${/^The long arrays/.test(why) ? why : `This case could not be saved in this browser (${why}): it stays in this tab only. Export the case (JSON) to keep it.`}
+  </p>`;
 }
 
 /** @param {{store: Store}} props */
@@ -167,6 +206,8 @@ function App({ store }) {
             <button type="button" id="cancel" data-testid="cancel" disabled=${!s.running} onClick=${() => cancel(store)}>Cancel</button>
             <${Status} />
           </div>
+          <${Progress} />
+          <${StorageNote} />
           <${Summary} />
           <${Warnings} />
           <${ModesResult} />
@@ -250,7 +291,7 @@ function wireWindow(store) {
 async function main() {
   const root = /** @type {HTMLElement} */ (document.getElementById("app"));
   const [examples] = await Promise.all([loadExampleList(), start()]);
-  const store = new Store({ validate: (text) => pk.validate(text) });
+  const store = new Store({ validate: (text) => pk.validate(text), check });
   store.state.examples = examples;
   store.state.version = pk.version();
   const fromHash = caseFromHash();

@@ -9,6 +9,8 @@ import { createPool } from "./pkflutter/js/worker.mjs";
 
 /** @type {import('./pkflutter/js/worker.mjs').Pool | null} */
 let pool = null;
+/** @type {WebAssembly.Module | null} */
+let compiled = null;
 
 /** One worker per logical core the browser reports (1 to 64, the pool's limit). */
 function workerCount() {
@@ -25,12 +27,19 @@ function workerCount() {
 export async function start() {
   const url = new URL("./pkflutter/pkg/pkflutter_bg.wasm", import.meta.url);
   const module = await WebAssembly.compileStreaming(fetch(url));
+  compiled = module;
   await init({ module_or_path: module });
   pool = createPool({ size: workerCount(), wasm: module });
   return pk;
 }
 
 export { pk };
+
+/** The compiled WebAssembly module (for the page's case worker, state/large.js). */
+export function wasmModule() {
+  if (!compiled) throw new Error("the package is not started");
+  return compiled;
+}
 
 /**
  * Analyse a case (its JSON text) in the worker pool; rejects with an

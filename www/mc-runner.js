@@ -8,8 +8,15 @@
 // (`uncertainty.fosm`), the deterministic flutter speed and the design speed
 // in m/s; its one Monte Carlo sample is not used. Cancel aborts every chunk
 // (the pool ends the busy workers and starts new ones).
+//
+// At most one chunk per worker is queued at a time (the next when one ends),
+// so a main Run started meanwhile (runner.js: the pool serves in order) waits
+// for one chunk, not for the whole Monte Carlo run. A large case's outline
+// gets its long arrays back from the case worker (state/large.js) first.
 
-import { callInWorker, pk, workers } from "./engine.js";
+import { callInWorker, workers } from "./engine.js";
+import { readyToRun } from "./runner.js";
+import { fullText } from "./state/large.js";
 
 /** @typedef {import('./state/store.js').Store} Store */
 /** @typedef {import('./state/store.js').McState} McState */
@@ -37,24 +44,29 @@ export function chunks(total, n) {
   return out;
 }
 
+/**
+ * Run `tasks` (functions starting a call), at most `n` at a time, in order.
+ * @param {(() => Promise<unknown>)[]} tasks @param {number} n
+ */
+function limited(tasks, n) {
+  let next = 0;
+  const lane = async () => {
+    while (next < tasks.length) await tasks[next++]();
+  };
+  return Promise.all(Array.from({ length: Math.min(n, tasks.length) }, lane));
+}
+
 /** @param {Store} store */
 export function runUncertainty(store) {
   const s = store.state;
-  if (s.local.size) return store.setStatus("Fix the inputs marked in red first (they were not applied).");
-  if (s.problems.length) {
-    store.setStatus("The case has input errors: see the list above the inputs.");
-    document.getElementById("error")?.scrollIntoView({ block: "nearest" });
-    return;
-  }
+  if (!readyToRun(store)) return;
   if (controller) controller.abort();
   const mine = new AbortController();
   controller = mine;
-  const c = JSON.parse(s.caseText);
+  const c = JSON.parse(s.caseText); // a large case's outline: small
   // no block: every default (the core's "uncertainty": {})
   const spec = c.uncertainty && typeof c.uncertainty === "object" ? c.uncertainty : {};
   c.uncertainty = spec;
-  const text = JSON.stringify(c);
-  const one = JSON.stringify({ ...c, uncertainty: { ...spec, samples: 1 } });
   const total = spec.samples === undefined ? DEFAULT_SAMPLES : spec.samples;
   const n = workers();
   const list = chunks(total, n);
@@ -65,25 +77,39 @@ export function runUncertainty(store) {
   let done = 0;
   update(store, { running: true, done: 0, total, workers: n, error: null, cancelled: false });
   store.setStatus(`Monte Carlo: ${total} samples on ${n} worker${n === 1 ? "" : "s"}…`);
-  const point = callInWorker("analyze", [one], mine.signal);
-  const samples = list.map(([start, count], i) =>
-    callInWorker("uncertaintySamples", [text, start, count], mine.signal).then((r) => {
-      parts[i] = r.samples;
-      done += count;
-      if (controller === mine) update(store, { done });
-    }),
-  );
-  Promise.all([point, ...samples]).then(
-    ([result]) => {
+  const texts = Promise.all([
+    fullText(JSON.stringify(c)),
+    fullText(JSON.stringify({ ...c, uncertainty: { ...spec, samples: 1 } })),
+  ]);
+  const work = texts.then(([whole, one]) => {
+    if (mine.signal.aborted) throw new DOMException("This operation was aborted", "AbortError");
+    const point = callInWorker("analyze", [one], mine.signal);
+    const samples = limited(
+      list.map(
+        ([start, count], i) =>
+          () =>
+            callInWorker("uncertaintySamples", [whole, start, count], mine.signal).then((r) => {
+              parts[i] = r.samples;
+              done += count;
+              if (controller === mine) update(store, { done });
+            }),
+      ),
+      n,
+    );
+    // the core's summary, in a worker too: it reads the whole case
+    return Promise.all([point, samples]).then(([result]) => {
+      const all = parts.flat();
+      return callInWorker("uncertaintySummary", [whole, all], mine.signal).then((summary) => ({
+        result,
+        all,
+        summary,
+      }));
+    });
+  });
+  work.then(
+    ({ result, all, summary }) => {
       if (controller !== mine) return;
       controller = null;
-      const all = parts.flat();
-      let summary;
-      try {
-        summary = pk.uncertaintySummary(text, all);
-      } catch (e) {
-        return failed(store, e);
-      }
       const r = /** @type {any} */ (result);
       const seconds = (performance.now() - t0) / 1000;
       update(store, {

@@ -10,6 +10,7 @@ import { promisify } from "node:util";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { before, after } from "node:test";
 import { chromium } from "playwright-core";
 
 export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
@@ -83,6 +84,34 @@ export async function startPage({ url } = {}) {
     if (started && started.server.exitCode === null) started.server.kill("SIGTERM");
   };
   return { base, browser, stop };
+}
+
+/**
+ * The before/after pair every page test needs: `before` serves the page and
+ * starts the browser (16 min: start.sh may build pkg/ first), `after` stops
+ * both. The returned object's `base` and `browser` are set once `before` has
+ * run. `alongside`: started at the same time (e.g. the command-line result).
+ * @param {{url?: string, alongside?: () => void}} [opts]
+ * @returns {{base: string, browser: import("playwright-core").Browser}}
+ */
+export function servePage({ url, alongside } = {}) {
+  const served = /** @type {{base: string, browser: any}} */ ({ base: "", browser: null });
+  /** @type {(() => Promise<void>) | undefined} */
+  let stop;
+  before(
+    async () => {
+      if (alongside) alongside();
+      const started = await startPage({ url });
+      served.base = started.base;
+      served.browser = started.browser;
+      stop = started.stop;
+    },
+    { timeout: 16 * 60 * 1000 },
+  );
+  after(async () => {
+    if (stop) await stop();
+  });
+  return served;
 }
 
 /**

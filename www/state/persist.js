@@ -31,13 +31,19 @@ export function loadSavedDrafts() {
   return { local: [], paste: {} };
 }
 
-/** @param {string} caseText @param {{local: [string, object][], paste: Record<string, string>}} drafts */
+/**
+ * Autosave; returns null, or why the case could not be saved (storage full
+ * or disabled: the case stays in the page, and the page says so).
+ * @param {string} caseText @param {{local: [string, object][], paste: Record<string, string>}} drafts
+ * @returns {string | null}
+ */
 export function save(caseText, drafts) {
   try {
     localStorage.setItem(CASE_KEY, caseText);
     localStorage.setItem(DRAFTS_KEY, JSON.stringify(drafts));
-  } catch {
-    /* storage full or disabled: the case stays in the page */
+    return null;
+  } catch (e) {
+    return e instanceof Error ? e.message || e.name : String(e);
   }
 }
 

@@ -8,12 +8,28 @@
 // invalid JSON) are never committed: they live in `local` (path -> the text
 // typed and the message), show at their field, block Run, and are saved too,
 // so a reload loses nothing.
+//
+// A large case (state/large.js) is held as its outline: the case with its
+// long arrays as placeholders. It is edited, undone and saved like any case;
+// the core's validation of the whole case comes back from the case worker
+// (`check`), and `checking` says it is under way.
 
 import { clone, ptrGet, ptrSet } from "./pointer.js";
 import { loadSavedDrafts, save } from "./persist.js";
 import { parseNumber } from "../ui/dom.js";
+import { isOutline } from "./outline.js";
 
 const HISTORY = 200;
+/** At most this many characters of earlier cases in undo (and in redo): the oldest go first. */
+const HISTORY_CHARS = 40_000_000;
+
+/** The last entries of `list` that fit in HISTORY entries and HISTORY_CHARS characters. @param {string[]} list */
+function bounded(list) {
+  let chars = 0;
+  let i = list.length;
+  while (i > 0 && list.length - i < HISTORY && chars + list[i - 1].length <= HISTORY_CHARS) chars += list[--i].length;
+  return i === 0 ? list : list.slice(i);
+}
 
 /** @type {[string, string] | null} the last case text and its form without `uncertainty` */
 let lastStripped = null;
@@ -44,8 +60,10 @@ export function withoutUncertainty(caseText) {
  *   stash: Record<string, any>, problems: Problem[], result: any, resultCaseText: string | null,
  *   resultUnit: string, runError: {message: string, problems?: Problem[]} | null, running: boolean,
  *   examples: {file: string, name: string}[], undo: string[], redo: string[], version: string,
- *   notes: Record<string, string>, sensitivityError: string | null, mc: McState | null
+ *   notes: Record<string, string>, sensitivityError: string | null, mc: McState | null,
+ *   checking: boolean, busy: {phase: string} | null, loading: {phase: string} | null, storage: string | null
  * }} State
+ * (`busy`: what a run waits for, runner.js; `loading`: a file or a large case being read, state/large.js)
  * @typedef {{
  *   running: boolean, done: number, total: number, workers: number, error: string | null, cancelled: boolean,
  *   caseText?: string, unit?: string, samples?: any[], summary?: any, fosm?: any,
@@ -54,9 +72,13 @@ export function withoutUncertainty(caseText) {
  */
 
 export class Store {
-  /** @param {{validate: (caseText: string) => Problem[]}} deps the core's validate, given the case's JSON text */
-  constructor({ validate }) {
+  /**
+   * @param {{validate: (caseText: string) => Problem[], check?: (outline: string) => Promise<Problem[]>}} deps
+   * the core's validate, given the case's JSON text; `check`: the same of a large case's outline, in a worker
+   */
+  constructor({ validate, check }) {
     this.validate = validate;
+    this.check = check;
     /** @type {State} */
     this.state = {
       case: {},
@@ -77,8 +99,14 @@ export class Store {
       notes: {},
       sensitivityError: null,
       mc: null,
+      checking: false,
+      busy: null,
+      loading: null,
+      storage: null,
     };
     this.status = "";
+    /** @type {string | null} why the long arrays of the large case could not be stored */
+    this.partsNotSaved = null;
     /** @type {Set<() => void>} */
     this.listeners = new Set();
     /** @type {Set<() => void>} */
@@ -127,19 +155,21 @@ export class Store {
   }
 
   /**
-   * Replace the case. `history: false` for the first case of a session.
-   * @param {any} c @param {{history?: boolean, keepLocal?: boolean}} [opts]
+   * Replace the case. `history: false` for the first case of a session;
+   * `problems`: the core's problems of this case when they are known already
+   * (a large case checked by the worker as it was read).
+   * @param {any} c @param {{history?: boolean, keepLocal?: boolean, problems?: Problem[]}} [opts]
    */
-  setCase(c, { history = true, keepLocal = false } = {}) {
+  setCase(c, { history = true, keepLocal = false, problems } = {}) {
     const text = JSON.stringify(c);
     const s = this.state;
     if (history && text !== s.caseText) {
-      s.undo = [...s.undo, s.caseText].slice(-HISTORY);
+      s.undo = bounded([...s.undo, s.caseText]);
       s.redo = [];
     }
     // the case is exactly what its text says (JSON has no Infinity: 1e400 is
     // read as Infinity and written as null), as it is after a reload or undo
-    this.#replace(JSON.parse(text), text, keepLocal);
+    this.#replace(JSON.parse(text), text, keepLocal, problems);
   }
 
   /** Apply a change to a copy of the case. @param {(c: any) => void} mutate */
@@ -163,22 +193,37 @@ export class Store {
     const text = s[from][s[from].length - 1];
     if (text === undefined) return;
     s[from] = s[from].slice(0, -1);
-    s[to] = [...s[to], s.caseText];
+    s[to] = bounded([...s[to], s.caseText]);
     this.#replace(JSON.parse(text), text, false);
   }
 
-  /** @param {any} c @param {string} text @param {boolean} keepLocal */
-  #replace(c, text, keepLocal) {
+  /** @param {any} c @param {string} text @param {boolean} keepLocal @param {Problem[]} [problems] */
+  #replace(c, text, keepLocal, problems) {
     const s = this.state;
     s.case = c;
     s.caseText = text;
     if (!keepLocal) s.local = new Map();
-    this.#revalidate();
+    if (problems) {
+      s.problems = problems;
+      s.checking = false;
+    } else this.#revalidate();
     this.#save();
     this.emit();
   }
 
   #revalidate() {
+    const text = this.state.caseText;
+    if (this.check && isOutline(text)) {
+      // the whole case is in the worker: its problems arrive later
+      this.state.problems = [];
+      this.state.checking = true;
+      this.check(text).then(
+        (problems) => this.#checked(text, problems),
+        (e) => this.#checked(text, [{ code: "error", path: "", message: String(e instanceof Error ? e.message : e) }]),
+      );
+      return;
+    }
+    this.state.checking = false;
     try {
       // the text the store already holds: the package reads it as is, without
       // serialising the case object again
@@ -189,8 +234,28 @@ export class Store {
     }
   }
 
+  /** @param {string} text @param {Problem[]} problems */
+  #checked(text, problems) {
+    if (this.state.caseText !== text) return; // a later case is being checked
+    this.state.problems = problems;
+    this.state.checking = false;
+    this.emit();
+  }
+
   #save() {
-    save(this.state.caseText, { local: [...this.state.local], paste: this.state.paste });
+    const text = this.state.caseText;
+    const why = save(text, { local: [...this.state.local], paste: this.state.paste });
+    this.state.storage = why ?? (isOutline(text) ? this.partsNotSaved : null);
+  }
+
+  /**
+   * The long arrays of the large case just opened could not be stored (IndexedDB): said beside
+   * the case while an outline is shown. @param {string | null} why
+   */
+  setPartsNotSaved(why) {
+    this.partsNotSaved = why;
+    this.#save();
+    this.emit();
   }
 
   /** An input that did not parse: shown at `path`, not applied. @param {string} path @param {string} message @param {string} [raw] */

@@ -4,15 +4,27 @@
 import { html } from "../ui/html.js";
 import { useStore } from "../ui/fields.js";
 import { download, slug } from "../ui/dom.js";
+import { fullText, isOutline } from "../state/large.js";
 
 /** @param {any} store @param {string} ext */
 function fileName(store, ext) {
   return `${slug(store.state.case.name || "pkflutter-case")}${ext}`;
 }
 
-/** @param {any} store */
+/** The case as a file; a large case whole (from the case worker), without indentation. @param {any} store */
 export function exportCase(store) {
-  download(fileName(store, ".json"), JSON.stringify(store.state.case, null, 2) + "\n", "application/json");
+  const text = store.state.caseText;
+  if (!isOutline(text))
+    return download(fileName(store, ".json"), JSON.stringify(store.state.case, null, 2) + "\n", "application/json");
+  const name = fileName(store, ".json");
+  store.setStatus("Writing the case (in a worker)…");
+  fullText(text).then(
+    (whole) => {
+      download(name, whole + "\n", "application/json");
+      store.setStatus(`Case exported (${(whole.length / 1e6).toFixed(1)} MB).`);
+    },
+    (e) => store.setStatus(`Export failed: ${e instanceof Error ? e.message : e}`),
+  );
 }
 
 /** @param {any} store @param {any} pk @param {'curves' | 'summary' | 'result'} what */

@@ -1,9 +1,13 @@
 // The whole case as JSON text: edit and apply (Ctrl+Enter), or revert.
 // Text that is not a JSON object is not applied; the case stays as it was.
+// A large case is shown as its outline (state/large.js): its long arrays as
+// placeholders, which Apply keeps; a large text pasted here is read in the
+// case worker.
 
 import { html, useEffect, useMemo, useRef, useState } from "../ui/html.js";
 import { Messages, useStore } from "../ui/fields.js";
 import { useAnchor } from "../ui/messages.js";
+import { LARGE, isOutline, openLargeCase } from "../state/large.js";
 
 export function JsonCard() {
   const store = useStore();
@@ -20,8 +24,14 @@ export function JsonCard() {
   // text that was not applied stays in the editor with its error (also across a reload)
   const local = store.state.local.get("");
   const shown = draft ?? (local && local.raw !== undefined ? local.raw : pretty);
+  const outline = isOutline(caseText);
   const apply = () => {
     const text = shown;
+    if (text.length > LARGE) {
+      setDraft(null);
+      openLargeCase(store, text, "the Case JSON").then((ok) => ok && store.note("json", "Applied."));
+      return;
+    }
     let v;
     try {
       v = JSON.parse(text);
@@ -46,6 +56,15 @@ export function JsonCard() {
   return html`<fieldset class="card" id="sec-json">
     <legend>Case JSON</legend>
     <label for="case-json">The whole case (edit and apply; Ctrl+Enter applies)</label>
+    ${
+      outline
+        ? html`<p class="hint" data-testid="case-json-outline">
+            A large case: each long array (nodes, members, mode shapes, stations) is shown as a placeholder
+            {"pkflutter_part": …, "items": n} and kept as it is when you apply. Export case (JSON) writes the whole
+            file.
+          </p>`
+        : null
+    }
     <textarea
       id="case-json"
       ref=${ref}

@@ -10,6 +10,7 @@ import { Chart } from "../ui/chart.js";
 import { PALETTE } from "../ui/charts.js";
 import { sig } from "../ui/dom.js";
 import { ModesTable } from "./modes-input.js";
+import { itemCount } from "../state/large.js";
 
 /** @param {{pk: any, base: string, m: any}} props */
 export function ModalModel({ pk, base, m }) {
@@ -40,8 +41,8 @@ export function ModalModel({ pk, base, m }) {
   };
   /** @param {string} k @param {string} label */
   const scalar = (k, label) =>
-    Array.isArray(m[k])
-      ? html`<${AnchoredHint} path=${`${base}/${k}`}>${label}: one value per station (${m[k].length} values; edit in the Case JSON).</${AnchoredHint}>`
+    itemCount(m[k]) !== null
+      ? html`<${AnchoredHint} path=${`${base}/${k}`}>${label}: one value per station (${itemCount(m[k])} values; edit in the Case JSON).</${AnchoredHint}>`
       : html`<${NumberField} path=${`${base}/${k}`} label=${`${label} (optional)`} optional />`;
   return html`<div class="kind" role="radiogroup" aria-label="Derivatives along the deck">
       <label
@@ -79,7 +80,7 @@ export function ModalModel({ pk, base, m }) {
       ${scalar("mass_per_length", "Mass per length (kg/m)")}
       ${scalar("inertia_per_length", "Inertia per length (kg·m²/m)")}
     </div>
-    <${ShapesPaste} pk=${pk} base=${base} stations=${stations} />
+    <${ShapesPaste} pk=${pk} base=${base} stations=${stations} count=${itemCount(m.stations) || 0} />
     <${ModesTable} base=${base} modes=${m.modes} kind="modal" />
     <${ShapesPlot} stations=${stations} modes=${m.modes} />`;
 }
@@ -168,8 +169,8 @@ function Segments({ base, segments }) {
     <button type="button" onClick=${add}>Add segment</button>`;
 }
 
-/** @param {{pk: any, base: string, stations: number[]}} props */
-function ShapesPaste({ pk, base, stations }) {
+/** @param {{pk: any, base: string, stations: number[], count: number}} props (`count`: also of a large case's placeholder) */
+function ShapesPaste({ pk, base, stations, count }) {
   const store = useStore();
   const key = "paste:/structure/modal/stations";
   const [text, setText] = useState(store.state.paste[key] || "");
@@ -202,7 +203,13 @@ function ShapesPaste({ pk, base, stations }) {
     <div class="row">
       <button type="button" data-testid="shapes-read" onClick=${read}>Use pasted mode shapes</button>
       <${AnchoredHint} path=${`${base}/stations`} cls="hint inline">
-        ${stations.length ? `${stations.length} stations, x = ${sig(stations[0])} to ${sig(stations[stations.length - 1])} m.` : "No stations yet."}
+        ${
+          stations.length
+            ? `${stations.length} stations, x = ${sig(stations[0])} to ${sig(stations[stations.length - 1])} m.`
+            : count
+              ? `${count} stations (a large case: its shapes are not drawn here).`
+              : "No stations yet."
+        }
       </${AnchoredHint}>
     </div>`;
 }

@@ -3,6 +3,7 @@
 import { html } from "../ui/html.js";
 import { useStore } from "../ui/fields.js";
 import { setKind, setNames, structureKind } from "../state/edits.js";
+import { itemCount } from "../state/large.js";
 
 export function PrintFacts() {
   const store = useStore();
@@ -14,10 +15,10 @@ export function PrintFacts() {
     kind === "section"
       ? `section model, m = ${inner.mass} kg/m, I = ${inner.inertia} kg·m²/m`
       : kind === "modal"
-        ? `modal model, ${(inner.stations || []).length} stations`
+        ? `modal model, ${itemCount(inner.stations) || 0} stations`
         : kind === "suspension_bridge"
           ? `suspension bridge, span ${inner.span} m, sag ${inner.sag} m (modes computed)`
-          : `frame model, ${(inner.nodes || []).length} nodes, ${(inner.members || []).length} members`;
+          : `frame model, ${itemCount(inner.nodes) || 0} nodes, ${itemCount(inner.members) || 0} members`;
   const facts = [
     ["Case", c.name || "(unnamed)"],
     ["Deck width B", `${c.deck_width} m`],

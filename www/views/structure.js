@@ -6,6 +6,8 @@ import { html } from "../ui/html.js";
 import { Messages, NumberField, Select, setOptions, useStore } from "../ui/fields.js";
 import { useAnchor } from "../ui/messages.js";
 import { changeStructureKind, importFrame, structureKind } from "../state/edits.js";
+import { LARGE, itemCount, openLargeCase } from "../state/large.js";
+import { run } from "../runner.js";
 import { ModesTable } from "./modes-input.js";
 import { ModalModel } from "./modal.js";
 import { BridgeModel } from "./bridge.js";
@@ -80,15 +82,21 @@ function SectionModel({ base, modes }) {
 /** @param {{pk: any, base: string, f: any}} props */
 function FrameModel({ pk, base, f }) {
   const store = useStore();
-  const nodes = Array.isArray(f.nodes) ? f.nodes.length : 0;
-  const members = Array.isArray(f.members) ? f.members.length : 0;
+  // a large case's outline holds placeholders of its long arrays (state/large.js)
+  const nodes = itemCount(f.nodes) || 0;
+  const members = itemCount(f.members) || 0;
   useAnchor(base);
   const onFile = async (/** @type {any} */ e) => {
     const input = e.currentTarget;
     const file = input.files && input.files[0];
     if (!file) return;
-    importFrame(store, pk, await file.text(), file.name);
     input.value = "";
+    const text = await file.text();
+    if (text.length <= LARGE) return importFrame(store, pk, text, file.name);
+    if (await openLargeCase(store, text, file.name, true)) {
+      store.setStatus(`Frame model imported from ${file.name}.`);
+      run(store);
+    }
   };
   return html`<div class="row">
       <input

@@ -5,6 +5,10 @@ import { html, useState } from "../ui/html.js";
 import { useStore } from "../ui/fields.js";
 import { exportCase } from "./exports.js";
 import { shareLink } from "../state/persist.js";
+import { isOutline } from "../state/large.js";
+
+/** A link longer than this is refused: browsers and mail programs cut long URLs. */
+const MAX_LINK = 2_000_000;
 
 /** @param {{onLoadExample: (file: string) => void, onImport: (file: File) => void}} props */
 export function Toolbar({ onLoadExample, onImport }) {
@@ -14,6 +18,12 @@ export function Toolbar({ onLoadExample, onImport }) {
   const [link, setLink] = useState(/** @type {string | null} */ (null));
   const chosen = file || (s.examples[0] && s.examples[0].file) || "";
   const share = () => {
+    if (isOutline(s.caseText) || s.caseText.length > MAX_LINK) {
+      setLink(null);
+      store.note("share", "This case is too large for a share link: use Export case (JSON) and send the file.");
+      return;
+    }
+    if (s.notes.share) store.note("share", "");
     const l = shareLink(s.caseText);
     setLink(l);
     store.setStatus(`Share link ready (${l.length} characters).`);
@@ -101,6 +111,7 @@ export function Toolbar({ onLoadExample, onImport }) {
         </button>
       </nav>
     </header>
+    ${s.notes.share ? html`<p class="hint" id="share-msg" data-testid="share-msg" role="status">${s.notes.share}</p>` : null}
     <div id="share-box" class="share-box" hidden=${link === null}>
       <label for="share-link">Share link (the whole case is in the link; nothing is uploaded)</label>
       <input id="share-link" data-testid="share-link" readonly value=${link || ""} />
