@@ -5,32 +5,23 @@
 // the kind chosen from another structure. Starts the page as
 // tests/browser/page.test.mjs does (PKFLUTTER_SKIP_BUILD=1: use pkg/ as it is).
 
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import path from "node:path";
-import { artifacts, cli as runCli, newPage as openPage, startPage } from "./harness.mjs";
+import { artifacts, cli as runCli, newPage as openPage, servePage } from "./harness.mjs";
 
 const EXAMPLE = "suspension-bridge-parameters.json";
 
-let base;
-let browser;
-let stop;
 let cli;
 
-before(
-  async () => {
+const served = servePage({
+  alongside: () => {
     cli = runCli([`examples/${EXAMPLE}`]).then((r) => JSON.parse(r.stdout));
     cli.catch(() => {});
-    ({ base, browser, stop } = await startPage());
   },
-  { timeout: 16 * 60 * 1000 },
-);
-
-after(async () => {
-  if (stop) await stop();
 });
 
-const newPage = () => openPage(browser);
+const newPage = () => openPage(served.browser);
 
 async function waitDone(page) {
   await page.waitForFunction(
@@ -47,7 +38,7 @@ test(
   { timeout: 180000 },
   async () => {
     const { context, page } = await newPage();
-    await page.goto(base);
+    await page.goto(served.base);
     await waitDone(page);
     await page.selectOption('[data-testid="example-select"]', EXAMPLE);
     await page.click('[data-testid="example-load"]');
@@ -83,7 +74,7 @@ test(
 
 test("choosing the kind gives parameters that compute", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitDone(page);
   await page.check('input[name="structure-kind"][value="suspension_bridge"]');
   await page.waitForSelector('[data-testid="bridge-frequencies"] tbody tr');

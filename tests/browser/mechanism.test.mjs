@@ -4,11 +4,11 @@
 // exports download. Starts the page like page.test.mjs (scripts/start.sh on
 // a free port; PKFLUTTER_SKIP_BUILD=1 uses pkg/ as it is).
 
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { artifacts, download, newPage, root, startPage } from "./harness.mjs";
+import { artifacts, download, newPage, root, servePage } from "./harness.mjs";
 
 const EXAMPLES = [
   "flat-plate-section.json",
@@ -18,28 +18,15 @@ const EXAMPLES = [
   "table3-box-luling.json",
 ];
 
-let base;
-let browser;
-let stop;
-
-before(
-  async () => {
-    ({ base, browser, stop } = await startPage());
-  },
-  { timeout: 16 * 60 * 1000 },
-);
-
-after(async () => {
-  if (stop) await stop();
-});
+const served = servePage();
 
 /** Open `file` of examples/ through a share link and wait for its result. */
 async function openExample(file) {
-  const { context, page } = await newPage(browser);
+  const { context, page } = await newPage(served.browser);
   const errors = page.errors;
   const c = fs.readFileSync(path.join(root, "examples", file), "utf8");
   const hash = Buffer.from(c, "utf8").toString("base64url");
-  await page.goto(`${base}#case=${hash}`);
+  await page.goto(`${served.base}#case=${hash}`);
   await page.waitForFunction(
     (name) => {
       const r = window.pkflutterPage && window.pkflutterPage.store.state.result;

@@ -7,34 +7,25 @@
 // Environment: CHROMIUM (default /usr/bin/chromium), PKFLUTTER_SKIP_BUILD=1
 // (passed to start.sh: use pkg/ as it is).
 
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { artifacts, cli, download, newPage as openPage, root, startPage } from "./harness.mjs";
+import { artifacts, cli, download, newPage as openPage, root, servePage } from "./harness.mjs";
 
-let base;
-let browser;
-let stop;
 const requests = []; // every URL any page of these tests asked for
 const defaultExample = JSON.parse(fs.readFileSync(path.join(root, "www", "examples.json"), "utf8")).examples[0].file;
 let cliPromise;
 
-before(
-  async () => {
+const served = servePage({
+  alongside: () => {
     // the command-line result, computed while the page starts
     cliPromise = cli([`examples/${defaultExample}`]).then((r) => JSON.parse(r.stdout));
     cliPromise.catch(() => {});
-    ({ base, browser, stop } = await startPage());
   },
-  { timeout: 16 * 60 * 1000 },
-);
-
-after(async () => {
-  if (stop) await stop();
 });
 
-const newPage = (opts = {}) => openPage(browser, { requests, ...opts });
+const newPage = (opts = {}) => openPage(served.browser, { requests, ...opts });
 
 async function waitResult(page, timeout = 20000) {
   await page.waitForFunction(
@@ -78,7 +69,7 @@ test(
   async (t) => {
     const { context, page } = await newPage();
     const t0 = Date.now();
-    await page.goto(base);
+    await page.goto(served.base);
     const text = await waitResult(page, 15000);
     const ms = Date.now() - t0;
     const expected = (await cliPromise).flutter.velocity_m_s;
@@ -97,7 +88,7 @@ test(
 
 test("a pasted TSV table is read and run", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   const tsv = await page.evaluate(async () => {
     const pk = await import("./pkflutter/js/web.mjs");
@@ -148,7 +139,7 @@ test("a pasted TSV table is read and run", { timeout: 120000 }, async () => {
 
 test("a frame model imported from JSON runs; warnings show at their inputs", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   const L = 300,
     n = 11;
@@ -202,7 +193,7 @@ test("a frame model imported from JSON runs; warnings show at their inputs", { t
 
 test("a bad table cell or field shows an error there and loses nothing", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   await loadExample(page, "table3-box-luling.json");
   await waitResult(page).catch(() => {});
@@ -250,7 +241,7 @@ test("a bad table cell or field shows an error there and loses nothing", { timeo
 
 test("a reload restores the inputs", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   await page.fill("#f-deck_width", "29.5");
   await page.press("#f-deck_width", "Tab");
@@ -275,7 +266,7 @@ test(
   { timeout: 120000 },
   async () => {
     const { context, page } = await newPage();
-    await page.goto(base);
+    await page.goto(served.base);
     await waitResult(page);
     const c0 = await caseJson(page);
     await page.fill("#f-deck_width", "28.5");
@@ -307,7 +298,7 @@ test(
 
 test("the share link round-trips the whole case", { timeout: 120000 }, async () => {
   const a = await newPage();
-  await a.page.goto(base);
+  await a.page.goto(served.base);
   await waitResult(a.page);
   await a.page.fill("#f-name", 'Shared case: ünïcode ✓ "quotes" <b>not html</b>');
   await a.page.press("#f-name", "Tab");
@@ -315,7 +306,7 @@ test("the share link round-trips the whole case", { timeout: 120000 }, async () 
   await a.page.press("#f-deck_width", "Tab");
   await a.page.click('[data-testid="share"]');
   const link = await a.page.inputValue('[data-testid="share-link"]');
-  assert.ok(link.startsWith(base + "#case="), link);
+  assert.ok(link.startsWith(served.base + "#case="), link);
   const sent = JSON.parse(await caseJson(a.page));
   await a.context.close();
   const b = await newPage();
@@ -331,7 +322,7 @@ test("the share link round-trips the whole case", { timeout: 120000 }, async () 
 
 test("exports download: CSV, JSON, PNG, SVG; import by file and by drop", { timeout: 20 * 60 * 1000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   const csv = await download(page, '[data-testid="export-csv"]');
   assert.match(csv.name, /\.csv$/);
@@ -379,7 +370,7 @@ test("exports download: CSV, JSON, PNG, SVG; import by file and by drop", { time
 
 test("profile example: Table-2-like table, profile chart, every example runs", { timeout: 180000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   const files = await page.$$eval('[data-testid="example-select"] option', (os) => os.map((o) => o.value));
   for (const f of files) {
@@ -398,7 +389,7 @@ test("profile example: Table-2-like table, profile chart, every example runs", {
 
 test("a long run can be cancelled and the page stays responsive", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   await loadExample(page, "luling-like-profile.json");
   const c = JSON.parse(await caseJson(page));
@@ -435,7 +426,7 @@ test("a long run can be cancelled and the page stays responsive", { timeout: 120
 
 test("keyboard: every input is labelled and reachable", { timeout: 60000 }, async () => {
   const { context, page } = await newPage();
-  await page.goto(base);
+  await page.goto(served.base);
   await waitResult(page);
   const unlabelled = await page.evaluate(() =>
     Array.from(document.querySelectorAll("input:not([type=hidden]), select, textarea"))
@@ -462,7 +453,7 @@ test("keyboard: every input is labelled and reachable", { timeout: 60000 }, asyn
 
 test("no request leaves the page origin", () => {
   assert.ok(requests.length > 10);
-  const origin = new URL(base).origin;
+  const origin = new URL(served.base).origin;
   const foreign = requests.filter(
     (u) => !(u.startsWith(origin + "/") || u.startsWith("blob:" + origin) || u.startsWith("data:")),
   );

@@ -22,30 +22,19 @@
 // failure: the seed, the step, the last 10 actions, and a screenshot in
 // test-artifacts/browser/.
 
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { artifacts, root, startPage } from "./harness.mjs";
+import { artifacts, root, servePage } from "./harness.mjs";
 
 const SEED = process.env.PKFLUTTER_UI_SEED ? Number(process.env.PKFLUTTER_UI_SEED) >>> 0 : 20261215;
 const STEPS = process.env.PKFLUTTER_UI_STEPS ? Math.max(1, Number(process.env.PKFLUTTER_UI_STEPS) | 0) : 300;
 const HISTORY = 200; // the store's undo depth (www/state/store.js)
 
-let base;
-let browser;
-let stop;
-
-before(
-  async () => {
-    // PKFLUTTER_UI_URL: a page already served (npm start), for debugging
-    ({ base, browser, stop } = await startPage({ url: process.env.PKFLUTTER_UI_URL }));
-  },
-  { timeout: 16 * 60 * 1000 },
-);
-
-after(async () => {
-  if (stop) await stop();
+const served = servePage({
+  // PKFLUTTER_UI_URL: a page already served (npm start), for debugging
+  url: process.env.PKFLUTTER_UI_URL,
 });
 
 /** mulberry32: a small seeded PRNG, uniform in [0, 1). */
@@ -118,7 +107,7 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
   const pick = (list) => list[Math.floor(rnd() * list.length)];
   const chance = (p) => rnd() < p;
 
-  const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, acceptDownloads: true });
+  const context = await served.browser.newContext({ viewport: { width: 1440, height: 900 }, acceptDownloads: true });
   const page = await context.newPage();
   const errors = [];
   page.on("pageerror", (e) => errors.push(`pageerror: ${e.message}`));
@@ -164,7 +153,7 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
       { timeout: 30000 },
     );
 
-  await page.goto(base);
+  await page.goto(served.base);
   await waitStarted();
   await waitIdle(20000);
   await settle();

@@ -8,11 +8,11 @@
 // page.test.mjs (scripts/start.sh on a free port; PKFLUTTER_SKIP_BUILD=1
 // uses pkg/ as it is).
 
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { artifacts, download, newPage, root, startPage } from "./harness.mjs";
+import { artifacts, download, newPage, root, servePage } from "./harness.mjs";
 import * as node from "../../js/node.mjs";
 
 const FILE = "flat-plate-section.json";
@@ -26,26 +26,13 @@ const withBlock = {
   uncertainty: { derivatives_cov: 0.1, frequency_cov: 0.03, damping_cov: 0.3, samples: SAMPLES, seed: 7 },
 };
 
-let base;
-let browser;
-let stop;
-
-before(
-  async () => {
-    ({ base, browser, stop } = await startPage());
-  },
-  { timeout: 16 * 60 * 1000 },
-);
-
-after(async () => {
-  if (stop) await stop();
-});
+const served = servePage();
 
 /** Open a case through a share link and wait for its (deterministic) result. @param {any} c */
 async function open(c) {
-  const { context, page } = await newPage(browser);
+  const { context, page } = await newPage(served.browser);
   const hash = Buffer.from(JSON.stringify(c), "utf8").toString("base64url");
-  await page.goto(`${base}#case=${hash}`);
+  await page.goto(`${served.base}#case=${hash}`);
   await page.waitForFunction(
     (name) => {
       const r = window.pkflutterPage && window.pkflutterPage.store.state.result;

@@ -129,6 +129,9 @@ export function largestStation(dm) {
   return best;
 }
 
+/** More stations than this are picked by number, not from a list (a list of 20 001 options is slow to build). */
+const MAX_OPTIONS = 500;
+
 /** @param {{result: any}} props */
 function Envelope({ result }) {
   const spec = useMemo(() => {
@@ -205,7 +208,9 @@ export function MechanismCard() {
   const [picked, setPicked] = useState(/** @type {number | null} */ (null));
   const dm = fl && fl.deck_motion;
   const n = dm ? dm.x.length : 0;
-  const stationIndex = dm ? (picked !== null && picked < n ? picked : largestStation(dm)) : 0;
+  // once per result: a frame of 20 000 members has 20 001 stations
+  const largest = useMemo(() => (dm ? largestStation(dm) : 0), [dm]);
+  const stationIndex = dm ? (picked !== null && picked < n ? picked : largest) : 0;
   const b = r ? r.deck_width : 1;
   const station = useMemo(
     () =>
@@ -265,22 +270,37 @@ export function MechanismCard() {
       />
       <span>${exaggeration} %</span>
       ${
-        n > 1
-          ? html`<label for="mechanism-station">Station</label>
-              <select
+        n > MAX_OPTIONS
+          ? html`<label for="mechanism-station">Station (of ${n}; largest motion at ${largest})</label>
+              <input
                 id="mechanism-station"
                 data-testid="mechanism-station"
+                type="number"
+                min="0"
+                max=${String(n - 1)}
+                step="1"
                 value=${String(stationIndex)}
-                onChange=${(/** @type {any} */ e) => setPicked(Number(e.currentTarget.value))}
-              >
-                ${dm.x.map(
-                  (/** @type {number} */ x, /** @type {number} */ i) =>
-                    html`<option key=${i} value=${String(i)}>
-                      x = ${sig(x)} m${i === largestStation(dm) ? " (largest motion)" : ""}
-                    </option>`,
-                )}
-              </select>`
-          : null
+                onChange=${(/** @type {any} */ e) => {
+                  const i = Number(e.currentTarget.value);
+                  if (Number.isInteger(i) && i >= 0 && i < n) setPicked(i);
+                }}
+              />`
+          : n > 1
+            ? html`<label for="mechanism-station">Station</label>
+                <select
+                  id="mechanism-station"
+                  data-testid="mechanism-station"
+                  value=${String(stationIndex)}
+                  onChange=${(/** @type {any} */ e) => setPicked(Number(e.currentTarget.value))}
+                >
+                  ${dm.x.map(
+                    (/** @type {number} */ x, /** @type {number} */ i) =>
+                      html`<option key=${i} value=${String(i)}>
+                        x = ${sig(x)} m${i === largest ? " (largest motion)" : ""}
+                      </option>`,
+                  )}
+                </select>`
+            : null
       }
       <button
         type="button"
