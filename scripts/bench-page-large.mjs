@@ -6,14 +6,16 @@
 // the analysis with sensitivities, all in workers), and the main thread's
 // long tasks (PerformanceObserver "longtask": every task over 50 ms) from
 // the file's arrival to the result: their count, the longest and their sum,
-// which is what the page spends frozen. Median of 3 runs.
+// which is what the page spends frozen (the first example's flutter-mode
+// animation is paused first: its frames are not the case's). Median of 3
+// runs (RUNS=n to change).
 //   npm run build && PKFLUTTER_SKIP_BUILD=1 node scripts/bench-page-large.mjs
 import os from "node:os";
 import { newPage, startPage } from "../tests/browser/harness.mjs";
 import * as node from "../js/node.mjs";
 import { largeFrame } from "../tests/browser/large-case.mjs";
 
-const RUNS = 3;
+const RUNS = Number(process.env.RUNS || 3);
 const c = largeFrame(node);
 const buffer = Buffer.from(JSON.stringify(c), "utf8");
 
@@ -34,6 +36,9 @@ try {
       const s = globalThis.pkflutterPage && globalThis.pkflutterPage.store.state;
       return s && s.result && !s.running;
     });
+    // the flutter-mode animation of the first example would draw (and count) its frames all along
+    if ((await page.getAttribute('[data-testid="mechanism-play"]', "aria-pressed")) === "true")
+      await page.click('[data-testid="mechanism-play"]');
     await page.evaluate(() => {
       const w = /** @type {any} */ (globalThis);
       const store = w.pkflutterPage.store;

@@ -68,6 +68,8 @@ async function handle(m) {
  */
 async function open(id, text, current, name, asFrame) {
   say(id, "Reading the case");
+  // a UTF-8 byte-order mark (as some editors write) is not content; the core skips it too
+  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
   let v;
   try {
     v = JSON.parse(text);

@@ -18,6 +18,8 @@ export const LARGE = 1_000_000;
 
 /** @type {Worker | null} */
 let worker = null;
+/** The whole text of the last outline opened or put together: [outline, text] (a run or export after it needs no round trip). */
+let known = /** @type {[string, string] | null} */ (null);
 let nextId = 1;
 /** @type {Map<number, {resolve: (v: any) => void, reject: (e: Error) => void, onPhase?: (p: string) => void}>} */
 const waiting = new Map();
@@ -78,9 +80,12 @@ export async function check(text) {
  * @param {string} text @param {(phase: string) => void} [onPhase]
  * @returns {Promise<string>}
  */
-export function fullText(text, onPhase) {
-  if (!isOutline(text)) return Promise.resolve(text);
-  return ask("full", { text }, onPhase);
+export async function fullText(text, onPhase) {
+  if (!isOutline(text)) return text;
+  if (known && known[0] === text) return known[1];
+  const whole = await ask("full", { text }, onPhase);
+  known = [text, whole];
+  return whole;
 }
 
 /** Let the worker forget the parts that none of these texts (the case, undo and redo) refers to. @param {string[]} texts */
@@ -119,6 +124,8 @@ export async function openLargeCase(store, text, name, asFrame = false) {
     : null;
   store.setCase(JSON.parse(r.outline), { problems: r.problems, keepLocal: r.frame });
   const s = store.state;
+  // the text read is the case (a frame model's case was put together in the worker)
+  if (!r.frame) known = [s.caseText, text];
   keepParts([s.caseText, ...s.undo, ...s.redo]);
   return true;
 }
