@@ -8,7 +8,9 @@
 // the file's arrival to the result: their count, the longest and their sum,
 // which is what the page spends frozen (the first example's flutter-mode
 // animation is paused first: its frames are not the case's). Median of 3
-// runs (RUNS=n to change).
+// runs (RUNS=n to change). The clock starts at the file input's change
+// event, so a page served elsewhere (PKFLUTTER_PAGE_URL, e.g. an older www/
+// served with scripts/serve.mjs --root) is measured the same way.
 //   npm run build && PKFLUTTER_SKIP_BUILD=1 node scripts/bench-page-large.mjs
 import os from "node:os";
 import { newPage, startPage } from "../tests/browser/harness.mjs";
@@ -19,7 +21,7 @@ const RUNS = Number(process.env.RUNS || 3);
 const c = largeFrame(node);
 const buffer = Buffer.from(JSON.stringify(c), "utf8");
 
-const { base, browser, stop } = await startPage();
+const { base, browser, stop } = await startPage({ url: process.env.PKFLUTTER_PAGE_URL });
 try {
   const rows = [];
   for (let run = 0; run < RUNS; run++) {
@@ -27,6 +29,14 @@ try {
     await page.addInitScript(() => {
       const w = /** @type {any} */ (globalThis);
       w.__long = [];
+      w.__t0 = null;
+      globalThis.document.addEventListener(
+        "change",
+        (e) => {
+          if (e.target && /** @type {any} */ (e.target).type === "file" && w.__t0 === null) w.__t0 = performance.now();
+        },
+        true,
+      );
       new PerformanceObserver((l) => {
         for (const e of l.getEntries()) w.__long.push([e.startTime, e.duration]);
       }).observe({ type: "longtask", buffered: true });
@@ -42,11 +52,9 @@ try {
     await page.evaluate(() => {
       const w = /** @type {any} */ (globalThis);
       const store = w.pkflutterPage.store;
-      w.__t0 = null;
       w.__t1 = null;
       store.subscribe(() => {
         const s = store.state;
-        if (w.__t0 === null && s.loading) w.__t0 = performance.now();
         if (w.__t0 !== null && w.__t1 === null && s.result && /^large frame/.test(s.result.name) && !s.running)
           // after the result's render
           globalThis.requestAnimationFrame(() => setTimeout(() => (w.__t1 = performance.now())));

@@ -141,19 +141,33 @@ function Status() {
   return html`<span id="status" data-testid="status" class="status" aria-live="polite">${store.status}</span>`;
 }
 
+/** The steps of opening a large case and running it, in order (state/large.js, case-worker.js, runner.js). */
+const STEPS = [
+  "Reading the file",
+  "Reading the case",
+  "Reading the frame model",
+  "Checking the case",
+  "Saving in this browser",
+  "Preparing the case",
+  "Analysing",
+];
+
 /**
  * What the page is waiting for (reading a file, the case worker, the
- * analysis), with an indeterminate progress bar: the workers do not report
- * fractions of an analysis.
+ * analysis): a bar of the steps done and the step under way. The workers do
+ * not report fractions of a step. Not an indeterminate bar: its animation
+ * repainted the results column every frame (measured: most of the main
+ * thread's long tasks while the workers ran).
  */
 function Progress() {
   const s = useStore().state;
   const what = s.loading || s.busy;
   const phase = what ? what.phase : s.checking ? "Checking the case (in a worker)" : null;
   if (!phase) return null;
+  const step = STEPS.findIndex((p) => phase.startsWith(p)) + 1 || STEPS.length;
   return html`<div class="run-progress" data-testid="run-progress" role="status">
-    <progress aria-label="Work under way"></progress>
-    <span data-testid="run-phase">${phase}…</span>
+    <progress aria-label="Work under way" value=${step} max=${STEPS.length}></progress>
+    <span data-testid="run-phase">${phase}… (step ${step} of ${STEPS.length})</span>
   </div>`;
 }
 
