@@ -44,7 +44,8 @@ function ensure() {
     worker = null;
   };
   worker = w;
-  ask("init", { module: wasmModule() });
+  // a failure to start shows in the first call's answer
+  ask("init", { module: wasmModule() }).catch(() => {});
   return w;
 }
 
