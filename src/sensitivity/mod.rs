@@ -25,9 +25,9 @@ pub mod widths;
 
 pub use types::{CurveSensitivity, InputSensitivity, Sensitivity};
 
+use crate::analysis::warnings;
 use crate::case::{parse_case, Case};
 use crate::error::Error;
-use crate::result::Warning;
 use point::Linearised;
 use serde_json::Value;
 
@@ -49,22 +49,16 @@ pub fn sensitivity_of_case(
 ) -> Result<(Value, Option<Sensitivity>), Error> {
     let mut analysis = crate::analysis::analyze_case(case)?;
     let outcome = match &analysis.main.flutter {
-        None => Err(
-            "no sensitivities: there is no flutter point in the range to differentiate (see the other warnings)"
-                .to_string(),
-        ),
+        None => Err(warnings::NO_FLUTTER_TO_DIFFERENTIATE.to_string()),
         Some(f) => at_flutter(case, input, f.velocity_m_s, f.reduced_frequency),
     };
     let s = match outcome {
         Ok(s) => Some(s),
         Err(message) => {
-            analysis.warnings.push(Warning {
-                code: "sensitivity_unavailable",
-                message,
-                path: None,
-                velocity_m_s: analysis.main.flutter.as_ref().map(|f| f.velocity_m_s),
-                mode: None,
-            });
+            let at = analysis.main.flutter.as_ref().map(|f| f.velocity_m_s);
+            analysis
+                .warnings
+                .push(warnings::sensitivity_unavailable(message, at));
             None
         }
     };

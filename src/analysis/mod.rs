@@ -1,0 +1,125 @@
+//! One flutter analysis from a case: build the generalized system, sweep the
+//! wind speed with the chosen solver, locate and refine flutter, evaluate
+//! Scanlan's criterion, and collect warnings.
+//!
+//! This module is *the* route to an analysis: [`analyze`] (JSON in, result
+//! JSON out) and [`analyze_case`] (a parsed case in, the typed result out),
+//! each also on a chosen number of threads. `pkflutter::analyze`,
+//! `pkflutter::analyze_case` and `pkflutter::api::analyze` are re-exports of
+//! these same functions; `api::text::analyze` is [`analyze`] on JSON text.
+//!
+//! Each structure of a case (the main one, each angle of incidence, each
+//! stage) is a `solve::StructureJob`: `solve` solves it, `findings` and
+//! [`warnings`] say what the solution means (every warning's code and text
+//! is in [`warnings`]), and `assemble` writes the result document.
+
+mod assemble;
+mod findings;
+mod solve;
+pub mod warnings;
+
+use crate::case::{parse_case, Case};
+use crate::error::Error;
+use crate::result::{Analysis, StageResult};
+use serde_json::Value;
+use solve::StructureJob;
+
+pub use solve::MakeSolver;
+
+/// Analyse a case given as JSON; the result document as JSON. Natively on
+/// every core ([`available_threads`]), as [`analyze_on`].
+pub fn analyze(v: &Value) -> Result<Value, Error> {
+    analyze_on(v, available_threads())
+}
+
+/// [`analyze`] on up to `threads` threads (the sweep's modes run in
+/// parallel, [`crate::solver::sweep::run_threads`]): the same result, bit for bit, for any
+/// number of threads. wasm32 always uses one.
+pub fn analyze_on(v: &Value, threads: usize) -> Result<Value, Error> {
+    let case = parse_case(v)?;
+    analyze_checked(&case, &|method, m| method.solver(m), threads).map(|(_, json)| json)
+}
+
+/// Analyse a parsed case, natively on every core.
+pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
+    analyze_case_on(case, available_threads())
+}
+
+/// [`analyze_case`] on up to `threads` threads (same result for any number).
+pub fn analyze_case_on(case: &Case, threads: usize) -> Result<Analysis, Error> {
+    analyze_checked(case, &|method, m| method.solver(m), threads).map(|(a, _)| a)
+}
+
+/// Analyse a parsed case with point solvers made by `make_solver(method, m)`
+/// for a structure of m modes (tests use it to inject a failing solver), on
+/// one thread.
+pub fn analyze_case_with(case: &Case, make_solver: &MakeSolver) -> Result<Analysis, Error> {
+    analyze_checked(case, make_solver, 1).map(|(a, _)| a)
+}
+
+/// The cores of this machine (`std::thread::available_parallelism`), 1 when
+/// unknown.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn available_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// One: wasm32-unknown-unknown has no threads.
+#[cfg(target_arch = "wasm32")]
+pub fn available_threads() -> usize {
+    1
+}
+
+/// The analysis and its result document (built once: the finiteness check
+/// needs it anyway).
+fn analyze_checked(
+    case: &Case,
+    make_solver: &MakeSolver,
+    threads: usize,
+) -> Result<(Analysis, Value), Error> {
+    let speeds = crate::solver::sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+    let job = |structure, set_override, label: String| StructureJob {
+        case,
+        structure,
+        set_override,
+        speeds: &speeds,
+        make_solver,
+        threads,
+        label,
+    };
+    let mut warnings = Vec::new();
+    let run = |job: StructureJob, out: &mut Vec<_>| {
+        let solved = solve::solve(&job);
+        out.extend(warnings::for_structure(&job, &solved));
+        assemble::structure_result(&job, &solved)
+    };
+    let main = run(job(&case.structure, None, String::new()), &mut warnings);
+    let profile = (!case.incidence.is_empty()).then(|| {
+        case.incidence
+            .iter()
+            .enumerate()
+            .map(|(i, inc)| {
+                let label = format!("angle {}°: ", inc.angle_deg);
+                let mut own = Vec::new();
+                let r = run(job(&case.structure, Some(inc.set), label), &mut own);
+                warnings.extend(own.into_iter().map(|w| warnings::at_incidence(w, i)));
+                assemble::profile_point(case, inc, r)
+            })
+            .collect::<Vec<_>>()
+    });
+    let stages = (!case.stages.is_empty()).then(|| {
+        case.stages
+            .iter()
+            .map(|st| StageResult {
+                name: st.name.clone(),
+                result: run(
+                    job(&st.structure, None, format!("stage {}: ", st.name)),
+                    &mut warnings,
+                ),
+            })
+            .collect::<Vec<_>>()
+    });
+    let analysis = assemble::analysis(case, main, profile, stages, warnings);
+    let json = assemble::check_finite(&analysis)?;
+    Ok((analysis, json))
+}
