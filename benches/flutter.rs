@@ -37,7 +37,6 @@ use pkflutter::analysis::analyze_case_with;
 use pkflutter::case::{parse_case, parse_case_text, Case};
 use pkflutter::solver::pkf::PkfSolver;
 use pkflutter::solver::{oracle, Method, PointFailure, PointSolver};
-use pkflutter::structure;
 use serde_json::{json, Value};
 use std::cell::Cell;
 use std::hint::black_box;
@@ -125,7 +124,7 @@ fn oracle_profile(case: &Case) -> usize {
     case.incidence
         .iter()
         .filter(|inc| {
-            let sys = structure::build(case, &case.structure, Some(inc.set));
+            let sys = case.system(&case.structure, Some(inc.set));
             oracle::lowest(&sys, lo, hi).is_some()
         })
         .count()
@@ -151,7 +150,7 @@ fn benches(c: &mut Criterion<CpuTime>) {
     // the flutter mechanism (issue 11) alone, at (b)'s flutter point: the
     // part of "b_modal_18/analyze" that it adds
     let b_case = parsed(&b);
-    let b_sys = structure::build(&b_case, &b_case.structure, None);
+    let b_sys = b_case.system(&b_case.structure, None);
     let fb = analyze(&b)["flutter"].clone();
     let (bu, bk) = (
         fb["velocity_m_s"].as_f64().unwrap(),
@@ -179,7 +178,7 @@ fn benches(c: &mut Criterion<CpuTime>) {
         bn.iter(|| analyze(black_box(&cc)))
     });
     c.bench_function("d_frame_2000/assembly", |bn| {
-        bn.iter(|| structure::build(black_box(&d_case), &d_case.structure, None))
+        bn.iter(|| black_box(&d_case).system(&d_case.structure, None))
     });
     c.bench_function("d_frame_2000/analyze", |bn| {
         bn.iter(|| analyze(black_box(&d)))
@@ -330,10 +329,10 @@ fn scaling() {
         let case = parsed(&v);
         let run = median_of(|| drop(black_box(analyze(&v))), Duration::from_secs(1));
         let asm = median_of(
-            || drop(black_box(structure::build(&case, &case.structure, None))),
+            || drop(black_box(case.system(&case.structure, None))),
             Duration::from_millis(300),
         );
-        let m = structure::build(&case, &case.structure, None).m();
+        let m = case.system(&case.structure, None).m();
         let n =
             pkflutter::solver::sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step)
                 .len();
@@ -404,9 +403,7 @@ fn large() {
         s.elapsed().as_secs_f64() * 1e3
     };
     let read = median3(&mut || cpu(&mut || drop(black_box(parse_case_text(&text).unwrap()))));
-    let asm = median3(&mut || {
-        cpu(&mut || drop(black_box(structure::build(&case, &case.structure, None))))
-    });
+    let asm = median3(&mut || cpu(&mut || drop(black_box(case.system(&case.structure, None)))));
     let one = median3(&mut || cpu(&mut || drop(black_box(analyze(&v)))));
     let text_one = median3(&mut || {
         cpu(&mut || {

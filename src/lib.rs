@@ -9,6 +9,16 @@
 //! `docs/case-format.md`) and returns the result JSON. The WebAssembly
 //! binding lives in one module, `wasm`, compiled only for `wasm32`.
 //!
+//! **One route to an analysis: [`analysis`].** [`analysis::analyze`] (JSON
+//! in, result JSON out), [`analysis::analyze_case`] (a parsed case in, the
+//! typed [`result::Analysis`] out) and their `_on` forms with a thread count
+//! are the only implementation. [`analyze`] and [`analyze_case`] here, and
+//! [`api::analyze`], are re-exports of the same functions, kept because
+//! callers use those names; [`api::text::analyze`] is [`analysis::analyze`]
+//! on JSON text (the form the WebAssembly binding calls). The same holds for
+//! the sensitivities: [`sensitivity::sensitivity`] is the implementation,
+//! [`api::sensitivity`] its re-export.
+//!
 //! Layout: [`derivatives`] (tables, Theodorsen, quasi-steady, conventions) →
 //! [`case`] (reading and validating input) → [`structure`] (section, modal,
 //! frame → generalized system) → [`aero`] (eqs. 1-9) → [`solver`] (pK-F,

@@ -1,4 +1,4 @@
-//! The result document (JSON) and its CSV form. Field names are a fixed
+//! The result document (JSON; its CSV forms are in [`crate::export`]). Field names are a fixed
 //! contract shared by the command-line program, the JS API and the page.
 
 use serde::Serialize;
@@ -154,23 +154,4 @@ impl Analysis {
     pub fn to_json(&self) -> serde_json::Value {
         serde_json::to_value(self).expect("result holds only finite numbers and strings")
     }
-
-    /// The curves as CSV ([`crate::export::curves_csv`] of this document:
-    /// the page and the command-line program share that function).
-    pub fn to_csv(&self) -> String {
-        crate::export::curves_csv(&self.to_json()).expect("a result document is readable")
-    }
-
-    /// The summary per structure and mode as CSV
-    /// ([`crate::export::summary_csv`] of this document).
-    pub fn to_summary_csv(&self) -> String {
-        crate::export::summary_csv(&self.to_json()).expect("a result document is readable")
-    }
-
-    /// The flutter mechanism of every flutter point as CSV (`mechanismCsv`).
-    pub fn to_mechanism_csv(&self) -> String {
-        crate::export::mechanism_csv(&self.to_json()).expect("a result document is readable")
-    }
 }
-
-pub use crate::export::csv_field;

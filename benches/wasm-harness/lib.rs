@@ -4,7 +4,6 @@
 
 use pkflutter::case::{parse_case, Case};
 use pkflutter::solver::oracle;
-use pkflutter::structure;
 use serde_json::Value;
 use std::cell::RefCell;
 
@@ -41,10 +40,10 @@ fn with<R>(f: impl FnOnce(&Value, &Case) -> R) -> R {
     })
 }
 
-/// `pkflutter::structure::build` of the main structure; the number of modes.
+/// `Case::system` (`pkflutter::structure::build`) of the main structure; the number of modes.
 #[no_mangle]
 pub extern "C" fn bench_assembly() -> usize {
-    with(|_, c| std::hint::black_box(structure::build(c, &c.structure, None)).m())
+    with(|_, c| std::hint::black_box(c.system(&c.structure, None)).m())
 }
 
 /// `pkflutter::api::analyze` on the case JSON (no JS conversion); the number
@@ -62,7 +61,7 @@ pub extern "C" fn bench_oracle() -> usize {
         c.incidence
             .iter()
             .filter(|inc| {
-                let sys = structure::build(c, &c.structure, Some(inc.set));
+                let sys = c.system(&c.structure, Some(inc.set));
                 oracle::lowest(&sys, c.wind.u_min, c.wind.u_max).is_some()
             })
             .count()

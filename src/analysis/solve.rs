@@ -59,7 +59,7 @@ pub struct Solved {
 
 /// Solve one structure.
 pub fn solve(job: &StructureJob) -> Solved {
-    let sys = crate::structure::build(job.case, job.structure, job.set_override);
+    let sys = job.case.system(job.structure, job.set_override);
     let mut solver = (job.make_solver)(job.case.method, sys.m());
     let sw = sweep::run_threads(&sys, job.speeds, solver.as_mut(), job.threads);
     let (onset, crossings) = flutter::locate_with_crossings(&sys, &sw, solver.as_mut());

@@ -17,9 +17,10 @@ use crate::derivatives::{theodorsen, Convention, NAMES};
 use crate::error::{Error, ErrorCode, Problem};
 use crate::result::km_h;
 use crate::solver::sweep;
-use crate::structure;
 use serde_json::{json, Map, Value};
 
+// Re-exports of the one implementation of each (see the crate's docs: the
+// route to an analysis is `crate::analysis`), under the names callers use.
 pub use crate::analysis::analyze;
 pub use crate::sensitivity::sensitivity;
 pub use uncertainty::{uncertainty_samples, uncertainty_summary};
@@ -113,7 +114,7 @@ pub fn convert_table(table: &Value, from: &str, to: &str) -> Result<Value, Error
 pub fn scanlan_criterion(v: &Value) -> Result<Value, Error> {
     let case = parse_case(v)?;
     let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
-    let sys = structure::build(&case, &case.structure, None);
+    let sys = case.system(&case.structure, None);
     let out: Vec<Value> = (0..sys.m())
         .map(|i| match scanlan::single_mode(&sys, i, &speeds) {
             Outcome::Flutter(s) => json!({

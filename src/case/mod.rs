@@ -20,9 +20,16 @@ pub mod set_names;
 pub mod structure_checks;
 pub mod uncertainty;
 
+use crate::aero::FlutterSystem;
 use crate::derivatives::{Convention, Source};
 use crate::solver::Method;
+use crate::structure::Airflow;
 
+/// The structure a case describes is the model of [`crate::structure`];
+/// the case only reads it (these names are kept for the code that uses them).
+pub use crate::structure::model::{
+    count_portions, Dof, Frame, FrameMode, Member, Modal, ModalMode, ModeHeader, Section, Structure,
+};
 pub use parse::{parse_case, parse_case_text};
 
 /// Limits that keep a run interactive; larger inputs are rejected with a
@@ -54,46 +61,6 @@ pub mod limits {
     /// Highest wind speed accepted (`wind.u_min`, `u_max`, `design_speed`),
     /// in the case's `wind.unit`.
     pub const MAX_SPEED: f64 = 1e5;
-}
-
-impl Structure {
-    /// Number of modes.
-    pub fn mode_count(&self) -> usize {
-        match self {
-            Structure::Section(s) => s.modes.len(),
-            Structure::Modal(m) => m.modes.len(),
-            Structure::Frame(f) => f.modes.len(),
-        }
-    }
-
-    /// Distinct deck portions (derivative set, width), i.e. aerodynamic
-    /// groups; with `one_set` every set is taken as the same (an angle of
-    /// incidence replaces them all).
-    pub fn portions(&self, one_set: bool) -> usize {
-        let pairs: Vec<(usize, f64)> = match self {
-            Structure::Section(_) => return 1,
-            Structure::Modal(m) => m
-                .interval_sets
-                .iter()
-                .copied()
-                .zip(m.interval_widths.iter().copied())
-                .collect(),
-            Structure::Frame(f) => f.members.iter().map(|b| (b.set, b.width)).collect(),
-        };
-        count_portions(
-            pairs
-                .into_iter()
-                .map(|(s, w)| (if one_set { 0 } else { s }, w)),
-        )
-    }
-}
-
-/// Number of distinct (set, width) pairs.
-pub fn count_portions(pairs: impl Iterator<Item = (usize, f64)>) -> usize {
-    let mut v: Vec<(usize, u64)> = pairs.map(|(s, w)| (s, w.to_bits())).collect();
-    v.sort_unstable();
-    v.dedup();
-    v.len()
 }
 
 /// Estimated computing time in seconds of one mode at one wind speed (point
@@ -162,98 +129,6 @@ pub struct Wind {
     pub unit: SpeedUnit,
 }
 
-/// Degree of freedom of a section-model mode.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Dof {
-    Heave,
-    Sway,
-    Torsion,
-}
-
-impl Dof {
-    /// Index in (h, p, α).
-    pub fn index(self) -> usize {
-        match self {
-            Dof::Heave => 0,
-            Dof::Sway => 1,
-            Dof::Torsion => 2,
-        }
-    }
-}
-
-/// Name, natural frequency (Hz) and mechanical damping ratio of a mode.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ModeHeader {
-    pub name: String,
-    pub frequency_hz: f64,
-    pub damping_ratio: f64,
-}
-
-/// A section model per unit span: mass m (kg/m), mass moment of inertia
-/// I (kg·m²/m), one mode per DOF.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Section {
-    pub mass: f64,
-    pub inertia: f64,
-    pub set: usize,
-    pub modes: Vec<(ModeHeader, Dof)>,
-}
-
-/// A mode of a modal model: shapes at the stations (m for heave down and sway
-/// downwind, rad for twist nose-up).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ModalMode {
-    pub header: ModeHeader,
-    pub generalized_mass: f64,
-    /// (h, p, α) at each station.
-    pub shape: Vec<[f64; 3]>,
-}
-
-/// A modal model: stations along the deck with mode shapes there.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Modal {
-    pub stations: Vec<f64>,
-    /// Derivative set of each interval between consecutive stations.
-    pub interval_sets: Vec<usize>,
-    /// Deck width of each interval (m).
-    pub interval_widths: Vec<f64>,
-    pub modes: Vec<ModalMode>,
-}
-
-/// A space-frame deck member (Namini et al. 1992, Fig. 1).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Member {
-    pub i: usize,
-    pub j: usize,
-    pub width: f64,
-    pub set: usize,
-}
-
-/// A mode of a frame model: six DOFs per node in global axes
-/// (ux, uy, uz, rx, ry, rz), x along the span, y up, z lateral downwind.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FrameMode {
-    pub header: ModeHeader,
-    pub generalized_mass: f64,
-    pub shape: Vec<[f64; 6]>,
-}
-
-/// The paper's space-frame deck.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Frame {
-    pub nodes: Vec<[f64; 3]>,
-    pub members: Vec<Member>,
-    pub modes: Vec<FrameMode>,
-}
-
-/// One of the three structure kinds.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Structure {
-    Section(Section),
-    Modal(Modal),
-    Frame(Frame),
-}
-
 /// One angle of incidence of a flutter profile (paper Fig. 12).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Incidence {
@@ -296,4 +171,24 @@ pub struct Case {
     /// sensitivities, which read from it which widths and masses were
     /// written out rather than defaulted ([`crate::sensitivity::at_flutter`]).
     pub source: Option<std::sync::Arc<serde_json::Value>>,
+}
+
+impl Case {
+    /// The air, reference width and derivative sets of the case: what the
+    /// aerodynamics adds to a structure ([`crate::structure::build`]).
+    pub fn airflow(&self) -> Airflow<'_> {
+        Airflow {
+            deck_width: self.deck_width,
+            air_density: self.air_density,
+            sets: &self.sets,
+            set_names: &self.set_names,
+        }
+    }
+
+    /// The generalized system (eq. 9) of `structure` (the main one or a
+    /// stage's) in this case's air; `set_override` replaces every derivative
+    /// set (one angle of incidence).
+    pub fn system(&self, structure: &Structure, set_override: Option<usize>) -> FlutterSystem {
+        crate::structure::build(&self.airflow(), structure, set_override)
+    }
 }

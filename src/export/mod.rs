@@ -28,3 +28,24 @@ pub fn csv_field(s: &str) -> String {
         s.to_string()
     }
 }
+
+/// The CSV forms of a result the command-line program prints: each the
+/// export of the result's own document, so that they are the page's bytes.
+impl crate::result::Analysis {
+    /// The curves as CSV ([`curves_csv`] of this document).
+    pub fn to_csv(&self) -> String {
+        curves_csv(&self.to_json()).expect("a result document is readable")
+    }
+
+    /// The summary per structure and mode as CSV ([`summary_csv`] of this
+    /// document).
+    pub fn to_summary_csv(&self) -> String {
+        summary_csv(&self.to_json()).expect("a result document is readable")
+    }
+
+    /// The flutter mechanism of every flutter point as CSV
+    /// ([`mechanism_csv`], `mechanismCsv`).
+    pub fn to_mechanism_csv(&self) -> String {
+        mechanism_csv(&self.to_json()).expect("a result document is readable")
+    }
+}

@@ -11,7 +11,6 @@ use crate::case::parse::SetNames;
 use crate::case::parse_structure::parse_structure;
 use crate::case::reader::Problems;
 use crate::case::{Case, Structure};
-use crate::structure;
 use serde_json::Value;
 
 /// The main structure's system with the portions of default width kept in
@@ -72,11 +71,11 @@ pub fn system_by_width(case: &Case, input: &Value) -> (FlutterSystem, Vec<bool>)
         }
     };
     let Some(tagged) = tagged else {
-        let sys = structure::build(case, &case.structure, None);
+        let sys = case.system(&case.structure, None);
         let n = sys.groups.len();
         return (sys, vec![true; n]);
     };
-    let mut sys = structure::build(case, &tagged, None);
+    let mut sys = case.system(&tagged, None);
     let follows = sys
         .groups
         .iter_mut()

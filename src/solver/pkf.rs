@@ -80,8 +80,9 @@ impl PkfSolver {
         flutter_determinant(sys, u, p, &mut self.ws)
     }
 
-    /// One point solve: `broyden` false is the paper's secant throughout.
-    fn iterate(
+    /// One point solve: `broyden` false is the paper's secant throughout
+    /// (`tests/solver_steps.rs` compares the two).
+    pub fn iterate(
         &mut self,
         sys: &FlutterSystem,
         u: f64,
@@ -222,58 +223,6 @@ impl PointSolver for PkfSolver {
             }
             self.memory[mode] = memory;
             self.evaluations += evaluations;
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::case::parse_case_text;
-    use crate::solver::sweep;
-
-    /// The Table 3 box (stiffness-driven, strong aerodynamic coupling) swept
-    /// twice: with the Broyden steps and with the paper's secant alone.
-    #[test]
-    fn broyden_steps_find_the_secants_roots_in_fewer_evaluations() {
-        let text = include_str!("../../examples/table3-box-luling.json");
-        let case = parse_case_text(text).unwrap();
-        let sys = crate::structure::build(&case, &case.structure, None);
-        let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
-        let mut fast = PkfSolver::new(sys.m());
-        let mut plain = Secant(PkfSolver::new(sys.m()));
-        let a = sweep::run(&sys, &speeds, &mut fast);
-        let b = sweep::run(&sys, &speeds, &mut plain);
-        assert!(a.failures.is_empty() && b.failures.is_empty());
-        for (ca, cb) in a.curves.iter().zip(&b.curves) {
-            assert_eq!(ca.velocity, cb.velocity);
-            for (pa, pb) in ca.p.iter().zip(&cb.p) {
-                // both converged to |Δp| ≤ 1e-12 |p|
-                assert!((pa - pb).norm() <= 1e-10 * pb.norm(), "{pa} vs {pb}");
-            }
-        }
-        // 917 against 1758 when written; the secant alone also gets the
-        // sweep's cubic starting values, so this is the Broyden steps' share
-        assert!(
-            10 * fast.evaluations < 6 * plain.0.evaluations,
-            "{} vs {}",
-            fast.evaluations,
-            plain.0.evaluations
-        );
-    }
-
-    struct Secant(PkfSolver);
-
-    impl PointSolver for Secant {
-        fn solve(
-            &mut self,
-            sys: &FlutterSystem,
-            u: f64,
-            mode: usize,
-            p1: Complex64,
-            p2: Complex64,
-        ) -> Result<Complex64, PointFailure> {
-            self.0.iterate(sys, u, mode, (p1, p2), false)
         }
     }
 }

@@ -12,7 +12,7 @@
 
 use super::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
-use crate::case::Frame;
+use crate::structure::model::Frame;
 
 /// Rows of the rotation from global to member axes: [x', y', z'].
 pub fn member_axes(a: [f64; 3], b: [f64; 3]) -> [[f64; 3]; 3] {

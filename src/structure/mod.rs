@@ -5,11 +5,24 @@
 pub mod frame;
 pub mod mass;
 pub mod modal;
+pub mod model;
 pub mod section;
 pub mod suspension;
 
 use crate::aero::{AeroGroup, FlutterSystem, ModeProps, ShapeIntegrals};
-use crate::case::{Case, ModeHeader, Structure};
+use crate::derivatives::Source;
+use model::{ModeHeader, Structure};
+
+/// What the aerodynamics adds to a structure: the air density ρ (kg/m³),
+/// the reference width B (m) of K = Bω/U and of the derivatives, and the
+/// derivative sets with their names (a case gives them: `Case::airflow`).
+#[derive(Clone, Copy)]
+pub struct Airflow<'a> {
+    pub deck_width: f64,
+    pub air_density: f64,
+    pub sets: &'a [Source],
+    pub set_names: &'a [String],
+}
 
 /// Collects shape-integral contributions per (derivative set, width).
 pub struct GroupBuilder {
@@ -59,20 +72,21 @@ fn props(h: &ModeHeader, generalized_mass: f64) -> ModeProps {
     }
 }
 
-/// Build the generalized system of `structure` with the case's air and sets.
-/// `set_override` replaces every derivative set (one angle of incidence).
-pub fn build(case: &Case, structure: &Structure, set_override: Option<usize>) -> FlutterSystem {
+/// Build the generalized system of `structure` in the given air with the
+/// given derivative sets. `set_override` replaces every derivative set (one
+/// angle of incidence).
+pub fn build(air: &Airflow, structure: &Structure, set_override: Option<usize>) -> FlutterSystem {
     let (modes, groups) = match structure {
-        Structure::Section(s) => section::build(s, case.deck_width, set_override),
+        Structure::Section(s) => section::build(s, air.deck_width, set_override),
         Structure::Modal(m) => modal::build(m, set_override),
         Structure::Frame(f) => frame::build(f, set_override),
     };
     FlutterSystem {
-        b: case.deck_width,
-        rho: case.air_density,
+        b: air.deck_width,
+        rho: air.air_density,
         modes,
-        sets: case.sets.clone(),
-        set_names: case.set_names.clone(),
+        sets: air.sets.to_vec(),
+        set_names: air.set_names.to_vec(),
         groups,
     }
 }

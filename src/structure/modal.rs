@@ -4,7 +4,7 @@
 
 use super::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
-use crate::case::Modal;
+use crate::structure::model::Modal;
 
 pub fn build(md: &Modal, set_override: Option<usize>) -> (Vec<ModeProps>, Vec<AeroGroup>) {
     let m = md.modes.len();

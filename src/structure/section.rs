@@ -3,7 +3,7 @@
 
 use super::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
-use crate::case::{Dof, Section};
+use crate::structure::model::{Dof, Section};
 
 pub fn build(
     s: &Section,

@@ -13,7 +13,6 @@ use crate::case::Case;
 use crate::error::{Error, ErrorCode};
 use crate::solver::first_crossing::{first_crossing, FirstCrossing};
 use crate::solver::sweep;
-use crate::structure;
 
 /// The case's `uncertainty` block, or a `missing_field` error.
 pub fn spec_of(case: &Case) -> Result<&UncertaintySpec, Error> {
@@ -43,7 +42,7 @@ pub fn samples(case: &Case, start: usize, count: usize) -> Result<Vec<FirstCross
         ));
     }
     let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
-    let base = structure::build(case, &case.structure, None);
+    let base = case.system(&case.structure, None);
     Ok((start..start + count)
         .map(|i| {
             let p = perturbation::draw(case, spec, i as u64);

@@ -27,7 +27,7 @@ pub fn case_with_method(v: &serde_json::Value, method: &str) -> Case {
 }
 
 pub fn system(c: &Case) -> FlutterSystem {
-    pkflutter::structure::build(c, &c.structure, None)
+    c.system(&c.structure, None)
 }
 
 pub fn run(c: &Case) -> Analysis {

@@ -4,7 +4,7 @@
 //! bridge is that of this modal model.
 
 use super::BridgeModes;
-use crate::case::{Modal, ModalMode, ModeHeader};
+use crate::structure::model::{Modal, ModalMode, ModeHeader};
 
 impl BridgeModes {
     /// The equivalent modal model, with derivative set `set` and deck width
