@@ -92,9 +92,76 @@ pub fn parse_bridge(
     })
 }
 
-/// The bridge's parameters, checked.
+/// The bridge's parameters, checked: each part by its own reader, in the
+/// order of docs/case-format.md (the problems are listed in that order).
 pub fn read(p: &mut Problems, v: &Value, path: &str, names: &SetNames) -> Option<Bridge> {
     let o = Obj::new(p, v, path, "the suspension bridge", &KEYS)?;
+    let (span, sag) = read_span_and_sag(p, &o);
+    let (modes, elements) = read_modes_and_elements(p, &o);
+    let needs = Needs::of(modes);
+    let (hanger, spacing) = read_lengths(p, &o, needs);
+    let [area, modulus, cable_mass] = read_cable(p, &o);
+    let deck = read_deck(p, &o, needs);
+    let damping = o.req_number(
+        p,
+        "damping_ratio",
+        "mechanical damping ratio of every mode (fraction of critical, e.g. 0.005 for 0.5 %)",
+        Range::BetweenExclusiveHigh(0.0, 1.0),
+    );
+    let set = o
+        .req(p, "derivatives", "derivative set of the deck")
+        .and_then(|s| names.lookup(p, s, &o.path_of("derivatives")));
+    let gravity = o.opt_number(
+        p,
+        "gravity",
+        "gravitational acceleration g in m/s²",
+        Range::Between(0.1, 100.0),
+        9.81,
+    );
+    Some(Bridge {
+        span: span?,
+        sag: sag?,
+        hanger_length_mid: hanger?,
+        cable_spacing: spacing?,
+        cable_area: area?,
+        cable_modulus: modulus?,
+        cable_mass: cable_mass?,
+        deck_mass: deck[0]?,
+        deck_inertia: deck[1]?,
+        ei_vertical: deck[2]?,
+        ei_lateral: deck[3]?,
+        gj: deck[4]?,
+        ei_warping: deck[5]?,
+        modes: modes?,
+        damping_ratio: damping?,
+        elements: elements?,
+        set: set?,
+        gravity: gravity?,
+    })
+}
+
+/// Which families of modes are asked for: a parameter only they need is
+/// then required.
+#[derive(Clone, Copy)]
+struct Needs {
+    vertical: bool,
+    torsional: bool,
+    lateral: bool,
+}
+
+impl Needs {
+    fn of(modes: Option<[usize; 3]>) -> Needs {
+        let [vertical, torsional, lateral] = modes.unwrap_or([0; 3]).map(|c| c > 0);
+        Needs {
+            vertical,
+            torsional,
+            lateral,
+        }
+    }
+}
+
+/// `span` and `sag`, the sag within [`SAG_RATIO`] of the span.
+fn read_span_and_sag(p: &mut Problems, o: &Obj) -> (Option<f64>, Option<f64>) {
     let span = o.req_number(
         p,
         "span",
@@ -120,16 +187,20 @@ pub fn read(p: &mut Problems, v: &Value, path: &str, names: &SetNames) -> Option
         }
         (_, d) => d,
     };
-    let modes = parse_modes(p, &o);
+    (span, sag)
+}
+
+/// `modes` per family and `elements`, enough elements for the highest mode
+/// of each family ([`ELEMENTS_PER_MODE`]).
+fn read_modes_and_elements(p: &mut Problems, o: &Obj) -> (Option<[usize; 3]>, Option<usize>) {
+    let modes = parse_modes(p, o);
     let elements = integer(
         p,
-        &o,
+        o,
         "elements",
         "number of finite elements along the span",
         ELEMENTS,
     );
-    let counts = modes.unwrap_or([0; 3]);
-    let [nv, nt, nl] = counts.map(|c| c > 0);
     if let (Some(e), Some(m)) = (elements, modes) {
         for (f, c) in Family::ALL.iter().zip(m) {
             if c * ELEMENTS_PER_MODE > e {
@@ -137,6 +208,12 @@ pub fn read(p: &mut Problems, v: &Value, path: &str, names: &SetNames) -> Option
             }
         }
     }
+    (modes, elements)
+}
+
+/// `hanger_length_mid` (required for lateral modes) and `cable_spacing`
+/// (for torsional ones); 0 when not needed and absent.
+fn read_lengths(p: &mut Problems, o: &Obj, needs: Needs) -> (Option<f64>, Option<f64>) {
     let length = |p: &mut Problems, key: &str, what: &str, needed: bool| {
         let range = Range::Between(0.01, 1e3);
         if needed {
@@ -149,14 +226,19 @@ pub fn read(p: &mut Problems, v: &Value, path: &str, names: &SetNames) -> Option
         p,
         "hanger_length_mid",
         "hanger length at mid-span in m (needed for lateral modes)",
-        nl,
+        needs.lateral,
     );
     let spacing = length(
         p,
         "cable_spacing",
         "distance between the two cables in m (needed for torsional modes)",
-        nt,
+        needs.torsional,
     );
+    (hanger, spacing)
+}
+
+/// `cable`: area, modulus and mass per length of one cable.
+fn read_cable(p: &mut Problems, o: &Obj) -> [Option<f64>; 3] {
     let cable = o.req(p, "cable", "the main cables").and_then(|c| {
         Obj::new(
             p,
@@ -166,30 +248,36 @@ pub fn read(p: &mut Problems, v: &Value, path: &str, names: &SetNames) -> Option
             &["area", "modulus", "mass_per_length"],
         )
     });
-    let (area, modulus, cable_mass) = match &cable {
-        Some(c) => (
-            c.req_number(
-                p,
-                "area",
-                "cross-section area of one cable in m²",
-                Range::Between(1e-6, 100.0),
-            ),
-            c.req_number(
-                p,
-                "modulus",
-                "elastic modulus of the cable in Pa",
-                Range::Between(1e6, 1e13),
-            ),
-            c.req_number(
-                p,
-                "mass_per_length",
-                "mass per length of one cable in kg/m",
-                Range::Between(0.01, 1e6),
-            ),
-        ),
-        None => (None, None, None),
+    let Some(c) = &cable else {
+        return [None; 3];
     };
-    let deck_keys = [
+    [
+        c.req_number(
+            p,
+            "area",
+            "cross-section area of one cable in m²",
+            Range::Between(1e-6, 100.0),
+        ),
+        c.req_number(
+            p,
+            "modulus",
+            "elastic modulus of the cable in Pa",
+            Range::Between(1e6, 1e13),
+        ),
+        c.req_number(
+            p,
+            "mass_per_length",
+            "mass per length of one cable in kg/m",
+            Range::Between(0.01, 1e6),
+        ),
+    ]
+}
+
+/// `deck`: mass and inertia per length and the four stiffnesses, in the
+/// order of `DECK_KEYS`; a stiffness only some family needs is required
+/// when that family is asked for, else 0 by default.
+fn read_deck(p: &mut Problems, o: &Obj, needs: Needs) -> [Option<f64>; 6] {
+    const DECK_KEYS: [&str; 6] = [
         "mass_per_length",
         "inertia_per_length",
         "ei_vertical",
@@ -199,85 +287,51 @@ pub fn read(p: &mut Problems, v: &Value, path: &str, names: &SetNames) -> Option
     ];
     let deck = o
         .req(p, "deck", "the deck")
-        .and_then(|d| Obj::new(p, d, &o.path_of("deck"), "the deck", &deck_keys));
-    let mut dk = [None; 6];
-    if let Some(d) = &deck {
-        let spec: [(&str, Range, bool); 6] = [
-            (
-                "deck mass per length in kg/m",
-                Range::Between(1.0, 1e7),
-                true,
-            ),
-            (
-                "deck mass moment of inertia per length in kg·m²/m",
-                Range::Between(1e-3, MAX),
-                nt,
-            ),
-            (
-                "deck vertical bending stiffness EI in N·m²",
-                Range::Between(0.0, MAX),
-                nv,
-            ),
-            (
-                "deck lateral bending stiffness EI in N·m²",
-                Range::Between(0.0, MAX),
-                nl,
-            ),
-            (
-                "deck St Venant torsional stiffness GJ in N·m²",
-                Range::Between(0.0, MAX),
-                nt,
-            ),
-            (
-                "deck warping stiffness EI_w in N·m⁴",
-                Range::Between(0.0, MAX),
-                false,
-            ),
-        ];
-        for (k, (key, (what, range, required))) in deck_keys.iter().zip(spec).enumerate() {
-            dk[k] = if required {
-                d.req_number(p, key, what, range)
-            } else {
-                d.opt_number(p, key, what, range, 0.0)
-            };
-        }
+        .and_then(|d| Obj::new(p, d, &o.path_of("deck"), "the deck", &DECK_KEYS));
+    let mut out = [None; 6];
+    let Some(d) = &deck else {
+        return out;
+    };
+    let spec: [(&str, Range, bool); 6] = [
+        (
+            "deck mass per length in kg/m",
+            Range::Between(1.0, 1e7),
+            true,
+        ),
+        (
+            "deck mass moment of inertia per length in kg·m²/m",
+            Range::Between(1e-3, MAX),
+            needs.torsional,
+        ),
+        (
+            "deck vertical bending stiffness EI in N·m²",
+            Range::Between(0.0, MAX),
+            needs.vertical,
+        ),
+        (
+            "deck lateral bending stiffness EI in N·m²",
+            Range::Between(0.0, MAX),
+            needs.lateral,
+        ),
+        (
+            "deck St Venant torsional stiffness GJ in N·m²",
+            Range::Between(0.0, MAX),
+            needs.torsional,
+        ),
+        (
+            "deck warping stiffness EI_w in N·m⁴",
+            Range::Between(0.0, MAX),
+            false,
+        ),
+    ];
+    for (k, (key, (what, range, required))) in DECK_KEYS.iter().zip(spec).enumerate() {
+        out[k] = if required {
+            d.req_number(p, key, what, range)
+        } else {
+            d.opt_number(p, key, what, range, 0.0)
+        };
     }
-    let damping = o.req_number(
-        p,
-        "damping_ratio",
-        "mechanical damping ratio of every mode (fraction of critical, e.g. 0.005 for 0.5 %)",
-        Range::BetweenExclusiveHigh(0.0, 1.0),
-    );
-    let set = o
-        .req(p, "derivatives", "derivative set of the deck")
-        .and_then(|s| names.lookup(p, s, &o.path_of("derivatives")));
-    let gravity = o.opt_number(
-        p,
-        "gravity",
-        "gravitational acceleration g in m/s²",
-        Range::Between(0.1, 100.0),
-        9.81,
-    );
-    Some(Bridge {
-        span: span?,
-        sag: sag?,
-        hanger_length_mid: hanger?,
-        cable_spacing: spacing?,
-        cable_area: area?,
-        cable_modulus: modulus?,
-        cable_mass: cable_mass?,
-        deck_mass: dk[0]?,
-        deck_inertia: dk[1]?,
-        ei_vertical: dk[2]?,
-        ei_lateral: dk[3]?,
-        gj: dk[4]?,
-        ei_warping: dk[5]?,
-        modes: modes?,
-        damping_ratio: damping?,
-        elements: elements?,
-        set: set?,
-        gravity: gravity?,
-    })
+    out
 }
 
 /// `modes`: `{"vertical", "torsional", "lateral"}`, each a count ≥ 0
