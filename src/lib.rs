@@ -19,14 +19,18 @@
 //! the sensitivities: [`sensitivity::sensitivity`] is the implementation,
 //! [`api::sensitivity`] its re-export.
 //!
-//! Layout: [`derivatives`] (tables, Theodorsen, quasi-steady, conventions) →
-//! [`case`] (reading and validating input) → [`structure`] (section, modal,
-//! frame → generalized system) → [`aero`] (eqs. 1-9) → [`solver`] (pK-F,
-//! eigen, oracle) and [`criterion`] (Scanlan, Selberg) → [`analysis`] →
-//! [`result`] → [`export`] (CSV); [`mechanism`] explains the flutter point
-//! (participation, energy per derivative term, deck motion). [`io`] reads pasted text (derivative
-//! tables, mode shapes); [`api`] is the JSON-level API, [`api::text`] its
-//! JSON-text form that the WebAssembly binding calls.
+//! Layout, imports going one way (`tests/module_cycles.rs` checks that no two
+//! modules import each other): [`derivatives`] (tables, Theodorsen,
+//! quasi-steady, conventions) → [`aero`] (eqs. 1-9) → [`structure`] (the
+//! structure model and its physics → generalized system) → [`solver`]
+//! (pK-F, eigen, oracle) and [`criterion`] (Scanlan, Selberg) → [`case`]
+//! (reading and validating input into the model) → [`mechanism`] (why a
+//! flutter point flutters: participation, energy per derivative term, deck
+//! motion) → [`analysis`] (solve, findings, warnings, assemble) →
+//! [`result`] → [`export`] (CSV); [`sensitivity`] and [`uncertainty`]
+//! differentiate and sample the flutter point. [`io`] reads pasted text
+//! (derivative tables, mode shapes); [`api`] is the JSON-level API,
+//! [`api::text`] its JSON-text form that the WebAssembly binding calls.
 
 pub mod aero;
 pub mod analysis;

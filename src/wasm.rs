@@ -21,6 +21,13 @@
 //!   core is written never to panic on any input; in case it still does, a
 //!   panic hook prints the panic message to `console.error` first, so that
 //!   the report can be acted on.
+//!
+//! Dependencies: `wasm-bindgen` alone. Neither `serde-wasm-bindgen` nor
+//! `js-sys` is needed, and both were dropped: every value crosses as JSON
+//! text (the engine's `JSON.parse` reads a result faster than
+//! serde-wasm-bindgen built it value by value, ~35 ms of case (b)'s 0.86 MB
+//! result; BENCHMARKS.md, item 18), and the one JS function the binding
+//! calls, `console.error`, is declared by the `extern` block below.
 
 use crate::api::text;
 use crate::error::Error;

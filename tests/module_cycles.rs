@@ -1,18 +1,24 @@
 //! No two modules of the crate import each other (issue 14): neither two
 //! top-level modules (`case`, `structure`, `result`, …, and `lib.rs`) nor two
-//! files. The layering of `docs/architecture.md` is only a claim unless
-//! something checks it; this test reads `src/` as text, so it needs nothing
-//! but the standard library.
+//! files. The layering in README.md ("Layout") and `src/lib.rs` is only a
+//! claim unless something checks it; this test reads `src/` as text, so it
+//! needs nothing but the standard library.
 //!
 //! What counts as an import of file A by file B: every path in B's code (not
 //! its comments or strings) that names something of the crate — `use`
 //! declarations (with their `{…}` groups expanded), and paths written inline
 //! that start with `crate::`, `super::`, `self::` or a child module of the
 //! current module. A path resolves to the deepest file that exists along it
-//! (`crate::case::limits::MAX_MODES` is in `src/case/mod.rs`, where `limits`
-//! is an inline module). `mod x;` declarations are not imports. Inline
-//! modules (`mod tests { use super::*; }`) are tracked, so their `super` is
-//! the file itself. `src/bin/` is another crate and is left out.
+//! (`crate::structure::Airflow` is in `src/structure/mod.rs`,
+//! `crate::case::limits::MAX_MODES` in `src/case/limits.rs`). `mod x;`
+//! declarations are not imports; `pub use` re-exports are. Inline modules
+//! (`mod tests { use super::*; }`) are tracked, so their `super` is the file
+//! itself. `src/bin/` is another crate and is left out.
+//!
+//! So a module's `mod.rs` may re-export or call its files, or define what
+//! they use, not both: the types its files share live in a file of their
+//! own (`case/types.rs`, `derivatives/values.rs`, `structure/groups.rs`,
+//! `uncertainty/model.rs`, …).
 //!
 //! `detects_a_planted_cycle` runs the same reader on a small tree written to
 //! a temporary directory, so the check is shown to fail when it should.
@@ -447,49 +453,10 @@ fn no_two_modules_import_each_other() {
         "top-level modules that import each other:\n{}",
         modules.join("\n")
     );
-    // Pairs of files still importing each other: each a module's `mod.rs`
-    // that defines types its children use and calls their functions. Not
-    // yet untangled (the next step: the types into a file of their own, the
-    // `mod.rs` only declaring and re-exporting). The list can only shrink:
-    // a pair that is gone must leave it, a new pair fails.
-    const NOT_YET: &[(&str, &str)] = &[
-        ("case/mod.rs", "case/parse.rs"),
-        ("case/mod.rs", "case/uncertainty.rs"),
-        ("derivatives/convention.rs", "derivatives/mod.rs"),
-        ("derivatives/mod.rs", "derivatives/quasi_steady.rs"),
-        ("derivatives/mod.rs", "derivatives/table.rs"),
-        ("derivatives/mod.rs", "derivatives/theodorsen.rs"),
-        ("export/curves.rs", "export/mod.rs"),
-        ("export/mechanism.rs", "export/mod.rs"),
-        ("export/mod.rs", "export/summary.rs"),
-        ("mechanism/mod.rs", "mechanism/shares.rs"),
-        ("solver/eigen.rs", "solver/mod.rs"),
-        ("solver/mod.rs", "solver/pkf.rs"),
-        ("structure/frame.rs", "structure/mod.rs"),
-        ("structure/mod.rs", "structure/modal.rs"),
-        ("structure/mod.rs", "structure/section.rs"),
-        ("uncertainty/fosm.rs", "uncertainty/mod.rs"),
-    ];
-    let pair = |line: &str| -> Option<(String, String)> {
-        let mut names = line
-            .split(" ↔ ")
-            .map(|s| s.split('"').nth(1).map(str::to_string));
-        Some((names.next()??, names.next()??))
-    };
-    let found: BTreeSet<(String, String)> = files.iter().filter_map(|l| pair(l)).collect();
-    let allowed: BTreeSet<(String, String)> = NOT_YET
-        .iter()
-        .map(|(a, b)| (a.to_string(), b.to_string()))
-        .collect();
-    let new: Vec<&String> = files
-        .iter()
-        .filter(|l| pair(l).is_none_or(|p| !allowed.contains(&p)))
-        .collect();
-    assert!(new.is_empty(), "files that import each other:\n{new:#?}");
-    let gone: Vec<_> = allowed.difference(&found).collect();
     assert!(
-        gone.is_empty(),
-        "these pairs no longer import each other: take them out of NOT_YET: {gone:?}"
+        files.is_empty(),
+        "files that import each other:\n{}",
+        files.join("\n")
     );
 }
 

@@ -9,7 +9,7 @@ use super::parse_structure::{parse_structure, parse_structure_with_modes};
 use super::parse_wind::parse_wind;
 use super::ranges::DECK_WIDTH_M;
 use super::reader::{number, show, type_name, Obj, Problems, Range};
-use super::{Case, Incidence, Stage};
+use super::types::{Case, Incidence, Stage};
 use crate::error::{join, Error, ErrorCode};
 use crate::solver::Method;
 use serde_json::Value;
@@ -67,7 +67,7 @@ pub fn parse_case(v: &Value) -> Result<Case, Error> {
     let case = parse_inner(&mut p, v);
     match case {
         Some(c) if p.is_empty() => check_run_size(&c)
-            .and_then(|()| super::uncertainty::check_run_size(&c))
+            .and_then(|()| super::run_size::check_run_size(&c))
             .map(|()| c),
         _ => {
             if p.is_empty() {
@@ -83,7 +83,7 @@ pub fn parse_case(v: &Value) -> Result<Case, Error> {
 /// × many angles or stages).
 fn check_run_size(c: &Case) -> Result<(), Error> {
     let n = crate::solver::sweep::speeds(c.wind.u_min, c.wind.u_max, c.wind.u_step).len();
-    let secs = super::estimated_run_seconds(c, n);
+    let secs = super::run_size::estimated_run_seconds(c, n);
     if secs <= MAX_RUN_SECONDS {
         return Ok(());
     }

@@ -3,11 +3,9 @@
 //! (`docs/case-format.md`, "Uncertainty"). What is perturbed and how is
 //! [`crate::uncertainty::perturbation`].
 
-use super::limits::MAX_RUN_SECONDS;
 use super::reader::{show, type_name, Obj, Problems, Range};
-use super::Case;
 use crate::derivatives::NAMES;
-use crate::error::{join, Error, ErrorCode};
+use crate::error::{join, ErrorCode};
 use serde_json::Value;
 
 /// Default CoV of every derivative curve (and quasi-steady coefficient).
@@ -228,29 +226,4 @@ fn parse_per_derivative(p: &mut Problems, v: &Value, path: &str) -> Option<Vec<(
         }
     }
     ok.then_some(out)
-}
-
-/// Reject a Monte Carlo run that would take longer than the run-time limit:
-/// each sample sweeps the main structure at most once (the fast path stops
-/// at the first crossing, so this overestimates).
-pub fn check_run_size(c: &Case) -> Result<(), Error> {
-    let Some(spec) = &c.uncertainty else {
-        return Ok(());
-    };
-    let n = crate::solver::sweep::speeds(c.wind.u_min, c.wind.u_max, c.wind.u_step).len();
-    let m = c.structure.mode_count();
-    let one = n as f64 * m as f64 * super::point_seconds(c.method, m, c.structure.portions(false));
-    let secs = spec.samples as f64 * one;
-    if secs <= MAX_RUN_SECONDS {
-        return Ok(());
-    }
-    let most = (MAX_RUN_SECONDS / one).floor().max(1.0);
-    Err(Error::one(
-        ErrorCode::TooLarge,
-        "/uncertainty/samples",
-        format!(
-            "the Monte Carlo run is too large: {} samples × {n} speeds × {m} modes would take an estimated {secs:.0} s of computation; at most about {MAX_RUN_SECONDS:.0} s are accepted: ask for at most about {most:.0} samples, or increase wind.u_step",
-            spec.samples
-        ),
-    ))
 }

@@ -42,7 +42,7 @@ impl Convention {
     /// Whether the derivative `name` (e.g. "H4") exists in this convention.
     pub fn defines(self, name: &str) -> bool {
         match self {
-            Convention::SimiuScanlan => super::index_of(name).is_some(),
+            Convention::SimiuScanlan => super::values::index_of(name).is_some(),
             Convention::Namini1992 => matches!(
                 name,
                 "H1" | "H2" | "H3" | "P1" | "P2" | "P3" | "A1" | "A2" | "A3"

@@ -1,7 +1,7 @@
 //! Quasi-steady flutter derivatives from static force coefficients
 //! (docs/method.md §6; Namini et al. 1992, eqs. 24-26 for the drag terms).
 
-use super::Values;
+use super::values::Values;
 
 /// Static coefficients referenced to the deck width B (moment to B²), slopes
 /// per radian of angle of attack, at the angle of incidence considered, in the

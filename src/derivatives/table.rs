@@ -2,7 +2,7 @@
 //! reduced velocity U/(NB) = 2π/K, as the paper's program LEAF did
 //! (Namini et al. 1992, "pK-F method", step 7).
 
-use super::{Evaluated, Values};
+use super::values::{Evaluated, Values};
 
 /// A derivative table, stored in `simiu-scanlan` convention.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,7 +1,7 @@
 //! Theodorsen's thin flat plate (Theodorsen 1934), elastic axis at mid-chord,
 //! in the `simiu-scanlan` convention (docs/method.md §6).
 
-use super::Values;
+use super::values::Values;
 use std::f64::consts::PI;
 
 /// Theodorsen's circulation function C(k) = F + iG at reduced frequency

@@ -1,7 +1,7 @@
 //! The curves CSV: one row per structure, mode and converged speed of the
 //! pre- and postflutter curves (paper Figs. 13-16).
 
-use super::csv_field;
+use super::csv::csv_field;
 use super::document::{elements, field, inconsistent, optional, At};
 use crate::error::Error;
 use crate::result::km_h;

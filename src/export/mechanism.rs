@@ -2,7 +2,7 @@
 //! a result document (`flutter.participation`, `energy`, `dof_share`,
 //! `deck_motion`; docs/results.md), one row per value, in long form.
 
-use super::csv_field;
+use super::csv::csv_field;
 use super::document::{elements, field, inconsistent, optional, At, Field};
 use crate::error::Error;
 use serde_json::Value;

@@ -11,23 +11,16 @@
 //! (`{}` of f64: `0.0000001`, never `1e-7`; integral values without a
 //! decimal point), strings quoted as RFC 4180 requires.
 
+mod csv;
 mod curves;
 mod document;
 mod mechanism;
 mod summary;
 
+pub use csv::csv_field;
 pub use curves::curves_csv;
 pub use mechanism::mechanism_csv;
 pub use summary::summary_csv;
-
-/// Quote a CSV field when it needs it (RFC 4180).
-pub fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
 
 /// The CSV forms of a result the command-line program prints: each the
 /// export of the result's own document, so that they are the page's bytes.

@@ -2,7 +2,7 @@
 //! point (on the critical mode's row), Scanlan's criterion, the mode's
 //! properties and the design-speed margin.
 
-use super::csv_field;
+use super::csv::csv_field;
 use super::document::{elements, field, inconsistent, optional, At, Field};
 use crate::error::Error;
 use serde_json::Value;

@@ -17,6 +17,8 @@ pub mod energy;
 pub mod harmonic;
 pub mod shares;
 
+pub use shares::DofShare;
+
 use crate::aero::FlutterSystem;
 use crate::case::Structure;
 use crate::derivatives::NAMES;
@@ -52,13 +54,6 @@ pub struct Energy {
     pub structural_damping: f64,
     /// Sorted by |work|, largest first; zero terms left out.
     pub terms: Vec<Term>,
-}
-
-#[derive(Debug, Clone, Serialize, PartialEq, Default)]
-pub struct DofShare {
-    pub heave: f64,
-    pub sway: f64,
-    pub torsion: f64,
 }
 
 /// Amplitude and phase of one degree of freedom along the deck.

@@ -10,9 +10,17 @@
 //! that moves one degree of freedom only (every section-model mode, pure
 //! heave, sway or torsion modes) is attributed exactly, whatever the mass.
 
-use super::DofShare;
 use crate::aero::FlutterSystem;
 use num_complex::Complex64;
+use serde::Serialize;
+
+/// Kinetic-energy shares of heave, sway and twist (they add up to 1).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct DofShare {
+    pub heave: f64,
+    pub sway: f64,
+    pub torsion: f64,
+}
 
 pub fn dof_share(sys: &FlutterSystem, v: &[Complex64]) -> DofShare {
     let m = sys.m();

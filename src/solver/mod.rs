@@ -13,6 +13,7 @@ pub mod determinant;
 pub mod eigen;
 pub mod first_crossing;
 pub mod flutter;
+pub mod make;
 #[cfg(feature = "oracle")]
 pub mod oracle;
 pub mod pkf;
@@ -88,14 +89,6 @@ impl Method {
         match self {
             Method::Pkf => "pkf",
             Method::Eigen => "eigen",
-        }
-    }
-
-    /// A fresh solver of this kind for a system with `m` modes.
-    pub fn solver(self, m: usize) -> Box<dyn PointSolver> {
-        match self {
-            Method::Pkf => Box::new(pkf::PkfSolver::new(m)),
-            Method::Eigen => Box::new(eigen::EigenSolver::new(m)),
         }
     }
 }

@@ -10,7 +10,7 @@
 //! only those; projecting TᵀAT with the mode shapes is therefore the same as
 //! adding (L/2)·φᵃφᵇ at each end with the local (h, p, α) of each mode.
 
-use super::{props, GroupBuilder};
+use super::groups::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
 use crate::structure::model::Frame;
 

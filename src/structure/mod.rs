@@ -3,15 +3,16 @@
 //! behind the generalized aerodynamic matrices (step 2).
 
 pub mod frame;
+pub mod groups;
 pub mod mass;
 pub mod modal;
 pub mod model;
 pub mod section;
 pub mod suspension;
 
-use crate::aero::{AeroGroup, FlutterSystem, ModeProps, ShapeIntegrals};
+use crate::aero::FlutterSystem;
 use crate::derivatives::Source;
-use model::{ModeHeader, Structure};
+use model::Structure;
 
 /// What the aerodynamics adds to a structure: the air density ρ (kg/m³),
 /// the reference width B (m) of K = Bω/U and of the derivatives, and the
@@ -22,54 +23,6 @@ pub struct Airflow<'a> {
     pub air_density: f64,
     pub sets: &'a [Source],
     pub set_names: &'a [String],
-}
-
-/// Collects shape-integral contributions per (derivative set, width).
-pub struct GroupBuilder {
-    m: usize,
-    set_override: Option<usize>,
-    groups: Vec<AeroGroup>,
-}
-
-impl GroupBuilder {
-    pub fn new(m: usize, set_override: Option<usize>) -> Self {
-        GroupBuilder {
-            m,
-            set_override,
-            groups: Vec::new(),
-        }
-    }
-
-    /// The group for derivative set `set` and deck width `width`.
-    pub fn group(&mut self, set: usize, width: f64) -> &mut ShapeIntegrals {
-        let set = self.set_override.unwrap_or(set);
-        let pos = self
-            .groups
-            .iter()
-            .position(|g| g.set == set && g.width == width);
-        let idx = pos.unwrap_or_else(|| {
-            self.groups.push(AeroGroup {
-                set,
-                width,
-                integrals: ShapeIntegrals::zeros(self.m),
-            });
-            self.groups.len() - 1
-        });
-        &mut self.groups[idx].integrals
-    }
-
-    pub fn finish(self) -> Vec<AeroGroup> {
-        self.groups
-    }
-}
-
-fn props(h: &ModeHeader, generalized_mass: f64) -> ModeProps {
-    ModeProps {
-        name: h.name.clone(),
-        frequency_hz: h.frequency_hz,
-        damping_ratio: h.damping_ratio,
-        generalized_mass,
-    }
 }
 
 /// Build the generalized system of `structure` in the given air with the

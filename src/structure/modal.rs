@@ -2,7 +2,7 @@
 //! which is what lumping half of each member's load at its ends amounts to
 //! (Namini et al. 1992, Fig. 2).
 
-use super::{props, GroupBuilder};
+use super::groups::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
 use crate::structure::model::Modal;
 

@@ -1,7 +1,7 @@
 //! A section model per unit span: each mode moves one DOF with unit amplitude,
 //! generalized mass m (heave, sway) or I (torsion).
 
-use super::{props, GroupBuilder};
+use super::groups::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
 use crate::structure::model::{Dof, Section};
 

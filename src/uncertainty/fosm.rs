@@ -21,7 +21,7 @@
 //! from them). σᵢ is the standard deviation of the truncated deviate:
 //! cov·√(1 − 6φ(3)/(2Φ(3) − 1)) = 0.98658·cov for truncation at ±3σ.
 
-use super::UncertaintyModel;
+use super::model::UncertaintyModel;
 use crate::sensitivity::Sensitivity;
 use serde::Serialize;
 

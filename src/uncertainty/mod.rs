@@ -7,6 +7,7 @@
 //! the first-order estimate from the exact sensitivities.
 
 pub mod fosm;
+pub mod model;
 pub mod monte_carlo;
 pub mod perturbation;
 pub mod sampler;
@@ -14,39 +15,10 @@ pub mod summary;
 
 use crate::case::uncertainty::UncertaintySpec;
 use crate::case::Case;
-use crate::derivatives::Source;
 use crate::solver::first_crossing::FirstCrossing;
 use serde::Serialize;
 
-/// The spec with what the model needs to know of the case's sets.
-#[derive(Debug, Clone, PartialEq)]
-pub struct UncertaintyModel {
-    pub spec: UncertaintySpec,
-    /// Names of the table sets (their curves are perturbed).
-    pub table_sets: Vec<String>,
-    /// Names of the quasi-steady sets (their coefficients are perturbed).
-    pub quasi_steady_sets: Vec<String>,
-}
-
-impl UncertaintyModel {
-    /// The model of a case with an `uncertainty` block.
-    pub fn of(case: &Case) -> Option<Self> {
-        let spec = case.uncertainty.clone()?;
-        let named = |f: fn(&Source) -> bool| {
-            case.set_names
-                .iter()
-                .zip(&case.sets)
-                .filter(|(_, s)| f(s))
-                .map(|(n, _)| n.clone())
-                .collect()
-        };
-        Some(UncertaintyModel {
-            spec,
-            table_sets: named(|s| matches!(s, Source::Table(_))),
-            quasi_steady_sets: named(|s| matches!(s, Source::QuasiSteady(_))),
-        })
-    }
-}
+pub use model::UncertaintyModel;
 
 /// The result's top-level `uncertainty` object.
 #[derive(Debug, Clone, PartialEq, Serialize)]
