@@ -16,7 +16,7 @@
 //! [`api::analyze`], are re-exports of the same functions, kept because
 //! callers use those names; [`api::text::analyze`] is [`analysis::analyze`]
 //! on JSON text (the form the WebAssembly binding calls). The same holds for
-//! the sensitivities: [`sensitivity::sensitivity`] is the implementation,
+//! the sensitivities: [`analysis::sensitivity`] is the implementation,
 //! [`api::sensitivity`] its re-export.
 //!
 //! Layout, imports going one way (`tests/module_cycles.rs` checks that no two

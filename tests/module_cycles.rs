@@ -1,6 +1,6 @@
 //! No two modules of the crate import each other (issue 14): neither two
 //! top-level modules (`case`, `structure`, `result`, …, and `lib.rs`) nor two
-//! files. The layering in README.md ("Layout") and `src/lib.rs` is only a
+//! files; and the top-level modules import each other in no loop at all. The layering in README.md ("Layout") and `src/lib.rs` is only a
 //! claim unless something checks it; this test reads `src/` as text, so it
 //! needs nothing but the standard library.
 //!
@@ -430,6 +430,46 @@ fn cycles(src: &Path) -> (Vec<String>, Vec<String>) {
     (mutual(&by_file), mutual(&by_top))
 }
 
+/// A cycle of any length among the top-level modules, if there is one: the
+/// modules along it, the first repeated at the end.
+fn top_level_cycle(edges: &BTreeMap<(PathBuf, PathBuf), usize>) -> Option<Vec<String>> {
+    let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for (a, b) in edges.keys() {
+        let (ta, tb) = (top(a), top(b));
+        if ta != tb {
+            graph.entry(ta).or_default().insert(tb);
+        }
+    }
+    fn visit(
+        n: &str,
+        graph: &BTreeMap<String, BTreeSet<String>>,
+        done: &mut BTreeSet<String>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        if let Some(i) = path.iter().position(|m| m == n) {
+            let mut cycle = path[i..].to_vec();
+            cycle.push(n.to_string());
+            return Some(cycle);
+        }
+        if done.contains(n) {
+            return None;
+        }
+        path.push(n.to_string());
+        for m in graph.get(n).into_iter().flatten() {
+            if let Some(c) = visit(m, graph, done, path) {
+                return Some(c);
+            }
+        }
+        path.pop();
+        done.insert(n.to_string());
+        None
+    }
+    let mut done = BTreeSet::new();
+    graph
+        .keys()
+        .find_map(|n| visit(n, &graph, &mut done, &mut Vec::new()))
+}
+
 #[test]
 fn no_two_modules_import_each_other() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
@@ -458,6 +498,9 @@ fn no_two_modules_import_each_other() {
         "files that import each other:\n{}",
         files.join("\n")
     );
+    // nor in a longer loop: the top-level modules are layered
+    let cycle = top_level_cycle(&edges);
+    assert!(cycle.is_none(), "top-level modules in a cycle: {cycle:?}");
 }
 
 #[test]
@@ -492,7 +535,23 @@ fn detects_a_planted_cycle() {
     );
     write("c.rs", "pub fn x() {}\n");
     let (files, modules) = cycles(&dir);
+    assert!(top_level_cycle(&file_edges(&dir)).is_some());
+    // a loop of three, no pair: c → d → e → c
+    write("c.rs", "pub fn x() { crate::d::y() }\n");
+    write("d.rs", "use crate::e::z;\npub fn y() { z() }\n");
+    write("e.rs", "pub fn z() { super::c::x() }\n");
+    write(
+        "lib.rs",
+        "pub mod a;\npub mod b;\npub mod c;\npub mod d;\npub mod e;\n",
+    );
+    write("b.rs", "pub struct Thing;\n");
+    let loop3 = top_level_cycle(&file_edges(&dir));
     let _ = fs::remove_dir_all(&dir);
+    assert_eq!(
+        loop3,
+        Some(["c", "d", "e", "c"].map(String::from).to_vec()),
+        "no pair, but a loop"
+    );
     assert_eq!(modules.len(), 1, "{modules:?}");
     assert!(modules[0].starts_with("\"a\" ↔ \"b\""), "{modules:?}");
     assert_eq!(files.len(), 2, "{files:?}");

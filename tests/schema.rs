@@ -154,8 +154,7 @@ fn every_result_validates() {
 fn every_sensitivity_document_validates() {
     let schema = result_schema();
     for (name, case) in examples() {
-        let doc =
-            pkflutter::sensitivity::sensitivity(&case).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let doc = pkflutter::analysis::sensitivity(&case).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(doc["sensitivity"].is_object(), "{name}: no sensitivity");
         assert_valid(
             &schema,
@@ -165,7 +164,7 @@ fn every_sensitivity_document_validates() {
     }
     let mut none = examples()[0].1.clone();
     none["wind"]["u_max"] = json!(none["wind"]["u_min"].as_f64().unwrap() * 1.5);
-    let doc = pkflutter::sensitivity::sensitivity(&none).unwrap();
+    let doc = pkflutter::analysis::sensitivity(&none).unwrap();
     assert!(doc["sensitivity"].is_null());
     assert_valid(&schema, &doc, "a sensitivity document without flutter");
 }

@@ -30,9 +30,10 @@
 mod common;
 
 use common::*;
+use pkflutter::analysis::sensitivity_of_case;
 use pkflutter::case::parse_case;
 use pkflutter::mechanism::harmonic;
-use pkflutter::sensitivity::{sensitivity_of_case, Sensitivity};
+use pkflutter::sensitivity::Sensitivity;
 use serde_json::{json, Value};
 use std::path::Path;
 

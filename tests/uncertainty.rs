@@ -480,9 +480,7 @@ fn sensitivity_of(case: &Case) -> Option<pkflutter::sensitivity::Sensitivity> {
     let source = case.source.as_deref()?;
     let mut c = case.clone();
     c.uncertainty = None;
-    pkflutter::sensitivity::sensitivity_of_case(&c, source)
-        .ok()?
-        .1
+    pkflutter::analysis::sensitivity_of_case(&c, source).ok()?.1
 }
 
 #[test]

@@ -4,7 +4,9 @@
 //!
 //! This module is *the* route to an analysis: [`analyze`] (JSON in, result
 //! JSON out) and [`analyze_case`] (a parsed case in, the typed result out),
-//! each also on a chosen number of threads. `pkflutter::analyze`,
+//! each also on a chosen number of threads; [`sensitivity`] and
+//! [`sensitivity_of_case`] are the analysis with the sensitivities of its
+//! flutter point ([`crate::sensitivity::at_flutter`]). `pkflutter::analyze`,
 //! `pkflutter::analyze_case` and `pkflutter::api::analyze` are re-exports of
 //! these same functions; `api::text::analyze` is [`analyze`] on JSON text.
 //!
@@ -21,6 +23,7 @@ pub mod warnings;
 use crate::case::{parse_case, Case};
 use crate::error::Error;
 use crate::result::{Analysis, StageResult};
+use crate::sensitivity::{at_flutter, Sensitivity};
 use serde_json::Value;
 use solve::StructureJob;
 
@@ -55,6 +58,47 @@ pub fn analyze_case_on(case: &Case, threads: usize) -> Result<Analysis, Error> {
 /// one thread.
 pub fn analyze_case_with(case: &Case, make_solver: &MakeSolver) -> Result<Analysis, Error> {
     analyze_checked(case, make_solver, 1).map(|(a, _)| a)
+}
+
+/// The result document of the case given as JSON, with its `sensitivity`
+/// (null, and a warning, when there is no flutter point to differentiate).
+pub fn sensitivity(input: &Value) -> Result<Value, Error> {
+    let case = parse_case(input)?;
+    sensitivity_of_case(&case, input).map(|(doc, _)| doc)
+}
+
+/// [`sensitivity`] of a case already parsed from `input` (the JSON it was
+/// read from: which widths and masses are given there, rather than taken
+/// by default, decides what the deck width and the masses per length move,
+/// and the values are reported as written). Returns the result document
+/// (with `sensitivity`) and the sensitivities themselves.
+pub fn sensitivity_of_case(
+    case: &Case,
+    input: &Value,
+) -> Result<(Value, Option<Sensitivity>), Error> {
+    let mut analysis = analyze_case(case)?;
+    let outcome = match &analysis.main.flutter {
+        None => Err(warnings::NO_FLUTTER_TO_DIFFERENTIATE.to_string()),
+        Some(f) => at_flutter(case, input, f.velocity_m_s, f.reduced_frequency),
+    };
+    let s = match outcome {
+        Ok(s) => Some(s),
+        Err(message) => {
+            let at = analysis.main.flutter.as_ref().map(|f| f.velocity_m_s);
+            analysis
+                .warnings
+                .push(warnings::sensitivity_unavailable(message, at));
+            None
+        }
+    };
+    let mut doc = analysis.to_json();
+    if let Value::Object(o) = &mut doc {
+        o.insert(
+            "sensitivity".into(),
+            serde_json::to_value(&s).expect("finite numbers and strings"),
+        );
+    }
+    Ok((doc, s))
 }
 
 /// The cores of this machine (`std::thread::available_parallelism`), 1 when

@@ -22,7 +22,7 @@ use serde_json::{json, Map, Value};
 // Re-exports of the one implementation of each (see the crate's docs: the
 // route to an analysis is `crate::analysis`), under the names callers use.
 pub use crate::analysis::analyze;
-pub use crate::sensitivity::sensitivity;
+pub use crate::analysis::sensitivity;
 pub use uncertainty::{uncertainty_samples, uncertainty_summary};
 
 /// Every problem of a case; empty when it is valid.

@@ -45,10 +45,10 @@ pub fn analyze(case_text: Option<&str>) -> Result<String, Error> {
     super::analyze(&case(case_text)?).map(|v| to_text(&v))
 }
 
-/// [`crate::sensitivity::sensitivity`]: the result document with its
+/// [`crate::analysis::sensitivity`]: the result document with its
 /// `sensitivity`.
 pub fn sensitivity(case_text: Option<&str>) -> Result<String, Error> {
-    crate::sensitivity::sensitivity(&case(case_text)?).map(|v| to_text(&v))
+    crate::analysis::sensitivity(&case(case_text)?).map(|v| to_text(&v))
 }
 
 /// [`super::validate`]: a JSON array of problems, `[]` for a valid case; an

@@ -148,7 +148,7 @@ fn main() -> ExitCode {
     if output == Output::Sensitivity {
         // the text was read as a case, so it is JSON
         let input: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
-        return match pkflutter::sensitivity::sensitivity_of_case(&case, &input) {
+        return match pkflutter::analysis::sensitivity_of_case(&case, &input) {
             Ok((doc, _)) => {
                 println!(
                     "{}",

@@ -15,6 +15,10 @@
 //! a few determinants, two null vectors and O(inputs) small contractions.
 //! Only the main structure's flutter point is differentiated (not the
 //! profile's angles, not the stages).
+//!
+//! The analysis with its sensitivities (`pkflutter --sensitivity`, JS
+//! `sensitivity`) is [`crate::analysis::sensitivity`]: it runs the analysis,
+//! then [`at_flutter`]. This module imports nothing of the analysis.
 
 pub mod curves;
 pub mod inputs;
@@ -25,52 +29,9 @@ pub mod widths;
 
 pub use types::{CurveSensitivity, InputSensitivity, Sensitivity};
 
-use crate::analysis::warnings;
-use crate::case::{parse_case, Case};
-use crate::error::Error;
+use crate::case::Case;
 use point::Linearised;
 use serde_json::Value;
-
-/// The result document of the case given as JSON, with its `sensitivity`
-/// (null, and a warning, when there is no flutter point to differentiate).
-pub fn sensitivity(input: &Value) -> Result<Value, Error> {
-    let case = parse_case(input)?;
-    sensitivity_of_case(&case, input).map(|(doc, _)| doc)
-}
-
-/// [`sensitivity`] of a case already parsed from `input` (the JSON it was
-/// read from: which widths and masses are given there, rather than taken
-/// by default, decides what the deck width and the masses per length move,
-/// and the values are reported as written). Returns the result document
-/// (with `sensitivity`) and the sensitivities themselves.
-pub fn sensitivity_of_case(
-    case: &Case,
-    input: &Value,
-) -> Result<(Value, Option<Sensitivity>), Error> {
-    let mut analysis = crate::analysis::analyze_case(case)?;
-    let outcome = match &analysis.main.flutter {
-        None => Err(warnings::NO_FLUTTER_TO_DIFFERENTIATE.to_string()),
-        Some(f) => at_flutter(case, input, f.velocity_m_s, f.reduced_frequency),
-    };
-    let s = match outcome {
-        Ok(s) => Some(s),
-        Err(message) => {
-            let at = analysis.main.flutter.as_ref().map(|f| f.velocity_m_s);
-            analysis
-                .warnings
-                .push(warnings::sensitivity_unavailable(message, at));
-            None
-        }
-    };
-    let mut doc = analysis.to_json();
-    if let Value::Object(o) = &mut doc {
-        o.insert(
-            "sensitivity".into(),
-            serde_json::to_value(&s).expect("finite numbers and strings"),
-        );
-    }
-    Ok((doc, s))
-}
 
 /// The sensitivities at the main structure's flutter point near speed `u`
 /// (m/s) and reduced frequency `k` (the result's `velocity_m_s` and

@@ -44,7 +44,7 @@ pub fn range_of(case: &Case, spec: &UncertaintySpec) -> summary::Range {
 pub fn summarize(
     case: &Case,
     samples: &[FirstCrossing],
-) -> Result<summary::MonteCarloSummary, crate::Error> {
+) -> Result<summary::MonteCarloSummary, crate::error::Error> {
     let spec = monte_carlo::spec_of(case)?;
     Ok(summary::summarize(samples, range_of(case, spec)))
 }
