@@ -19,18 +19,18 @@
 //! the sensitivities: [`analysis::sensitivity`] is the implementation,
 //! [`api::sensitivity`] its re-export.
 //!
-//! Layout, imports going one way (`tests/module_cycles.rs` checks that no two
-//! modules import each other): [`derivatives`] (tables, Theodorsen,
-//! quasi-steady, conventions) → [`aero`] (eqs. 1-9) → [`structure`] (the
-//! structure model and its physics → generalized system) → [`solver`]
-//! (pK-F, eigen, oracle) and [`criterion`] (Scanlan, Selberg) → [`case`]
-//! (reading and validating input into the model) → [`mechanism`] (why a
-//! flutter point flutters: participation, energy per derivative term, deck
-//! motion) → [`analysis`] (solve, findings, warnings, assemble) →
-//! [`result`] → [`export`] (CSV); [`sensitivity`] and [`uncertainty`]
-//! differentiate and sample the flutter point. [`io`] reads pasted text
-//! (derivative tables, mode shapes); [`api`] is the JSON-level API,
-//! [`api::text`] its JSON-text form that the WebAssembly binding calls.
+//! Layout, from the bottom up: each module imports only modules before it
+//! (`tests/module_cycles.rs` fails on any loop). [`derivatives`] (tables,
+//! Theodorsen, quasi-steady, conventions) → [`aero`] (eqs. 1-9) →
+//! [`structure`] (the structure model and its physics → generalized system)
+//! → [`solver`] (pK-F, eigen, oracle) and [`criterion`] (Scanlan, Selberg) →
+//! [`case`] (reading and validating input into the model) → [`mechanism`]
+//! (why a flutter point flutters) → [`sensitivity`] and [`uncertainty`]
+//! (differentiating and sampling the flutter point) → [`result`] (the
+//! document's types) → [`analysis`] (solve, findings, warnings, assemble) →
+//! [`export`] (CSV) and [`api`] (the JSON-level API; [`api::text`] its
+//! JSON-text form that the WebAssembly binding calls). [`io`] reads pasted
+//! text (derivative tables, mode shapes).
 
 pub mod aero;
 pub mod analysis;
