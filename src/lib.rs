@@ -9,14 +9,28 @@
 //! `docs/case-format.md`) and returns the result JSON. The WebAssembly
 //! binding lives in one module, `wasm`, compiled only for `wasm32`.
 //!
-//! Layout: [`derivatives`] (tables, Theodorsen, quasi-steady, conventions) →
-//! [`case`] (reading and validating input) → [`structure`] (section, modal,
-//! frame → generalized system) → [`aero`] (eqs. 1-9) → [`solver`] (pK-F,
-//! eigen, oracle) and [`criterion`] (Scanlan, Selberg) → [`analysis`] →
-//! [`result`] → [`export`] (CSV); [`mechanism`] explains the flutter point
-//! (participation, energy per derivative term, deck motion). [`io`] reads pasted text (derivative
-//! tables, mode shapes); [`api`] is the JSON-level API, [`api::text`] its
-//! JSON-text form that the WebAssembly binding calls.
+//! **One route to an analysis: [`analysis`].** [`analysis::analyze`] (JSON
+//! in, result JSON out), [`analysis::analyze_case`] (a parsed case in, the
+//! typed [`result::Analysis`] out) and their `_on` forms with a thread count
+//! are the only implementation. [`analyze`] and [`analyze_case`] here, and
+//! [`api::analyze`], are re-exports of the same functions, kept because
+//! callers use those names; [`api::text::analyze`] is [`analysis::analyze`]
+//! on JSON text (the form the WebAssembly binding calls). The same holds for
+//! the sensitivities: [`analysis::sensitivity`] is the implementation,
+//! [`api::sensitivity`] its re-export.
+//!
+//! Layout, from the bottom up: each module imports only modules before it
+//! (`tests/module_cycles.rs` fails on any loop). [`derivatives`] (tables,
+//! Theodorsen, quasi-steady, conventions) → [`aero`] (eqs. 1-9) →
+//! [`structure`] (the structure model and its physics → generalized system)
+//! → [`solver`] (pK-F, eigen, oracle) and [`criterion`] (Scanlan, Selberg) →
+//! [`case`] (reading and validating input into the model) → [`mechanism`]
+//! (why a flutter point flutters) → [`sensitivity`] and [`uncertainty`]
+//! (differentiating and sampling the flutter point) → [`result`] (the
+//! document's types) → [`analysis`] (solve, findings, warnings, assemble) →
+//! [`export`] (CSV) and [`api`] (the JSON-level API; [`api::text`] its
+//! JSON-text form that the WebAssembly binding calls). [`io`] reads pasted
+//! text (derivative tables, mode shapes).
 
 pub mod aero;
 pub mod analysis;

@@ -10,9 +10,9 @@
 //! only those; projecting TᵀAT with the mode shapes is therefore the same as
 //! adding (L/2)·φᵃφᵇ at each end with the local (h, p, α) of each mode.
 
-use super::{props, GroupBuilder};
+use super::groups::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
-use crate::case::Frame;
+use crate::structure::model::Frame;
 
 /// Rows of the rotation from global to member axes: [x', y', z'].
 pub fn member_axes(a: [f64; 3], b: [f64; 3]) -> [[f64; 3]; 3] {

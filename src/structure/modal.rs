@@ -2,9 +2,9 @@
 //! which is what lumping half of each member's load at its ends amounts to
 //! (Namini et al. 1992, Fig. 2).
 
-use super::{props, GroupBuilder};
+use super::groups::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
-use crate::case::Modal;
+use crate::structure::model::Modal;
 
 pub fn build(md: &Modal, set_override: Option<usize>) -> (Vec<ModeProps>, Vec<AeroGroup>) {
     let m = md.modes.len();

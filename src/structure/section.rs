@@ -1,9 +1,9 @@
 //! A section model per unit span: each mode moves one DOF with unit amplitude,
 //! generalized mass m (heave, sway) or I (torsion).
 
-use super::{props, GroupBuilder};
+use super::groups::{props, GroupBuilder};
 use crate::aero::{AeroGroup, ModeProps};
-use crate::case::{Dof, Section};
+use crate::structure::model::{Dof, Section};
 
 pub fn build(
     s: &Section,
