@@ -31,6 +31,7 @@ pub mod mechanism;
 pub mod result;
 pub mod sensitivity;
 pub mod solver;
+pub mod sort;
 pub mod structure;
 pub mod uncertainty;
 #[cfg(target_arch = "wasm32")]

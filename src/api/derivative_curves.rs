@@ -302,7 +302,7 @@ fn grid((lo, hi): (f64, f64), points: usize, extra: &[f64]) -> Vec<f64> {
         .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
         .chain(extra.iter().copied())
         .collect();
-    out.sort_by(f64::total_cmp);
+    crate::sort::sort_by(&mut out, f64::total_cmp);
     out.dedup();
     out
 }

@@ -91,7 +91,7 @@ impl Structure {
 /// Number of distinct (set, width) pairs.
 pub fn count_portions(pairs: impl Iterator<Item = (usize, f64)>) -> usize {
     let mut v: Vec<(usize, u64)> = pairs.map(|(s, w)| (s, w.to_bits())).collect();
-    v.sort_unstable();
+    crate::sort::sort_by(&mut v, Ord::cmp);
     v.dedup();
     v.len()
 }

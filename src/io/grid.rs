@@ -239,13 +239,13 @@ pub fn parse_number(cell: &str, format: &NumberFormat) -> Result<f64, String> {
     } else {
         s
     };
-    match normalized.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!(
+    match super::decimal::parse_f64(&normalized) {
+        Some(v) if v.is_finite() => Ok(v),
+        Some(_) => Err(format!(
             "\"{t}\" is not a finite number; expected {}",
             format.expected()
         )),
-        Err(_) => Err(format!(
+        None => Err(format!(
             "\"{t}\" is not a number (expected {})",
             format.expected()
         )),
@@ -294,7 +294,7 @@ fn is_comment(line: &str) -> bool {
 }
 
 fn starts_with_spreadsheet_error(line: &str) -> bool {
-    let t = line.trim_start().to_uppercase();
+    let t = line.trim_start().to_ascii_uppercase();
     SPREADSHEET_ERRORS.iter().any(|e| t.starts_with(e))
 }
 

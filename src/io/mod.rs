@@ -3,6 +3,7 @@
 //! which documents the accepted text) and mode shapes ([`shapes_text`]),
 //! both through one tokenizer ([`grid`]).
 
+pub mod decimal;
 pub mod grid;
 pub mod shapes_text;
 pub mod table_text;

@@ -129,7 +129,7 @@ pub fn mode_column(heading: &str) -> Option<(String, Component)> {
     let is_separator = |c: char| matches!(c, ':' | '.' | '(' | '[') || c.is_whitespace();
     let at = t.rfind(is_separator)?;
     let separator_len = t[at..].chars().next().map_or(1, char::len_utf8);
-    let word = t[at + separator_len..].to_lowercase();
+    let word = t[at + separator_len..].to_ascii_lowercase();
     let component = COMPONENTS.iter().find(|(s, _)| *s == word)?.1;
     let name = t[..at].trim();
     (!name.is_empty()).then(|| (name.to_string(), component))
@@ -140,7 +140,7 @@ fn is_station_heading(cell: &str) -> bool {
         .split_whitespace()
         .collect::<Vec<_>>()
         .join(" ")
-        .to_lowercase();
+        .to_ascii_lowercase();
     STATION_NAMES.contains(&lower.as_str())
 }
 

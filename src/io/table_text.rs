@@ -155,7 +155,7 @@ pub fn canonical_name(header: &str) -> Option<String> {
         .split_whitespace()
         .collect::<Vec<_>>()
         .join(" ")
-        .to_lowercase();
+        .to_ascii_lowercase();
     if lower.is_empty() {
         return None;
     }
@@ -475,7 +475,7 @@ fn looks_numeric(cell: &str) -> bool {
             c => c,
         })
         .collect();
-    s.parse::<f64>().is_ok()
+    super::decimal::parse_f64(&s).is_some()
 }
 
 #[cfg(test)]

@@ -57,7 +57,9 @@ pub fn shapes(structure: &Structure) -> DeckShapes {
                     }
                 }
                 let mut nodes: Vec<usize> = (0..n).filter(|&i| count[i] > 0).collect();
-                nodes.sort_by(|&a, &b| f.nodes[a][0].total_cmp(&f.nodes[b][0]).then(a.cmp(&b)));
+                crate::sort::sort_by(&mut nodes, |&a, &b| {
+                    f.nodes[a][0].total_cmp(&f.nodes[b][0]).then(a.cmp(&b))
+                });
                 DeckShapes {
                     x: nodes.iter().map(|&i| f.nodes[i][0]).collect(),
                     shapes: nodes

@@ -158,7 +158,7 @@ pub fn compute(sys: &FlutterSystem, structure: &Structure, u: f64, k: f64) -> Me
         .filter(|t| t.work.is_finite() && t.work.abs() > ZERO_WORK * scale)
         .collect();
     // largest |work| first; ties in set, then derivative order
-    kept.sort_by(|a, b| {
+    crate::sort::sort_by(&mut kept, |a, b| {
         b.work
             .abs()
             .total_cmp(&a.work.abs())

@@ -121,13 +121,13 @@ pub fn at_flutter(case: &Case, input: &Value, u: f64, k: f64) -> Result<Sensitiv
     if !finite {
         return Err("no sensitivities: the computation produced a non-finite number at the flutter point; please report this case".into());
     }
-    list.sort_by(|a, b| {
+    crate::sort::sort_by(&mut list, |a, b| {
         b.elasticity
             .abs()
             .total_cmp(&a.elasticity.abs())
             .then_with(|| a.path.cmp(&b.path))
     });
-    curves.sort_by(|a, b| {
+    crate::sort::sort_by(&mut curves, |a, b| {
         b.elasticity
             .abs()
             .total_cmp(&a.elasticity.abs())

@@ -73,7 +73,7 @@ pub fn summarize(samples: &[FirstCrossing], r: Range) -> MonteCarloSummary {
             _ => None,
         })
         .collect();
-    speeds.sort_by(f64::total_cmp);
+    crate::sort::sort_by(&mut speeds, f64::total_cmp);
     let below = samples
         .iter()
         .filter(|s| **s == FirstCrossing::BelowRange)

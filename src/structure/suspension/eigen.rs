@@ -44,7 +44,9 @@ pub fn lowest(k: DMatrix<f64>, m: DMatrix<f64>, count: usize) -> Result<Vec<Pair
     }
     let eig = SymmetricEigen::new(c);
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    crate::sort::sort_by(&mut order, |&a, &b| {
+        eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b])
+    });
     let lt = l.transpose();
     let mut out = Vec::with_capacity(count);
     for &i in order.iter().take(count) {
