@@ -202,17 +202,17 @@ for (const r of rows) {
   const met =
     r.target == null
       ? ""
-      : r.wasm <= r.target && !(ratio > 1.5)
+      : r.wasm <= r.target && !(ratio > 1.3)
         ? "yes"
         : r.wasm <= r.target
           ? "time yes, ratio no"
           : "no";
   console.log(
-    `| ${r.name} | ${r.wasm.toFixed(2)} | ${r.native ? r.native.toFixed(2) : "n/a"} | ${Number.isFinite(ratio) ? ratio.toFixed(2) : "n/a"} | ${r.target == null ? "" : `≤ ${r.target} ms, ratio ≤ 1.5`} | ${met} |`,
+    `| ${r.name} | ${r.wasm.toFixed(2)} | ${r.native ? r.native.toFixed(2) : "n/a"} | ${Number.isFinite(ratio) ? ratio.toFixed(2) : "n/a"} | ${r.target == null ? "" : `≤ ${r.target} ms, ratio ≤ 1.3`} | ${met} |`,
   );
 }
 console.log(
-  `\n.wasm: ${bytes.length} bytes raw, ${gz} bytes gzip -9 (${(gz / 1024).toFixed(1)} KiB; target ≤ 250 KB): ${gz <= 250_000 ? "met" : "not met"}`,
+  `\n.wasm: ${bytes.length} bytes raw, ${gz} bytes gzip -9 (${(gz / 1024).toFixed(1)} KiB; target ≤ 200 KB, issue 15): ${gz <= 200_000 ? "met" : "not met"}`,
 );
 
 const out = {

@@ -31,9 +31,14 @@ pub fn parse_f64(s: &str) -> Option<f64> {
         return Some(f64::NAN);
     }
     let json = json_number(body)?;
-    // a syntactically valid number that the JSON reader refuses is out of
-    // f64's range (it reads underflow as 0): ±infinity, as from_str gives
-    let magnitude = serde_json::from_str::<f64>(&json).unwrap_or(f64::INFINITY);
+    // read as a `Value`, whose reader the case reader already instantiates
+    // (a reader of `f64` alone would be another 3 KB of .wasm). A
+    // syntactically valid number that it refuses is out of f64's range (it
+    // reads underflow as 0): ±infinity, as from_str gives
+    let magnitude = match serde_json::from_str::<serde_json::Value>(&json) {
+        Ok(v) => v.as_f64()?,
+        Err(_) => f64::INFINITY,
+    };
     Some(signed(magnitude))
 }
 

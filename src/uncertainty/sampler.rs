@@ -39,11 +39,14 @@ impl SampleRng {
     }
 
     /// A standard normal deviate (Box-Muller, cosine branch): two uniform
-    /// draws, u₁ in (0, 1) and u₂ in [0, 1).
+    /// draws, u₁ in (0, 1) and u₂ in [0, 1). `log` and `cos` from `libm`, the
+    /// same code natively and in wasm; the square root is IEEE's correctly
+    /// rounded one everywhere (`f64::sqrt`, one wasm instruction, the same
+    /// bits as `libm::sqrt`).
     pub fn standard_normal(&mut self) -> f64 {
         let u1: f64 = Open01.sample(&mut self.0);
         let u2: f64 = StandardUniform.sample(&mut self.0);
-        libm::sqrt(-2.0 * libm::log(u1)) * libm::cos(2.0 * std::f64::consts::PI * u2)
+        (-2.0 * libm::log(u1)).sqrt() * libm::cos(2.0 * std::f64::consts::PI * u2)
     }
 
     /// ε = cov·z with z standard normal, truncated to |z| ≤ 3 and to
