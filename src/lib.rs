@@ -30,7 +30,9 @@
 //! document's types) → [`analysis`] (solve, findings, warnings, assemble) →
 //! [`export`] (CSV) and [`api`] (the JSON-level API; [`api::text`] its
 //! JSON-text form that the WebAssembly binding calls). [`io`] reads pasted
-//! text (derivative tables, mode shapes).
+//! text (derivative tables, mode shapes). Two leaves under everything:
+//! [`lanes`] (two f64 lanes, SSE2/simd128, for the determinant's hot loops)
+//! and [`sort`] (one stable sort for every list, for the .wasm's size).
 
 pub mod aero;
 pub mod analysis;
@@ -41,6 +43,7 @@ pub mod derivatives;
 pub mod error;
 pub mod export;
 pub mod io;
+pub mod lanes;
 pub mod mechanism;
 pub mod result;
 pub mod sensitivity;

@@ -6,6 +6,7 @@
 use num_complex::Complex64;
 use pkflutter::aero::FlutterSystem;
 use pkflutter::case::parse_case_text;
+use pkflutter::solver::determinant::{fill_families, fill_matrix, flutter_determinant, Workspace};
 use pkflutter::solver::pkf::PkfSolver;
 use pkflutter::solver::sweep::{self, prorated_guesses, run, run_threads, speeds};
 use pkflutter::solver::{PointFailure, PointSolver};
@@ -146,5 +147,58 @@ impl PointSolver for Secant {
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
         self.0.iterate(sys, u, mode, (p1, p2), false)
+    }
+}
+
+/// The family order (pure modes: sections, the bridge's modal model, the
+/// frame example) gives the determinant of the modes' own order; modes
+/// in several degrees of freedom (modal-coupled) take the general path.
+#[test]
+fn family_order_leaves_the_determinant_as_it_is() {
+    let cases = [
+        (include_str!("../examples/flat-plate-section.json"), true),
+        (include_str!("../examples/luling-like-profile.json"), true),
+        (
+            include_str!("../tests/data/validation/modal-coupled.json"),
+            false,
+        ),
+        (
+            include_str!("../examples/suspension-bridge-parameters.json"),
+            true,
+        ),
+        (
+            include_str!("../tests/data/validation/three-mode-sway-drag.json"),
+            true,
+        ),
+        (include_str!("../examples/frame-deck-stages.json"), true),
+    ];
+    for (text, pure) in cases {
+        let case = parse_case_text(text).unwrap();
+        let sys = case.system(&case.structure, None);
+        let m = sys.m();
+        let mut ws = Workspace::new(m);
+        for (u, p) in [
+            (20.0, Complex64::new(-0.01, 0.9)),
+            (60.0, Complex64::new(0.02, 0.3)),
+        ] {
+            let p = p * (sys.modes[0].omega() * sys.b / u);
+            fill_matrix(&sys, u, p, p.im, &mut ws);
+            let want = ws.determinant(m);
+            assert_eq!(
+                fill_families(&sys, u, p, p.im, &mut ws),
+                pure,
+                "{:?}",
+                case.name
+            );
+            let got = match pure {
+                true => ws.determinant(m),
+                false => want,
+            };
+            // and what the solver calls, on either path
+            let solver = flutter_determinant(&sys, u, p, &mut ws);
+            for d in [got, solver] {
+                assert!((d - want).norm() <= 1e-12 * want.norm(), "{d} vs {want}");
+            }
+        }
     }
 }

@@ -10,7 +10,7 @@
 //! [`crate::solver::determinant`] builds it that way, two columns at a
 //! time, with no zero fill and no per-entry index.
 
-use crate::solver::lanes::padded;
+use crate::lanes::padded;
 
 /// The family of a mode with no aerodynamic shape integral in the group.
 pub const NONE: u8 = 3;

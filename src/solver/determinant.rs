@@ -1,9 +1,9 @@
 //! The flutter matrix and its determinant (Namini et al. 1992, eq. 15).
 
-use super::lanes::{padded, Lanes};
 use crate::aero::coefficients::per_length;
 use crate::aero::family_blocks::NONE;
 use crate::aero::system::{AeroGroup, FlutterSystem};
+use crate::lanes::{padded, Lanes};
 use num_complex::Complex64;
 
 /// Reusable buffers for one solver thread: no allocation per iteration.
@@ -34,6 +34,12 @@ impl Workspace {
             coef: vec![0.0; 6 * stride],
             inv: Vec::with_capacity(m),
         }
+    }
+
+    /// The determinant of the m×m matrix last filled (by [`fill_matrix`] or
+    /// [`fill_families`]), by the LU of [`determinant_split`] in place.
+    pub fn determinant(&mut self, m: usize) -> Complex64 {
+        determinant_split(&mut self.re, &mut self.im, m, self.stride)
     }
 }
 
@@ -100,8 +106,15 @@ fn fill_by_families(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut 
     sys.m() >= FAMILIES_FROM && fill_families(sys, u, p, k, ws)
 }
 
-/// [`fill_by_families`] whatever the number of modes.
-fn fill_families(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut Workspace) -> bool {
+/// [`fill_by_families`] whatever the number of modes (public for the check
+/// in tests/solver_steps.rs that both fills give one determinant).
+pub fn fill_families(
+    sys: &FlutterSystem,
+    u: f64,
+    p: Complex64,
+    k: f64,
+    ws: &mut Workspace,
+) -> bool {
     let Some(first) = sys.groups.first().and_then(|g| g.integrals.family_blocks()) else {
         return false;
     };
@@ -457,62 +470,6 @@ mod tests {
                 (got - want).norm() <= 1e-12 * want.norm(),
                 "m = {m}: {got} vs {want}"
             );
-        }
-    }
-
-    /// The family order (pure modes: sections, the bridge's modal model, the
-    /// frame example) gives the determinant of the modes' own order; modes
-    /// in several degrees of freedom (modal-coupled) take the general path.
-    #[test]
-    fn family_order_leaves_the_determinant_as_it_is() {
-        let cases = [
-            (include_str!("../../examples/flat-plate-section.json"), true),
-            (
-                include_str!("../../examples/luling-like-profile.json"),
-                true,
-            ),
-            (
-                include_str!("../../tests/data/validation/modal-coupled.json"),
-                false,
-            ),
-            (
-                include_str!("../../examples/suspension-bridge-parameters.json"),
-                true,
-            ),
-            (
-                include_str!("../../tests/data/validation/three-mode-sway-drag.json"),
-                true,
-            ),
-            (include_str!("../../examples/frame-deck-stages.json"), true),
-        ];
-        for (text, pure) in cases {
-            let case = crate::case::parse_case_text(text).unwrap();
-            let sys = crate::structure::build(&case, &case.structure, None);
-            let m = sys.m();
-            let mut ws = Workspace::new(m);
-            for (u, p) in [
-                (20.0, Complex64::new(-0.01, 0.9)),
-                (60.0, Complex64::new(0.02, 0.3)),
-            ] {
-                let p = p * (sys.modes[0].omega() * sys.b / u);
-                fill_matrix(&sys, u, p, p.im, &mut ws);
-                let want = determinant_split(&mut ws.re, &mut ws.im, m, ws.stride);
-                assert_eq!(
-                    fill_families(&sys, u, p, p.im, &mut ws),
-                    pure,
-                    "{:?}",
-                    case.name
-                );
-                let got = match pure {
-                    true => determinant_split(&mut ws.re, &mut ws.im, m, ws.stride),
-                    false => want,
-                };
-                // and what the solver calls, on either path
-                let solver = flutter_determinant(&sys, u, p, &mut ws);
-                for d in [got, solver] {
-                    assert!((d - want).norm() <= 1e-12 * want.norm(), "{d} vs {want}");
-                }
-            }
         }
     }
 }

@@ -13,7 +13,6 @@ pub mod determinant;
 pub mod eigen;
 pub mod first_crossing;
 pub mod flutter;
-pub mod lanes;
 pub mod make;
 #[cfg(feature = "oracle")]
 pub mod oracle;
