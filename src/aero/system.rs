@@ -69,7 +69,7 @@ impl PartialEq for ShapeIntegrals {
 /// When every entry (i, j) has at most one non-zero ∫φᵢᵃφⱼᵇ over the nine
 /// (a, b) (each mode moves in one degree of freedom: pure heave, sway or
 /// torsion modes), the entry's pair `ab = 3a + b` (9: none) and its value:
-/// [`FlutterSystem::aero_into_slices`] then makes one flat pass over the m×m
+/// [`FlutterSystem::aero_into_rows`] then makes one flat pass over the m×m
 /// entries instead of nine block loops. Same terms, in the same order.
 #[derive(Debug, Clone, PartialEq)]
 struct OneTermPlan {
@@ -228,11 +228,19 @@ impl FlutterSystem {
         self.aero_into_slices(k, &mut out.qs, &mut out.qd);
     }
 
-    /// [`Self::aero_into`] into any two m×m row-major buffers (the pK-F
-    /// determinant writes them straight into the arrays its LU works on).
+    /// [`Self::aero_into`] into any two m×m row-major buffers.
     pub fn aero_into_slices(&self, k: f64, qs: &mut [f64], qd: &mut [f64]) {
+        self.aero_into_rows(k, qs, qd, self.m());
+    }
+
+    /// [`Self::aero_into_slices`] with row stride `n` ≥ m: entry (i, j) at
+    /// `i*n + j`, the columns past m set to zero (the pK-F determinant writes
+    /// them straight into the padded rows its LU works on,
+    /// [`crate::lanes::padded`]). The sums are the same for every stride.
+    pub fn aero_into_rows(&self, k: f64, qs: &mut [f64], qd: &mut [f64], n: usize) {
         let m = self.m();
-        let (qs, qd) = (&mut qs[..m * m], &mut qd[..m * m]);
+        debug_assert!(n >= m);
+        let (qs, qd) = (&mut qs[..m * n], &mut qd[..m * n]);
         qs.fill(0.0);
         qd.fill(0.0);
         for g in &self.groups {
@@ -248,11 +256,15 @@ impl FlutterSystem {
                         (s16[3 * a + b], d16[3 * a + b]) = (cs[a][b], cd[a][b]);
                     }
                 }
-                let entries = qs.iter_mut().zip(qd.iter_mut());
-                for ((qs, qd), (&k, &x)) in entries.zip(plan.ab.iter().zip(&plan.value)) {
-                    let k = (k & 15) as usize;
-                    *qs += s16[k] * x;
-                    *qd += d16[k] * x;
+                let rows = qs.chunks_exact_mut(n).zip(qd.chunks_exact_mut(n));
+                let plan_rows = plan.ab.chunks_exact(m).zip(plan.value.chunks_exact(m));
+                for ((qs, qd), (ab, value)) in rows.zip(plan_rows) {
+                    let entries = qs.iter_mut().zip(qd.iter_mut());
+                    for ((qs, qd), (&k, &x)) in entries.zip(ab.iter().zip(value)) {
+                        let k = (k & 15) as usize;
+                        *qs += s16[k] * x;
+                        *qd += d16[k] * x;
+                    }
                 }
                 continue;
             }
@@ -265,15 +277,18 @@ impl FlutterSystem {
                     }
                     let src = &g.integrals.ab[a][b];
                     if sup[a].len() == m && sup[b].len() == m {
-                        for ((qs, qd), x) in qs.iter_mut().zip(qd.iter_mut()).zip(src) {
-                            *qs += s * x;
-                            *qd += d * x;
+                        let rows = qs.chunks_exact_mut(n).zip(qd.chunks_exact_mut(n));
+                        for ((qs, qd), src) in rows.zip(src.chunks_exact(m)) {
+                            for ((qs, qd), x) in qs.iter_mut().zip(qd.iter_mut()).zip(src) {
+                                *qs += s * x;
+                                *qd += d * x;
+                            }
                         }
                         continue;
                     }
                     for &i in &sup[a] {
-                        let r = i * m;
-                        let (qs, qd, src) = (&mut qs[r..r + m], &mut qd[r..r + m], &src[r..r + m]);
+                        let (r, c) = (i * n, i * m);
+                        let (qs, qd, src) = (&mut qs[r..r + m], &mut qd[r..r + m], &src[c..c + m]);
                         for &j in &sup[b] {
                             let x = src[j];
                             qs[j] += s * x;

@@ -58,12 +58,14 @@ pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut W
     let s = u / sys.b;
     let q = 0.5 * sys.rho * u * u;
     let kb = k / sys.b;
-    sys.aero_into_slices(k, &mut ws.re, &mut ws.im);
+    let n = ws.stride;
+    sys.aero_into_rows(k, &mut ws.re, &mut ws.im, n);
     // F_ij = (−q·Qs_ij, −q·(K/B)·Qd_ij) / Kg_i, plus the structural terms on
     // the diagonal, row by row without a branch per entry
     let (nq, nqkb) = (-q, -q * kb);
-    let rows = ws.re.chunks_exact_mut(m).zip(ws.im.chunks_exact_mut(m));
+    let rows = ws.re.chunks_exact_mut(n).zip(ws.im.chunks_exact_mut(n));
     for (i, (re, im)) in rows.take(m).enumerate() {
+        let (re, im) = (&mut re[..m], &mut im[..m]);
         let mode = &sys.modes[i];
         let inv = 1.0 / mode.kg();
         let mut v = Complex64::new(nq * re[i], nqkb * im[i]);
@@ -74,20 +76,6 @@ pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut W
         v += mode.generalized_mass * s * s * p * p + mode.dg() * s * p + mode.kg();
         let d = v * inv;
         (re[i], im[i]) = (d.re, d.im);
-    }
-    restride(&mut ws.re, m, ws.stride);
-    restride(&mut ws.im, m, ws.stride);
-}
-
-/// Rows of length `m` stored contiguously moved to row stride `n` ≥ m, the
-/// columns past m set to zero.
-fn restride(a: &mut [f64], m: usize, n: usize) {
-    if n == m {
-        return;
-    }
-    for r in (0..m).rev() {
-        a.copy_within(r * m..(r + 1) * m, r * n);
-        a[r * n + m..(r + 1) * n].fill(0.0);
     }
 }
 
