@@ -404,7 +404,7 @@ pub fn flutter_determinant(
     if !fill_by_families(sys, u, p, p.im, ws) {
         fill_matrix(sys, u, p, p.im, ws);
     }
-    determinant_split(&mut ws.re, &mut ws.im, m, ws.stride)
+    ws.determinant(m)
 }
 
 #[cfg(test)]
