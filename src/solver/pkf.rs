@@ -21,7 +21,11 @@ use std::any::Any;
 #[derive(Debug, Clone)]
 pub struct PkfSolver {
     ws: Workspace,
-    /// Converged when |p_new − p_old| ≤ tol·|p_new|.
+    /// Converged when |p_new − p_old| ≤ tol·|p_new|, or when the error
+    /// estimate of [`error_within`] is. A test on the step, not a bound on
+    /// the error: accepted roots of the benchmark cases re-solved to 1e-15
+    /// moved by up to 8.9e-11·|p| (BENCHMARKS.md, "fewer evaluations, round
+    /// two").
     pub tol: f64,
     pub max_iterations: usize,
     /// Determinant evaluations so far (benchmarks count them: `cargo bench
