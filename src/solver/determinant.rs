@@ -286,67 +286,155 @@ pub fn determinant_in_place(mat: &mut [Complex64], m: usize) -> Complex64 {
 /// Determinant of the m×m complex matrix with real parts `re` and imaginary
 /// parts `im` (row-major with an even row stride `n` ≥ m, the columns past
 /// m zero; both destroyed), by LU with partial pivoting. The same operations
-/// in the same order as complex arithmetic ((a+bi)(c+di) = (ac − bd) +
-/// (ad + bc)i), on split arrays, so bit for bit the textbook LU.
+/// in the same order as the textbook triple loop in complex arithmetic
+/// ((a+bi)(c+di) = (ac − bd) + (ad + bc)i), so bit for bit its result.
 ///
-/// The row updates work two columns at a time ([`Lanes`]); each starts at
-/// the even column at or before c + 1 (updating column c too, which is
-/// never read again), so that it is whole pairs; and the rows below the
-/// pivot are updated two at a time, each pair of pivot-row entries loaded
-/// once for both. None of this changes a bit of the result.
+/// Two pivots per pass ([`two_pivots`]): each entry of the trailing matrix
+/// is read and written once per two columns, and takes the two updates of
+/// the textbook loop in its order, x ← (x − f·t) − g·u. The updates work
+/// two columns at a time ([`Lanes`]) from an even column, over whole pairs.
+/// Odd m ends with one column alone.
 pub fn determinant_split(re: &mut [f64], im: &mut [f64], m: usize, n: usize) -> Complex64 {
     debug_assert!(n >= m && n.is_multiple_of(2));
-    let zero = Complex64::new(0.0, 0.0);
     let mut det = Complex64::new(1.0, 0.0);
     let (re, im) = (&mut re[..m * n], &mut im[..m * n]);
-    for c in 0..m {
-        let mut piv = c;
-        let mut best = re[c * n + c] * re[c * n + c] + im[c * n + c] * im[c * n + c];
-        for r in c + 1..m {
-            let v = re[r * n + c] * re[r * n + c] + im[r * n + c] * im[r * n + c];
-            if v > best {
-                best = v;
-                piv = r;
-            }
+    let mut c = 0;
+    while c + 1 < m {
+        if !two_pivots(re, im, m, n, c, &mut det) {
+            return Complex64::new(0.0, 0.0);
         }
-        if best == 0.0 {
-            return zero;
+        c += 2;
+    }
+    if c < m {
+        // the last column of odd m: its pivot is the one entry left
+        let d = Complex64::new(re[c * n + c], im[c * n + c]);
+        if d.re * d.re + d.im * d.im == 0.0 {
+            return Complex64::new(0.0, 0.0);
         }
-        let (rtop, rbot) = re.split_at_mut((c + 1) * n);
-        let (itop, ibot) = im.split_at_mut((c + 1) * n);
-        let (prow_r, prow_i) = (&mut rtop[c * n..], &mut itop[c * n..]);
-        if piv != c {
-            let k = (piv - c - 1) * n;
-            prow_r.swap_with_slice(&mut rbot[k..k + n]);
-            prow_i.swap_with_slice(&mut ibot[k..k + n]);
-            det = -det;
-        }
-        let d = Complex64::new(prow_r[c], prow_i[c]);
         det *= d;
-        if rbot.is_empty() {
-            break; // last column: no rows left to eliminate
-        }
-        let inv = 1.0 / d;
-        let from = (c + 1) & !1;
-        let (tr, ti) = (&prow_r[from..], &prow_i[from..]);
-        // a row waiting for a second one to be updated with
-        let mut waiting: Option<(&mut [f64], &mut [f64], Complex64)> = None;
-        for (xr, xi) in rbot.chunks_exact_mut(n).zip(ibot.chunks_exact_mut(n)) {
-            let f = Complex64::new(xr[c], xi[c]) * inv;
-            if f == zero {
-                continue;
-            }
-            let (xr, xi) = (&mut xr[from..], &mut xi[from..]);
-            match waiting.take() {
-                None => waiting = Some((xr, xi, f)),
-                Some((yr, yi, g)) => rows_update([(yr, yi, g), (xr, xi, f)], tr, ti),
-            }
-        }
-        if let Some((yr, yi, g)) = waiting {
-            row_update(yr, yi, g, tr, ti);
-        }
     }
     det
+}
+
+/// One pass of [`determinant_split`] over columns c and c + 1 (c even,
+/// c + 1 < m): the pivot of column c (largest |·|² below the diagonal, the
+/// first of equals) swapped into row c; the factors f_r = x_rc / d of the
+/// rows below stored in column c, and column c + 1 of those rows updated
+/// (x_r,c+1 − f_r·t_c+1) while its pivot is searched; that pivot's row
+/// swapped into row c + 1 and updated in full (u = x − f·t); then the
+/// factors g_r of column c + 1 and the rank-2 update x ← (x − f·t) − g·u
+/// of every row below, from column c + 2. A row whose factor is zero skips
+/// that update (as the textbook loop skips it). `det` takes the swaps' signs
+/// and the pivots in the textbook order. False when a pivot column is zero
+/// (the determinant is then zero).
+#[inline(always)]
+fn two_pivots(
+    re: &mut [f64],
+    im: &mut [f64],
+    m: usize,
+    n: usize,
+    c: usize,
+    det: &mut Complex64,
+) -> bool {
+    let zero = Complex64::new(0.0, 0.0);
+    let at =
+        |re: &[f64], im: &[f64], r: usize, j: usize| Complex64::new(re[r * n + j], im[r * n + j]);
+    let norm = |z: Complex64| z.re * z.re + z.im * z.im;
+    // column c: pivot search, swap
+    let mut piv = c;
+    let mut best = norm(at(re, im, c, c));
+    for r in c + 1..m {
+        let v = norm(at(re, im, r, c));
+        if v > best {
+            best = v;
+            piv = r;
+        }
+    }
+    if best == 0.0 {
+        return false;
+    }
+    if piv != c {
+        swap_rows(re, im, n, c, piv, c);
+        *det = -*det;
+    }
+    let d = at(re, im, c, c);
+    *det *= d;
+    let inv = 1.0 / d;
+    let t1 = at(re, im, c, c + 1);
+    // the factors of column c into column c, column c + 1 updated, its pivot
+    let mut piv = c + 1;
+    let mut best = 0.0;
+    for r in c + 1..m {
+        let (x, y) = (r * n + c, r * n + c + 1);
+        let f = Complex64::new(re[x], im[x]) * inv;
+        (re[x], im[x]) = (f.re, f.im);
+        let mut v = Complex64::new(re[y], im[y]);
+        if f != zero {
+            v = Complex64::new(
+                v.re - (f.re * t1.re - f.im * t1.im),
+                v.im - (f.re * t1.im + f.im * t1.re),
+            );
+            (re[y], im[y]) = (v.re, v.im);
+        }
+        let v = norm(v);
+        if r == c + 1 || v > best {
+            best = v;
+            piv = r;
+        }
+    }
+    if best == 0.0 {
+        return false;
+    }
+    if piv != c + 1 {
+        swap_rows(re, im, n, c + 1, piv, c);
+        *det = -*det;
+    }
+    let d = at(re, im, c + 1, c + 1);
+    *det *= d;
+    // row c + 1 in full: u = x − f·t from column c + 2
+    let from = c + 2;
+    let (rtop, rbot) = re.split_at_mut((c + 2) * n);
+    let (itop, ibot) = im.split_at_mut((c + 2) * n);
+    let (tr, ur) = rtop[c * n..].split_at_mut(n);
+    let (ti, ui) = itop[c * n..].split_at_mut(n);
+    let f = Complex64::new(ur[c], ui[c]);
+    if f != zero {
+        row_update(
+            &mut ur[from..],
+            &mut ui[from..],
+            f,
+            &tr[from..],
+            &ti[from..],
+        );
+    }
+    if rbot.is_empty() {
+        return true;
+    }
+    let inv = 1.0 / d;
+    let (tr, ti, ur, ui) = (&tr[from..], &ti[from..], &ur[from..], &ui[from..]);
+    for (xr, xi) in rbot.chunks_exact_mut(n).zip(ibot.chunks_exact_mut(n)) {
+        let f = Complex64::new(xr[c], xi[c]);
+        let g = Complex64::new(xr[c + 1], xi[c + 1]) * inv;
+        let (xr, xi) = (&mut xr[from..], &mut xi[from..]);
+        match (f != zero, g != zero) {
+            (true, true) => rank2_update(xr, xi, f, g, [tr, ti, ur, ui]),
+            (true, false) => row_update(xr, xi, f, tr, ti),
+            (false, true) => row_update(xr, xi, g, ur, ui),
+            (false, false) => {}
+        }
+    }
+    true
+}
+
+/// Swap rows a and b of both arrays from column `from` (the columns before
+/// it are never read again).
+#[inline(always)]
+fn swap_rows(re: &mut [f64], im: &mut [f64], n: usize, a: usize, b: usize, from: usize) {
+    let (a, b) = (a.min(b), a.max(b));
+    for x in [re, im] {
+        let (top, bot) = x.split_at_mut(b * n);
+        top[a * n + from..(a + 1) * n].swap_with_slice(&mut bot[from..n]);
+    }
 }
 
 /// x ← x − f·t on split arrays, xr −= fr·tr − fi·ti, xi −= fr·ti + fi·tr,
@@ -357,37 +445,55 @@ fn row_update(xr: &mut [f64], xi: &mut [f64], f: Complex64, tr: &[f64], ti: &[f6
     let (tr, ti) = (tr.as_chunks::<2>().0, ti.as_chunks::<2>().0);
     let (fr, fi) = (Lanes::splat(f.re), Lanes::splat(f.im));
     for ((xr, xi), (tr, ti)) in xr.iter_mut().zip(xi.iter_mut()).zip(tr.iter().zip(ti)) {
-        let (a, b) = (Lanes::load(tr), Lanes::load(ti));
-        update(xr, xi, fr, fi, a, b);
+        let (r, i) = update(
+            Lanes::load(xr),
+            Lanes::load(xi),
+            fr,
+            fi,
+            Lanes::load(tr),
+            Lanes::load(ti),
+        );
+        r.store(xr);
+        i.store(xi);
     }
 }
 
-/// [`row_update`] of two rows with the same pivot row t: the same
-/// operations per entry, t loaded once.
+/// x ← (x − f·t) − g·u, rounded as the two updates one after the other,
+/// with one load and one store of x.
 #[inline(always)]
-fn rows_update(rows: [(&mut [f64], &mut [f64], Complex64); 2], tr: &[f64], ti: &[f64]) {
-    let [(xr, xi, f), (yr, yi, g)] = rows;
+fn rank2_update(
+    xr: &mut [f64],
+    xi: &mut [f64],
+    f: Complex64,
+    g: Complex64,
+    [tr, ti, ur, ui]: [&[f64]; 4],
+) {
     let (xr, xi) = (xr.as_chunks_mut::<2>().0, xi.as_chunks_mut::<2>().0);
-    let (yr, yi) = (yr.as_chunks_mut::<2>().0, yi.as_chunks_mut::<2>().0);
     let (tr, ti) = (tr.as_chunks::<2>().0, ti.as_chunks::<2>().0);
+    let (ur, ui) = (ur.as_chunks::<2>().0, ui.as_chunks::<2>().0);
     let (fr, fi) = (Lanes::splat(f.re), Lanes::splat(f.im));
     let (gr, gi) = (Lanes::splat(g.re), Lanes::splat(g.im));
     let x = xr.iter_mut().zip(xi.iter_mut());
-    let y = yr.iter_mut().zip(yi.iter_mut());
-    for (((xr, xi), (yr, yi)), (tr, ti)) in x.zip(y).zip(tr.iter().zip(ti)) {
-        let (a, b) = (Lanes::load(tr), Lanes::load(ti));
-        update(xr, xi, fr, fi, a, b);
-        update(yr, yi, gr, gi, a, b);
+    let t = tr.iter().zip(ti).zip(ur.iter().zip(ui));
+    for ((xr, xi), ((tr, ti), (ur, ui))) in x.zip(t) {
+        let (r, i) = update(
+            Lanes::load(xr),
+            Lanes::load(xi),
+            fr,
+            fi,
+            Lanes::load(tr),
+            Lanes::load(ti),
+        );
+        let (r, i) = update(r, i, gr, gi, Lanes::load(ur), Lanes::load(ui));
+        r.store(xr);
+        i.store(xi);
     }
 }
 
-/// One pair of columns of x ← x − f·t, with t = a + ib.
+/// One pair of columns of x − f·t, with t = a + ib.
 #[inline(always)]
-fn update(xr: &mut [f64; 2], xi: &mut [f64; 2], fr: Lanes, fi: Lanes, a: Lanes, b: Lanes) {
-    let re = fr * a - fi * b;
-    let im = fr * b + fi * a;
-    (Lanes::load(xr) - re).store(xr);
-    (Lanes::load(xi) - im).store(xi);
+fn update(xr: Lanes, xi: Lanes, fr: Lanes, fi: Lanes, a: Lanes, b: Lanes) -> (Lanes, Lanes) {
+    (xr - (fr * a - fi * b), xi - (fr * b + fi * a))
 }
 
 /// The normalised flutter determinant F(p) at speed `u` with K = Im p (eq. 15).
@@ -458,6 +564,93 @@ mod tests {
                 (got - want).norm() <= 1e-12 * want.norm(),
                 "m = {m}: {got} vs {want}"
             );
+        }
+    }
+    /// The textbook LU with partial pivoting on complex numbers, one pivot
+    /// at a time, the whole trailing matrix updated per pivot, a row with a
+    /// zero factor skipped: what [`determinant_split`] must equal bit for bit.
+    fn textbook(a: &[Complex64], m: usize) -> Complex64 {
+        let zero = Complex64::new(0.0, 0.0);
+        let mut a = a.to_vec();
+        let mut det = Complex64::new(1.0, 0.0);
+        for c in 0..m {
+            let norm = |z: Complex64| z.re * z.re + z.im * z.im;
+            let mut piv = c;
+            for r in c + 1..m {
+                if norm(a[r * m + c]) > norm(a[piv * m + c]) {
+                    piv = r;
+                }
+            }
+            if norm(a[piv * m + c]) == 0.0 {
+                return zero;
+            }
+            if piv != c {
+                for j in 0..m {
+                    a.swap(c * m + j, piv * m + j);
+                }
+                det = -det;
+            }
+            let d = a[c * m + c];
+            det *= d;
+            let inv = 1.0 / d;
+            for r in c + 1..m {
+                let f = a[r * m + c] * inv;
+                if f == zero {
+                    continue;
+                }
+                for j in c + 1..m {
+                    let t = a[c * m + j];
+                    a[r * m + j] -= f * t;
+                }
+            }
+        }
+        det
+    }
+
+    /// Random complex m×m matrices (xorshift), a share `zeros` of the
+    /// entries exactly zero, so that factors f and g of either column of a
+    /// pass are zero in some rows, and rows are swapped at most pivots.
+    fn random_matrix(m: usize, zeros: f64, seed: &mut u64) -> Vec<Complex64> {
+        let mut next = || {
+            *seed ^= *seed << 13;
+            *seed ^= *seed >> 7;
+            *seed ^= *seed << 17;
+            (*seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..m * m)
+            .map(|_| match next() < zeros {
+                true => Complex64::new(0.0, 0.0),
+                false => Complex64::new(2.0 * next() - 1.0, 2.0 * next() - 1.0),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn two_pivots_per_pass_give_the_textbook_lu_bit_for_bit() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15;
+        let same = |a: Complex64, b: Complex64| {
+            a.re.to_bits() == b.re.to_bits() && a.im.to_bits() == b.im.to_bits()
+        };
+        for m in 1..=40 {
+            for zeros in [0.0, 0.3, 0.7] {
+                for _ in 0..4 {
+                    let a = random_matrix(m, zeros, &mut seed);
+                    let (want, got) = (textbook(&a, m), determinant_in_place(&mut a.clone(), m));
+                    assert!(same(got, want), "m = {m}, zeros {zeros}: {got} vs {want}");
+                }
+            }
+        }
+        // a zero pivot column, first and second of a pass, and the last of odd m
+        for (m, col) in [(6, 2), (6, 3), (7, 5), (7, 6), (1, 0)] {
+            let mut a = random_matrix(m, 0.0, &mut seed);
+            for r in 0..m {
+                a[r * m + col] = Complex64::new(0.0, 0.0);
+            }
+            assert_eq!(textbook(&a, m), Complex64::new(0.0, 0.0));
+            assert!(same(
+                determinant_in_place(&mut a, m),
+                Complex64::new(0.0, 0.0)
+            ));
         }
     }
 }
