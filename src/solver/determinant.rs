@@ -362,22 +362,24 @@ fn two_pivots(
     let inv = 1.0 / d;
     let t1 = at(re, im, c, c + 1);
     // the factors of column c into column c, column c + 1 updated, its pivot
-    let mut piv = c + 1;
-    let mut best = 0.0;
-    for r in c + 1..m {
-        let (x, y) = (r * n + c, r * n + c + 1);
-        let f = Complex64::new(re[x], im[x]) * inv;
-        (re[x], im[x]) = (f.re, f.im);
-        let mut v = Complex64::new(re[y], im[y]);
+    let factor = |x: &mut [f64], y: &mut [f64]| {
+        let (x, y) = (&mut x[c..c + 2], &mut y[c..c + 2]);
+        let f = Complex64::new(x[0], y[0]) * inv;
+        (x[0], y[0]) = (f.re, f.im);
         if f != zero {
-            v = Complex64::new(
-                v.re - (f.re * t1.re - f.im * t1.im),
-                v.im - (f.re * t1.im + f.im * t1.re),
-            );
-            (re[y], im[y]) = (v.re, v.im);
+            x[1] -= f.re * t1.re - f.im * t1.im;
+            y[1] -= f.re * t1.im + f.im * t1.re;
         }
-        let v = norm(v);
-        if r == c + 1 || v > best {
+        x[1] * x[1] + y[1] * y[1]
+    };
+    let (x, rbot) = re[(c + 1) * n..].split_at_mut(n);
+    let (y, ibot) = im[(c + 1) * n..].split_at_mut(n);
+    let mut piv = c + 1;
+    let mut best = factor(x, y);
+    let rows = rbot.chunks_exact_mut(n).zip(ibot.chunks_exact_mut(n));
+    for (r, (x, y)) in (c + 2..).zip(rows) {
+        let v = factor(x, y);
+        if v > best {
             best = v;
             piv = r;
         }
