@@ -272,6 +272,10 @@ fn two_terms(re: &mut [f64], im: &mut [f64], [s, t]: [Term; 2], inv: f64, add: b
 /// partial pivoting: [`determinant_split`], bit for bit the textbook triple
 /// loop.
 pub fn determinant_in_place(mat: &mut [Complex64], m: usize) -> Complex64 {
+    if m == 0 {
+        // the empty product (`chunks_exact(0)` below would panic)
+        return Complex64::new(1.0, 0.0);
+    }
     let n = padded(m);
     let mut re = vec![0.0; m * n];
     let mut im = vec![0.0; m * n];
@@ -518,6 +522,11 @@ pub fn flutter_determinant(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn empty_matrix_has_determinant_one() {
+        assert_eq!(determinant_in_place(&mut [], 0), Complex64::new(1.0, 0.0));
+    }
 
     #[test]
     fn determinant_of_known_matrix() {
