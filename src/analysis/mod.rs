@@ -53,6 +53,14 @@ pub fn analyze_case_on(case: &Case, threads: usize) -> Result<Analysis, Error> {
     analyze_checked(case, &|method, m| method.solver(m), threads).map(|(a, _)| a)
 }
 
+/// [`analyze_case_on`] and the result document
+/// ([`Analysis::to_json`](crate::result::Analysis::to_json)), built once:
+/// the analysis builds it anyway to check that every number is finite, so
+/// a caller that prints the JSON (the CLI) need not build it again.
+pub fn analyze_case_document_on(case: &Case, threads: usize) -> Result<(Analysis, Value), Error> {
+    analyze_checked(case, &|method, m| method.solver(m), threads)
+}
+
 /// Analyse a parsed case with point solvers made by `make_solver(method, m)`
 /// for a structure of m modes (tests use it to inject a failing solver), on
 /// one thread.

@@ -24,7 +24,8 @@ pub struct StructureJob<'a> {
     /// The swept speeds (m/s), the same for every structure of the case.
     pub speeds: &'a [f64],
     pub make_solver: &'a MakeSolver,
-    /// Threads of the sweep ([`sweep::run_threads`]).
+    /// Threads of the sweep and of Scanlan's criterion
+    /// ([`sweep::run_threads_beside`]).
     pub threads: usize,
     /// Prefix of every warning's message ("angle 2°: ", "stage deck: ").
     pub label: String,
@@ -61,16 +62,23 @@ pub struct Solved {
 pub fn solve(job: &StructureJob) -> Solved {
     let sys = job.case.system(job.structure, job.set_override);
     let mut solver = (job.make_solver)(job.case.method, sys.m());
-    let sw = sweep::run_threads(&sys, job.speeds, solver.as_mut(), job.threads);
+    // Scanlan's criterion per mode needs nothing of the sweep: it runs on
+    // the sweep's threads, after the modes are handed out
+    let criterion = |i| scanlan::single_mode(&sys, i, job.speeds);
+    let (sw, scanlan) = sweep::run_threads_beside(
+        &sys,
+        job.speeds,
+        solver.as_mut(),
+        job.threads,
+        sys.m(),
+        &criterion,
+    );
     let (onset, crossings) = flutter::locate_with_crossings(&sys, &sw, solver.as_mut());
     let crossings = if job.curves_shown() {
         flutter::mode_onsets(&sys, &sw, solver.as_mut(), crossings)
     } else {
         crossings
     };
-    let scanlan = (0..sys.m())
-        .map(|i| scanlan::single_mode(&sys, i, job.speeds))
-        .collect();
     Solved {
         sys,
         sweep: sw,

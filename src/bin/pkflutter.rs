@@ -162,23 +162,23 @@ fn main() -> ExitCode {
             }
         };
     }
-    match pkflutter::analysis::analyze_case_on(&case, threads) {
-        Ok(a) if output == Output::CurvesCsv => {
+    match pkflutter::analysis::analyze_case_document_on(&case, threads) {
+        Ok((a, _)) if output == Output::CurvesCsv => {
             print!("{}", a.to_csv());
             ExitCode::SUCCESS
         }
-        Ok(a) if output == Output::SummaryCsv => {
+        Ok((a, _)) if output == Output::SummaryCsv => {
             print!("{}", a.to_summary_csv());
             ExitCode::SUCCESS
         }
-        Ok(a) if output == Output::MechanismCsv => {
+        Ok((a, _)) if output == Output::MechanismCsv => {
             print!("{}", a.to_mechanism_csv());
             ExitCode::SUCCESS
         }
-        Ok(a) => {
+        Ok((_, doc)) => {
             println!(
                 "{}",
-                serde_json::to_string_pretty(&a.to_json()).expect("serializable")
+                serde_json::to_string_pretty(&doc).expect("serializable")
             );
             ExitCode::SUCCESS
         }

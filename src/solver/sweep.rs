@@ -128,7 +128,21 @@ pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) ->
     run_threads(sys, speeds, solver, 1)
 }
 
-/// [`run`] on up to `threads` threads, with the same result bit for bit.
+/// [`run`] on up to `threads` threads, with the same result bit for bit
+/// ([`run_threads_beside`] with no other work).
+pub fn run_threads(
+    sys: &FlutterSystem,
+    speeds: &[f64],
+    solver: &mut dyn PointSolver,
+    threads: usize,
+) -> Sweep {
+    run_threads_beside(sys, speeds, solver, threads, 0, &|_| ()).0
+}
+
+/// [`run`] on up to `threads` threads, with the same result bit for bit,
+/// and beside it `tasks` independent pieces of work: `task(0)`, …,
+/// `task(tasks - 1)` (in the analysis, Scanlan's criterion per mode), their
+/// results in that order.
 ///
 /// The modes are independent of one another once each holds a root: the
 /// starting values of a mode come from its own curve (eqs. 20-23) and a
@@ -137,16 +151,21 @@ pub fn run(sys: &FlutterSystem, speeds: &[f64], solver: &mut dyn PointSolver) ->
 /// So the speeds are stepped for all modes together until every mode holds
 /// a root (usually the first speed alone); then each thread takes whole
 /// modes, one after the other, and runs each across the remaining speeds
-/// with its own fork of the solver. The modes' states go back to `solver`
-/// and the failures are listed in the one-thread order (speed, then mode).
-/// A solver that does not fork, `threads` ≤ 1 and wasm32 (no threads) run
-/// speed by speed on the calling thread.
-pub fn run_threads(
+/// with its own fork of the solver; once every mode is taken the threads
+/// take the tasks, one by one (small pieces last, so that the threads end
+/// together). The modes' states go back to `solver` and the failures are
+/// listed in the one-thread order (speed, then mode). A solver that does not
+/// fork runs speed by speed on the calling thread while the other threads
+/// take the tasks. `threads` ≤ 1 and wasm32 (no threads) run everything on
+/// the calling thread, the tasks after the sweep.
+pub fn run_threads_beside<T: Send>(
     sys: &FlutterSystem,
     speeds: &[f64],
     solver: &mut dyn PointSolver,
     threads: usize,
-) -> Sweep {
+    tasks: usize,
+    task: &(dyn Fn(usize) -> T + Sync),
+) -> (Sweep, Vec<T>) {
     let m = sys.m();
     let mut sweep = Sweep {
         curves: vec![ModeCurve::default(); m],
@@ -158,11 +177,12 @@ pub fn run_threads(
         k += 1;
     }
     #[cfg(not(target_arch = "wasm32"))]
-    if threads.min(m) > 1 && k < speeds.len() {
-        let forks = (1..threads.min(m)).map(|_| solver.fork()).collect();
-        if let Some(forks) = forks {
-            run_modes_on_threads(sys, speeds, k, solver, forks, &mut sweep);
-            return sweep;
+    {
+        let modes = if k < speeds.len() { m } else { 0 };
+        let workers = threads.min(modes.max(1) + tasks);
+        if workers > 1 {
+            let done = on_threads(sys, speeds, k, solver, workers, tasks, task, &mut sweep);
+            return (sweep, done);
         }
     }
     #[cfg(target_arch = "wasm32")]
@@ -170,7 +190,7 @@ pub fn run_threads(
     for k in k..speeds.len() {
         step_all(sys, speeds, k, solver, &mut sweep);
     }
-    sweep
+    (sweep, (0..tasks).map(task).collect())
 }
 
 /// One speed (index `k`) for every mode, the first roots shared out.
@@ -278,74 +298,161 @@ fn run_mode(
 type ModeRun = (usize, ModeCurve, Vec<Failure>);
 
 #[cfg(not(target_arch = "wasm32"))]
-/// The speeds from index `from` on, whole modes on each thread: the calling
-/// thread with `solver`, one more thread per fork; modes are handed out in
-/// order as threads become free.
-fn run_modes_on_threads(
+/// The work left after the first speeds, handed out from one counter as
+/// threads become free: first the modes (`0..modes`, each across the speeds
+/// from index `from` on), then the tasks.
+struct Queue<'a, T> {
+    sys: &'a FlutterSystem,
+    speeds: &'a [f64],
+    from: usize,
+    /// Each mode's curve at the speed `from` (empty when no modes are queued).
+    curves: &'a [ModeCurve],
+    modes: usize,
+    tasks: usize,
+    task: &'a (dyn Fn(usize) -> T + Sync),
+    next: std::sync::atomic::AtomicUsize,
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+/// What one thread took from the [`Queue`]: the modes it ran, and the tasks'
+/// results with their indices.
+type Taken<T> = (Vec<ModeRun>, Vec<(usize, T)>);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl<T> Queue<'_, T> {
+    /// Take work until none is left; a thread without a solver takes only
+    /// tasks (the queue then holds no modes).
+    fn work(&self, mut solver: Option<&mut dyn PointSolver>) -> Taken<T> {
+        let (mut modes, mut tasks) = (Vec::new(), Vec::new());
+        loop {
+            let i = self.next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            if i < self.modes {
+                let Some(s) = solver.as_deref_mut() else {
+                    unreachable!("modes are queued only for threads with a solver")
+                };
+                let mut c = self.curves[i].clone();
+                let mut failures = Vec::new();
+                run_mode(
+                    self.sys,
+                    self.speeds,
+                    self.from,
+                    i,
+                    s,
+                    &mut c,
+                    &mut failures,
+                );
+                modes.push((i, c, failures));
+            } else if i < self.modes + self.tasks {
+                tasks.push((i - self.modes, (self.task)(i - self.modes)));
+            } else {
+                return (modes, tasks);
+            }
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+/// The speeds from index `from` on and the tasks on `workers` threads, the
+/// calling one included: whole modes on each thread, with one fork of the
+/// solver per thread besides the calling one's; a solver that does not
+/// fork sweeps here, speed by speed, while the other threads take the tasks.
+/// The tasks' results in their order.
+#[allow(clippy::too_many_arguments)]
+fn on_threads<T: Send>(
     sys: &FlutterSystem,
     speeds: &[f64],
     from: usize,
     solver: &mut dyn PointSolver,
-    forks: Vec<Box<dyn PointSolver + Send>>,
+    workers: usize,
+    tasks: usize,
+    task: &(dyn Fn(usize) -> T + Sync),
     sweep: &mut Sweep,
-) {
-    let m = sys.m();
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let curves = &sweep.curves;
-    let work = |s: &mut dyn PointSolver| -> Vec<ModeRun> {
-        let mut done = Vec::new();
-        loop {
-            let mode = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            if mode >= m {
-                return done;
-            }
-            let mut c = curves[mode].clone();
-            let mut failures = Vec::new();
-            run_mode(sys, speeds, from, mode, s, &mut c, &mut failures);
-            done.push((mode, c, failures));
-        }
+) -> Vec<T> {
+    let forks: Option<Vec<_>> = if from < speeds.len() {
+        (1..workers).map(|_| solver.fork()).collect()
+    } else {
+        None
     };
-    let work = &work;
+    let start = match forks {
+        Some(_) => std::mem::take(&mut sweep.curves),
+        None => Vec::new(),
+    };
+    let queue = Queue {
+        sys,
+        speeds,
+        from,
+        curves: &start,
+        modes: start.len(),
+        tasks,
+        task,
+        next: std::sync::atomic::AtomicUsize::new(0),
+    };
+    let queue = &queue;
     let (mine, theirs) = std::thread::scope(|scope| {
-        let handles: Vec<_> = forks
-            .into_iter()
-            .map(|mut fork| {
-                scope.spawn(move || {
-                    let done = work(fork.as_mut());
-                    (fork, done)
+        let handles: Vec<_> = match forks {
+            Some(forks) => forks
+                .into_iter()
+                .map(|mut fork| {
+                    scope.spawn(move || {
+                        let taken = queue.work(Some(fork.as_mut()));
+                        (Some(fork), taken)
+                    })
                 })
-            })
-            .collect();
-        let mine = work(solver);
+                .collect(),
+            None => (1..workers)
+                .map(|_| scope.spawn(move || (None, queue.work(None))))
+                .collect(),
+        };
+        let mine = if queue.modes > 0 {
+            queue.work(Some(&mut *solver))
+        } else {
+            for k in from..speeds.len() {
+                step_all(sys, speeds, k, solver, sweep);
+            }
+            queue.work(None)
+        };
         let theirs: Vec<_> = handles
             .into_iter()
             .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
             .collect();
         (mine, theirs)
     });
-    let mut later = Vec::new();
-    let mut put = |(mode, c, failures): ModeRun| {
-        sweep.curves[mode] = c;
-        later.extend(
-            failures
-                .into_iter()
-                .map(|f| (speed_index(speeds, from, f.velocity), f)),
-        );
-    };
-    for run in mine {
-        put(run);
+    if !start.is_empty() {
+        sweep.curves = start;
     }
-    for (mut fork, runs) in theirs {
-        for run in runs {
-            if let Some(state) = fork.take_mode(run.0) {
-                solver.put_mode(run.0, state);
-            }
-            put(run);
+    let mut results: Vec<Option<T>> = (0..tasks).map(|_| None).collect();
+    let mut later = Vec::new();
+    let mut put = |(modes, done): Taken<T>| {
+        for (i, r) in done {
+            results[i] = Some(r);
         }
+        for (mode, c, failures) in modes {
+            sweep.curves[mode] = c;
+            later.extend(
+                failures
+                    .into_iter()
+                    .map(|f| (speed_index(speeds, from, f.velocity), f)),
+            );
+        }
+    };
+    put(mine);
+    for (fork, taken) in theirs {
+        if let Some(mut fork) = fork {
+            for (mode, ..) in &taken.0 {
+                if let Some(state) = fork.take_mode(*mode) {
+                    solver.put_mode(*mode, state);
+                }
+            }
+        }
+        put(taken);
     }
     // the one-thread order: by speed, then by mode
     later.sort_by_key(|(k, f)| (*k, f.mode));
     sweep.failures.extend(later.into_iter().map(|(_, f)| f));
+    results
+        .into_iter()
+        .map(|r| r.expect("every task was taken"))
+        .collect()
 }
 
 #[cfg(not(target_arch = "wasm32"))]
