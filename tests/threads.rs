@@ -1,9 +1,15 @@
 //! The sweep on several threads (`sweep::run_threads`, `--threads`,
 //! `PKFLUTTER_THREADS`): the result document is the same text, byte for
 //! byte, on 1, 2 and 3 threads, for every example and both methods (the
-//! eigen solver does not fork and runs on one thread whatever is asked).
+//! eigen solver does not fork: its sweep runs on the calling thread while
+//! the other threads take Scanlan's criterion per mode). The work beside
+//! the sweep (`sweep::run_threads_beside`) comes back complete and in order.
 
 mod common;
+use num_complex::Complex64;
+use pkflutter::aero::FlutterSystem;
+use pkflutter::solver::sweep::{self, run_threads_beside};
+use pkflutter::solver::{Method, PointFailure, PointSolver};
 use std::process::Command;
 
 fn examples() -> Vec<String> {
@@ -101,4 +107,86 @@ fn cli_rejects_bad_thread_counts_with_status_2() {
     let out = bin().arg(&file).arg("--threads").output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--threads needs a number"));
+}
+
+/// The sweep and the tasks beside it on 1 to 4 threads: the sweep equal to
+/// the one-thread sweep, the tasks' results in their order, for the pK-F
+/// solver (forks) and the eigen solver (does not fork), with fewer and more
+/// tasks than modes, none, and a speed range of one speed (nothing left
+/// after the first roots).
+#[test]
+fn tasks_beside_the_sweep_come_back_complete_and_in_order() {
+    let v = common::load("examples/suspension-bridge-parameters.json");
+    for method in [Method::Pkf, Method::Eigen] {
+        let case = common::case_with_method(
+            &v,
+            if method == Method::Pkf {
+                "pkf"
+            } else {
+                "eigen"
+            },
+        );
+        let sys = common::system(&case);
+        let m = sys.m();
+        let all = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+        for speeds in [&all[..], &all[..1]] {
+            let reference = sweep::run(&sys, speeds, method.solver(m).as_mut());
+            for tasks in [0, 1, m, 3 * m + 1] {
+                // a task whose result shows which task it was
+                let task = |i: usize| (i, (i as f64).sqrt().to_bits());
+                let want: Vec<_> = (0..tasks).map(task).collect();
+                for threads in 1..=4 {
+                    let mut solver = method.solver(m);
+                    let (sw, done) =
+                        run_threads_beside(&sys, speeds, solver.as_mut(), threads, tasks, &task);
+                    assert!(
+                        sw == reference,
+                        "{method:?}, {} speeds, {tasks} tasks, {threads} threads",
+                        speeds.len()
+                    );
+                    assert_eq!(done, want, "{method:?}, {tasks} tasks, {threads} threads");
+                }
+            }
+        }
+    }
+}
+
+/// A solver that panics at the first speed, where the calling thread finds
+/// the first roots while the other threads wait for the modes.
+struct Panics;
+
+impl PointSolver for Panics {
+    fn solve(
+        &mut self,
+        _: &FlutterSystem,
+        _: f64,
+        _: usize,
+        _: Complex64,
+        _: Complex64,
+    ) -> Result<Complex64, PointFailure> {
+        panic!("injected")
+    }
+}
+
+/// A panic in the sweep before the modes are handed out, or in a task,
+/// reaches the caller (the other threads do not wait for ever).
+#[test]
+fn a_panic_on_any_thread_reaches_the_caller() {
+    let case = common::case("examples/suspension-bridge-parameters.json");
+    let sys = common::system(&case);
+    let speeds = sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+    for threads in [2, 3] {
+        let r = std::panic::catch_unwind(|| {
+            run_threads_beside(&sys, &speeds, &mut Panics, threads, 5, &|i| i)
+        });
+        assert!(r.is_err(), "{threads} threads");
+        let r = std::panic::catch_unwind(|| {
+            let mut solver = Method::Pkf.solver(sys.m());
+            run_threads_beside(&sys, &speeds, solver.as_mut(), threads, 40, &|i| {
+                assert!(i != 37, "injected");
+                i
+            })
+        });
+        assert!(r.is_err(), "{threads} threads");
+    }
 }

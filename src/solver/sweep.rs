@@ -171,26 +171,37 @@ pub fn run_threads_beside<T: Send>(
         curves: vec![ModeCurve::default(); m],
         failures: Vec::new(),
     };
-    let mut k = 0;
-    while k < speeds.len() && sweep.curves.iter().any(|c| c.p.is_empty()) {
-        step_all(sys, speeds, k, solver, &mut sweep);
-        k += 1;
-    }
     #[cfg(not(target_arch = "wasm32"))]
     {
-        let modes = if k < speeds.len() { m } else { 0 };
-        let workers = threads.min(modes.max(1) + tasks);
+        let workers = threads.min(m + tasks);
         if workers > 1 {
-            let done = on_threads(sys, speeds, k, solver, workers, tasks, task, &mut sweep);
+            let done = on_threads(sys, speeds, solver, workers, tasks, task, &mut sweep);
             return (sweep, done);
         }
     }
     #[cfg(target_arch = "wasm32")]
     let _ = threads; // no threads in wasm32-unknown-unknown
-    for k in k..speeds.len() {
+    let from = first_roots(sys, speeds, solver, &mut sweep);
+    for k in from..speeds.len() {
         step_all(sys, speeds, k, solver, &mut sweep);
     }
     (sweep, (0..tasks).map(task).collect())
+}
+
+/// The speeds stepped for all modes together until every mode holds a root
+/// (usually the first speed alone); the index of the next speed.
+fn first_roots(
+    sys: &FlutterSystem,
+    speeds: &[f64],
+    solver: &mut dyn PointSolver,
+    sweep: &mut Sweep,
+) -> usize {
+    let mut k = 0;
+    while k < speeds.len() && sweep.curves.iter().any(|c| c.p.is_empty()) {
+        step_all(sys, speeds, k, solver, sweep);
+        k += 1;
+    }
+    k
 }
 
 /// One speed (index `k`) for every mode, the first roots shared out.
@@ -298,135 +309,250 @@ fn run_mode(
 type ModeRun = (usize, ModeCurve, Vec<Failure>);
 
 #[cfg(not(target_arch = "wasm32"))]
-/// The work left after the first speeds, handed out from one counter as
-/// threads become free: first the modes (`0..modes`, each across the speeds
-/// from index `from` on), then the tasks.
+/// The work of [`on_threads`], taken by each thread as it becomes free: the
+/// tasks from the start, the modes once the first speeds are done (then
+/// the modes first and the tasks after them, so that the small pieces come
+/// last).
 struct Queue<'a, T> {
     sys: &'a FlutterSystem,
     speeds: &'a [f64],
-    from: usize,
-    /// Each mode's curve at the speed `from` (empty when no modes are queued).
-    curves: &'a [ModeCurve],
-    modes: usize,
     tasks: usize,
     task: &'a (dyn Fn(usize) -> T + Sync),
-    next: std::sync::atomic::AtomicUsize,
+    next_task: std::sync::atomic::AtomicUsize,
+    next_mode: std::sync::atomic::AtomicUsize,
+    /// Set by the calling thread after the first speeds.
+    modes: std::sync::OnceLock<Modes>,
+    /// Wakes the threads waiting for `modes`.
+    set: (std::sync::Mutex<()>, std::sync::Condvar),
+    /// With `PKFLUTTER_THREAD_REPORT` set: when the queue was made, and
+    /// what each thread did ([`report`]).
+    report: Option<(std::time::Instant, std::sync::Mutex<Vec<String>>)>,
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-/// What one thread took from the [`Queue`]: the modes it ran, and the tasks'
-/// results with their indices.
-type Taken<T> = (Vec<ModeRun>, Vec<(usize, T)>);
+/// The modes to run after the first speeds.
+struct Modes {
+    /// Index of the first speed left.
+    from: usize,
+    /// Each mode's curve up to `from`; empty when no mode is handed out
+    /// (no speeds left, a solver that does not fork, or a panic).
+    curves: Vec<ModeCurve>,
+    /// One fork of the solver for each thread but the calling one.
+    forks: std::sync::Mutex<Vec<Box<dyn PointSolver + Send>>>,
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+/// What one thread took: the modes it ran, the tasks' results with their
+/// indices, and its fork of the solver (to take the modes' states back).
+type Taken<T> = (
+    Vec<ModeRun>,
+    Vec<(usize, T)>,
+    Option<Box<dyn PointSolver + Send>>,
+);
 
 #[cfg(not(target_arch = "wasm32"))]
 impl<T> Queue<'_, T> {
-    /// Take work until none is left; a thread without a solver takes only
-    /// tasks (the queue then holds no modes).
-    fn work(&self, mut solver: Option<&mut dyn PointSolver>) -> Taken<T> {
-        let (mut modes, mut tasks) = (Vec::new(), Vec::new());
+    fn take_task(&self) -> Option<usize> {
+        let i = self
+            .next_task
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        (i < self.tasks).then_some(i)
+    }
+
+    /// Hand out the modes (`curves` empty: none) and wake the threads.
+    fn set_modes(
+        &self,
+        from: usize,
+        curves: Vec<ModeCurve>,
+        forks: Vec<Box<dyn PointSolver + Send>>,
+    ) {
+        let _ = self.modes.set(Modes {
+            from,
+            curves,
+            forks: std::sync::Mutex::new(forks),
+        });
+        let _guard = self.set.0.lock().unwrap_or_else(|e| e.into_inner());
+        self.set.1.notify_all();
+    }
+
+    /// Take work until none is left. `own` is the calling thread's solver;
+    /// another thread takes a fork when it takes its first mode.
+    fn work(&self, own: Option<&mut dyn PointSolver>) -> Taken<T> {
+        let start = self
+            .report
+            .as_ref()
+            .map(|_| (std::time::Instant::now(), cpu_ns()));
+        let calling = own.is_some();
+        let taken = self.take_all(own);
+        if let (Some((t0, log)), Some((t, cpu))) = (&self.report, start) {
+            let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+            let line = format!(
+                "{} thread: from {:.2} to {:.2} ms, CPU {}, modes {:?}, tasks {:?}",
+                if calling { "calling" } else { "other" },
+                ms(t - *t0),
+                ms(t0.elapsed()),
+                cpu.zip(cpu_ns()).map_or("unknown".into(), |(a, b)| format!(
+                    "{:.2} ms",
+                    (b - a) as f64 * 1e-6
+                )),
+                taken.0.iter().map(|r| r.0).collect::<Vec<_>>(),
+                taken.1.iter().map(|r| r.0).collect::<Vec<_>>(),
+            );
+            log.lock().unwrap_or_else(|e| e.into_inner()).push(line);
+        }
+        taken
+    }
+
+    fn take_all(&self, mut own: Option<&mut dyn PointSolver>) -> Taken<T> {
+        let (mut runs, mut done, mut fork) = (Vec::new(), Vec::new(), None);
         loop {
-            let i = self.next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            if i < self.modes {
-                let Some(s) = solver.as_deref_mut() else {
-                    unreachable!("modes are queued only for threads with a solver")
+            let Some(modes) = self.modes.get() else {
+                if let Some(i) = self.take_task() {
+                    done.push((i, (self.task)(i)));
+                    continue;
+                }
+                let mut guard = self.set.0.lock().unwrap_or_else(|e| e.into_inner());
+                while self.modes.get().is_none() {
+                    guard = self.set.1.wait(guard).unwrap_or_else(|e| e.into_inner());
+                }
+                continue;
+            };
+            let mode = self
+                .next_mode
+                .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            if mode < modes.curves.len() {
+                let s: &mut dyn PointSolver = match own.as_deref_mut() {
+                    Some(s) => s,
+                    None => {
+                        let mut forks = modes.forks.lock().unwrap_or_else(|e| e.into_inner());
+                        let f =
+                            fork.get_or_insert_with(|| forks.pop().expect("one fork per thread"));
+                        drop(forks);
+                        f.as_mut()
+                    }
                 };
-                let mut c = self.curves[i].clone();
+                let mut c = modes.curves[mode].clone();
                 let mut failures = Vec::new();
                 run_mode(
                     self.sys,
                     self.speeds,
-                    self.from,
-                    i,
+                    modes.from,
+                    mode,
                     s,
                     &mut c,
                     &mut failures,
                 );
-                modes.push((i, c, failures));
-            } else if i < self.modes + self.tasks {
-                tasks.push((i - self.modes, (self.task)(i - self.modes)));
+                runs.push((mode, c, failures));
+            } else if let Some(i) = self.take_task() {
+                done.push((i, (self.task)(i)));
             } else {
-                return (modes, tasks);
+                return (runs, done, fork);
             }
         }
     }
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-/// The speeds from index `from` on and the tasks on `workers` threads, the
-/// calling one included: whole modes on each thread, with one fork of the
-/// solver per thread besides the calling one's; a solver that does not
-/// fork sweeps here, speed by speed, while the other threads take the tasks.
-/// The tasks' results in their order.
-#[allow(clippy::too_many_arguments)]
+/// Hands out no modes if the calling thread unwinds before it hands them
+/// out, so that the other threads finish and the panic reaches the caller.
+struct SetOnUnwind<'q, 'a, T>(&'q Queue<'a, T>);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl<T> Drop for SetOnUnwind<'_, '_, T> {
+    fn drop(&mut self) {
+        if self.0.modes.get().is_none() {
+            self.0.set_modes(0, Vec::new(), Vec::new());
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+/// The sweep and the tasks on `workers` threads, the calling one included.
+/// The other threads start at once and take tasks while the calling thread
+/// steps the first speeds ([`first_roots`]; the second core is awake when
+/// the modes are handed out); then each thread takes whole modes, with one
+/// fork of the solver per thread besides the calling one's, and the tasks
+/// left after them. A solver that does not fork sweeps on the calling
+/// thread, speed by speed, while the other threads take the tasks. The
+/// tasks' results in their order.
 fn on_threads<T: Send>(
     sys: &FlutterSystem,
     speeds: &[f64],
-    from: usize,
     solver: &mut dyn PointSolver,
     workers: usize,
     tasks: usize,
     task: &(dyn Fn(usize) -> T + Sync),
     sweep: &mut Sweep,
 ) -> Vec<T> {
-    let forks: Option<Vec<_>> = if from < speeds.len() {
-        (1..workers).map(|_| solver.fork()).collect()
-    } else {
-        None
-    };
-    let start = match forks {
-        Some(_) => std::mem::take(&mut sweep.curves),
-        None => Vec::new(),
-    };
     let queue = Queue {
         sys,
         speeds,
-        from,
-        curves: &start,
-        modes: start.len(),
         tasks,
         task,
-        next: std::sync::atomic::AtomicUsize::new(0),
+        next_task: std::sync::atomic::AtomicUsize::new(0),
+        next_mode: std::sync::atomic::AtomicUsize::new(0),
+        modes: std::sync::OnceLock::new(),
+        set: Default::default(),
+        report: std::env::var_os("PKFLUTTER_THREAD_REPORT")
+            .map(|_| (std::time::Instant::now(), Default::default())),
     };
-    let queue = &queue;
-    let (mine, theirs) = std::thread::scope(|scope| {
-        let handles: Vec<_> = match forks {
-            Some(forks) => forks
-                .into_iter()
-                .map(|mut fork| {
-                    scope.spawn(move || {
-                        let taken = queue.work(Some(fork.as_mut()));
-                        (Some(fork), taken)
-                    })
-                })
-                .collect(),
-            None => (1..workers)
-                .map(|_| scope.spawn(move || (None, queue.work(None))))
-                .collect(),
-        };
-        let mine = if queue.modes > 0 {
-            queue.work(Some(&mut *solver))
+    let (mine, theirs, from) = std::thread::scope(|scope| {
+        let queue = &queue;
+        let handles: Vec<_> = (1..workers)
+            .map(|_| scope.spawn(move || queue.work(None)))
+            .collect();
+        let unwind = SetOnUnwind(queue);
+        let from = first_roots(sys, speeds, solver, sweep);
+        if let Some((t0, log)) = &queue.report {
+            let at = t0.elapsed().as_secs_f64() * 1e3;
+            let line = format!("first speeds ({from}) done at {at:.2} ms");
+            log.lock().unwrap_or_else(|e| e.into_inner()).push(line);
+        }
+        let forks: Option<Vec<_>> = if from < speeds.len() {
+            (1..workers).map(|_| solver.fork()).collect()
         } else {
-            for k in from..speeds.len() {
-                step_all(sys, speeds, k, solver, sweep);
-            }
-            queue.work(None)
+            None
         };
+        let mine = match forks {
+            Some(forks) => {
+                queue.set_modes(from, std::mem::take(&mut sweep.curves), forks);
+                queue.work(Some(&mut *solver))
+            }
+            None => {
+                queue.set_modes(from, Vec::new(), Vec::new());
+                for k in from..speeds.len() {
+                    step_all(sys, speeds, k, solver, sweep);
+                }
+                queue.work(None)
+            }
+        };
+        drop(unwind);
         let theirs: Vec<_> = handles
             .into_iter()
             .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
             .collect();
-        (mine, theirs)
+        (mine, theirs, from)
     });
-    if !start.is_empty() {
-        sweep.curves = start;
+    if let Some((_, log)) = queue.report {
+        report(workers, log.into_inner().unwrap_or_else(|e| e.into_inner()));
+    }
+    if let Some(modes) = queue.modes.into_inner().filter(|m| !m.curves.is_empty()) {
+        sweep.curves = modes.curves;
     }
     let mut results: Vec<Option<T>> = (0..tasks).map(|_| None).collect();
     let mut later = Vec::new();
-    let mut put = |(modes, done): Taken<T>| {
+    for (runs, done, fork) in std::iter::once(mine).chain(theirs) {
         for (i, r) in done {
             results[i] = Some(r);
         }
-        for (mode, c, failures) in modes {
+        if let Some(mut fork) = fork {
+            for (mode, ..) in &runs {
+                if let Some(state) = fork.take_mode(*mode) {
+                    solver.put_mode(*mode, state);
+                }
+            }
+        }
+        for (mode, c, failures) in runs {
             sweep.curves[mode] = c;
             later.extend(
                 failures
@@ -434,17 +560,6 @@ fn on_threads<T: Send>(
                     .map(|f| (speed_index(speeds, from, f.velocity), f)),
             );
         }
-    };
-    put(mine);
-    for (fork, taken) in theirs {
-        if let Some(mut fork) = fork {
-            for (mode, ..) in &taken.0 {
-                if let Some(state) = fork.take_mode(*mode) {
-                    solver.put_mode(*mode, state);
-                }
-            }
-        }
-        put(taken);
     }
     // the one-thread order: by speed, then by mode
     later.sort_by_key(|(k, f)| (*k, f.mode));
@@ -453,6 +568,28 @@ fn on_threads<T: Send>(
         .into_iter()
         .map(|r| r.expect("every task was taken"))
         .collect()
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+/// `PKFLUTTER_THREAD_REPORT` (any value): what each thread of a threaded
+/// sweep did, on standard error (to see on a given machine how the work was
+/// shared and when each thread ran; the results do not change).
+fn report(workers: usize, lines: Vec<String>) {
+    let mut text = format!("pkflutter: sweep on {workers} threads\n");
+    for line in lines {
+        text.push_str("  ");
+        text.push_str(&line);
+        text.push('\n');
+    }
+    eprint!("{text}");
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+/// CPU time of this thread so far (ns), where Linux reports it
+/// (`/proc/thread-self/schedstat`).
+fn cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
 }
 
 #[cfg(not(target_arch = "wasm32"))]
