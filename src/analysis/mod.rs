@@ -35,9 +35,10 @@ pub fn analyze(v: &Value) -> Result<Value, Error> {
     analyze_on(v, available_threads())
 }
 
-/// [`analyze`] on up to `threads` threads (the sweep's modes run in
-/// parallel, [`crate::solver::sweep::run_threads`]): the same result, bit for bit, for any
-/// number of threads. wasm32 always uses one.
+/// [`analyze`] on up to `threads` threads (the sweep's modes and Scanlan's
+/// criterion per mode run in parallel, [`crate::solver::sweep::run_threads_beside`]):
+/// the same result, bit for bit, for any number of threads. wasm32 always
+/// uses one.
 pub fn analyze_on(v: &Value, threads: usize) -> Result<Value, Error> {
     let case = parse_case(v)?;
     analyze_checked(&case, &|method, m| method.solver(m), threads).map(|(_, json)| json)
