@@ -63,7 +63,7 @@ pub fn solve(job: &StructureJob) -> Solved {
     let sys = job.case.system(job.structure, job.set_override);
     let mut solver = (job.make_solver)(job.case.method, sys.m());
     // Scanlan's criterion per mode needs nothing of the sweep: it runs on
-    // the sweep's threads, after the modes are handed out
+    // the sweep's threads, beside the first speeds and after the modes
     let criterion = |i| scanlan::single_mode(&sys, i, job.speeds);
     let (sw, scanlan) = sweep::run_threads_beside(
         &sys,
