@@ -35,9 +35,10 @@ pub fn analyze(v: &Value) -> Result<Value, Error> {
     analyze_on(v, available_threads())
 }
 
-/// [`analyze`] on up to `threads` threads (the sweep's modes run in
-/// parallel, [`crate::solver::sweep::run_threads`]): the same result, bit for bit, for any
-/// number of threads. wasm32 always uses one.
+/// [`analyze`] on up to `threads` threads (the sweep's modes and Scanlan's
+/// criterion per mode run in parallel, [`crate::solver::sweep::run_threads_beside`]):
+/// the same result, bit for bit, for any number of threads. wasm32 always
+/// uses one.
 pub fn analyze_on(v: &Value, threads: usize) -> Result<Value, Error> {
     let case = parse_case(v)?;
     analyze_checked(&case, &|method, m| method.solver(m), threads).map(|(_, json)| json)
@@ -51,6 +52,14 @@ pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
 /// [`analyze_case`] on up to `threads` threads (same result for any number).
 pub fn analyze_case_on(case: &Case, threads: usize) -> Result<Analysis, Error> {
     analyze_checked(case, &|method, m| method.solver(m), threads).map(|(a, _)| a)
+}
+
+/// [`analyze_case_on`] and the result document
+/// ([`Analysis::to_json`](crate::result::Analysis::to_json)), built once:
+/// the analysis builds it anyway to check that every number is finite, so
+/// a caller that prints the JSON (the CLI) need not build it again.
+pub fn analyze_case_document_on(case: &Case, threads: usize) -> Result<(Analysis, Value), Error> {
+    analyze_checked(case, &|method, m| method.solver(m), threads)
 }
 
 /// Analyse a parsed case with point solvers made by `make_solver(method, m)`
