@@ -119,7 +119,9 @@ pub fn merged_modes(sw: &Sweep) -> Vec<Merged> {
             for (a, &ka) in ci.index.iter().enumerate() {
                 if let Ok(b) = cj.index.binary_search(&ka) {
                     let (pa, pb) = (ci.p[a], cj.p[b]);
-                    if (pa - pb).norm() <= 1e-6 * pa.norm() {
+                    // squared: |Δp|² ≤ 1e-12 |p|², no hypot per pair and speed
+                    // (123 036 of them on benchmark (b), 6.9 M serial instructions)
+                    if (pa - pb).norm_sqr() <= 1e-12 * pa.norm_sqr() {
                         out.push(Merged {
                             first: i,
                             second: j,
