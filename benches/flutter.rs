@@ -111,6 +111,7 @@ fn write_cases() -> PathBuf {
         })
         .collect();
     write_json(&dir, "scaling-index", &json!(list));
+    write_json(&dir, "p-peer-18-quasi-steady", &cases::peer_quasi_steady());
     dir
 }
 

@@ -11,6 +11,9 @@
 //! - (c) `c-modal-12`: modal model, 12 modes, 200 stations, 1000 speeds.
 //! - (d) `d-frame-2000`: space frame, 2000 members (a cambered deck spine of
 //!   2001 nodes), 12 modes, 400 speeds.
+//! - `p-peer-18-quasi-steady` (written only, for the command-line timing of
+//!   issue 15's peer comparison): 18 modes, 101 stations, quasi-steady
+//!   derivatives, 5-200 m/s by 0.5.
 //!
 //! Interacting aerodynamics: every derivative set has all 18 derivatives
 //! (Theodorsen's H1-H4, A1-A4 plus illustrative sway and cross terms), and
@@ -240,6 +243,29 @@ pub fn headline() -> Vec<(&'static str, Value)> {
         ("c-modal-12", modal(12, 200, 1000)),
         ("d-frame-2000", frame(12, 2000, 400)),
     ]
+}
+
+/// `p-peer-18-quasi-steady`: a case of the shape of issue 15's peer
+/// comparison (an 18-mode, 101-station bridge with quasi-steady derivatives,
+/// 5-200 m/s by 0.5: 391 speeds): [`modal`] with two quasi-steady sets (the
+/// static coefficients of examples/quasi-steady-box.json, the ends' 15 %
+/// larger) in place of the tables. Written by `--write-cases` for timing the
+/// command-line program; not a criterion case.
+pub fn peer_quasi_steady() -> Value {
+    let qs = |k: f64| {
+        json!({ "quasi_steady": {
+            "cl": 0.15 * k, "cd": 0.09 * k, "cm": 0.02 * k,
+            "dcl_dalpha": 4.2 * k, "dcd_dalpha": 0.1 * k, "dcm_dalpha": 1.1 * k
+        }})
+    };
+    let mut v = modal(18, 101, 391);
+    v["name"] = json!(
+        "benchmark: modal model, 18 modes, 101 stations, quasi-steady derivatives, \
+         5-200 m/s by 0.5 (illustrative)"
+    );
+    v["derivatives"] = json!({ "main": qs(1.0), "ends": qs(1.15) });
+    v["wind"] = json!({ "u_min": 5.0, "u_max": 200.0, "u_step": 0.5 });
+    v
 }
 
 /// The scaling series: (file stem, label, case). One parameter varies at a
