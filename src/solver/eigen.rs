@@ -158,7 +158,9 @@ impl EigenSolver {
     fn select(&self, roots: &[Complex64], target: Complex64, mode: usize, m: usize) -> Complex64 {
         let mut order: Vec<(f64, Complex64)> =
             roots.iter().map(|&r| ((r - target).norm(), r)).collect();
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // the crate's one stable sort (the same order as `slice::sort_by`,
+        // without a copy of std's driftsort for this element type)
+        crate::sort::sort_by(&mut order, |a, b| a.0.total_cmp(&b.0));
         let (d1, r1) = order[0];
         let Some(&(d2, r2)) = order.get(1) else {
             return r1;
