@@ -28,6 +28,10 @@
 
 #[path = "support/cases.rs"]
 mod cases;
+// the crate's own reader of the thread's CPU time (the sweep's thread
+// report), included as a file so that the crate exports nothing for it
+#[path = "../src/solver/sweep/cpu_time.rs"]
+mod cpu_time;
 
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::Criterion;
@@ -45,14 +49,13 @@ use std::rc::Rc;
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-/// CPU time of this thread (Linux: /proc/thread-self/schedstat, in ns), so
-/// that the numbers hold on a shared machine where other jobs take turns on
-/// the cores; wall time where that file does not exist.
+/// CPU time of this thread (Linux: /proc/thread-self/schedstat, in ns,
+/// [`cpu_time::thread_cpu_ns`]), so that the numbers hold on a shared
+/// machine where other jobs take turns on the cores; wall time where that
+/// file does not exist.
 fn cpu_ns() -> u64 {
     static START: OnceLock<Instant> = OnceLock::new();
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse().ok())
+    cpu_time::thread_cpu_ns()
         .unwrap_or_else(|| START.get_or_init(Instant::now).elapsed().as_nanos() as u64)
 }
 
