@@ -358,6 +358,17 @@ struct Counting {
     totals: Rc<Cell<(u64, u64)>>,
 }
 
+impl Counting {
+    fn count<T>(&mut self, solve: impl FnOnce(&mut PkfSolver) -> T) -> T {
+        let before = self.inner.evaluations;
+        let r = solve(&mut self.inner);
+        let (solves, evals) = self.totals.get();
+        self.totals
+            .set((solves + 1, evals + self.inner.evaluations - before));
+        r
+    }
+}
+
 impl PointSolver for Counting {
     fn solve(
         &mut self,
@@ -367,12 +378,18 @@ impl PointSolver for Counting {
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
-        let before = self.inner.evaluations;
-        let r = self.inner.solve(sys, u, mode, p1, p2);
-        let (solves, evals) = self.totals.get();
-        self.totals
-            .set((solves + 1, evals + self.inner.evaluations - before));
-        r
+        self.count(|inner| inner.solve(sys, u, mode, p1, p2))
+    }
+
+    fn solve_precise(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        mode: usize,
+        p1: Complex64,
+        p2: Complex64,
+    ) -> Result<Complex64, PointFailure> {
+        self.count(|inner| inner.solve_precise(sys, u, mode, p1, p2))
     }
 
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {

@@ -87,6 +87,15 @@ impl<'a> StopAtCrossing<'a> {
     }
 
     /// Whether the roots kept so far settle the outcome.
+    /// Whether the sweep has stopped by speed `u` (checked once per speed).
+    fn stop_at(&mut self, u: f64) -> bool {
+        if u != self.speed {
+            self.speed = u;
+            self.stopped = self.stopped || self.settled();
+        }
+        self.stopped
+    }
+
     fn settled(&self) -> bool {
         if self.modes.iter().any(|t| t.first.is_some_and(|d| d >= 0.0)) {
             return true;
@@ -114,14 +123,24 @@ impl PointSolver for StopAtCrossing<'_> {
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
-        if u != self.speed {
-            self.speed = u;
-            self.stopped = self.stopped || self.settled();
-        }
-        if self.stopped {
+        if self.stop_at(u) {
             return Err(PointFailure::NoConvergence { iterations: 0 });
         }
         self.inner.solve(sys, u, mode, p1, p2)
+    }
+
+    fn solve_precise(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        mode: usize,
+        p1: Complex64,
+        p2: Complex64,
+    ) -> Result<Complex64, PointFailure> {
+        if self.stop_at(u) {
+            return Err(PointFailure::NoConvergence { iterations: 0 });
+        }
+        self.inner.solve_precise(sys, u, mode, p1, p2)
     }
 
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {

@@ -92,11 +92,11 @@ pub fn refine(
             c = 0.5 * (a + b);
         }
         let (g1, g2) = prorated_guesses(qa, a, c);
-        let Ok(q) = solver.solve(sys, c, mode, g1, g2) else {
+        let Ok(q) = solver.solve_precise(sys, c, mode, g1, g2) else {
             // fall back to bisection from the other side
             let mid = 0.5 * (a + b);
             let (g1, g2) = prorated_guesses(qa, a, mid);
-            match solver.solve(sys, mid, mode, g1, g2) {
+            match solver.solve_precise(sys, mid, mode, g1, g2) {
                 Ok(q) if delta(q) < 0.0 => {
                     (a, fa, qa) = (mid, delta(q), q);
                 }

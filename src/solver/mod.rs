@@ -50,6 +50,22 @@ pub trait PointSolver {
         p2: Complex64,
     ) -> Result<Complex64, PointFailure>;
 
+    /// [`Self::solve`] to the solver's full precision, for the flutter
+    /// point's refinement ([`flutter::refine`]): a solver that accepts the
+    /// curves' points to a looser test (the pK-F solver's
+    /// [`pkf::PkfSolver::first_step_tol`]) holds these to its tightest. The
+    /// same as `solve` by default.
+    fn solve_precise(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        mode: usize,
+        p1: Complex64,
+        p2: Complex64,
+    ) -> Result<Complex64, PointFailure> {
+        self.solve(sys, u, mode, p1, p2)
+    }
+
     /// The sweep kept root `p` for `mode` at speed `u` (after the first
     /// points were shared out between modes): a solver that remembers roots
     /// keeps only those on the mode's curve. Nothing to do by default.

@@ -27,6 +27,20 @@ pub struct PkfSolver {
     /// moved by up to 8.9e-11·|p| (BENCHMARKS.md, "fewer evaluations, round
     /// two").
     pub tol: f64,
+    /// A point whose first Newton step, from the model remembered at the
+    /// mode's last roots, is at most `first_step_tol`·|p| is accepted after
+    /// that one evaluation (p + step). The curves' points only:
+    /// [`PointSolver::solve_precise`], which the flutter point's refinement
+    /// calls, holds the first step to [`Self::tol`] as every other step.
+    /// 1e-10: on benchmarks (a)-(d), re-solved to 1e-15, the points so
+    /// accepted lie within 5.4e-11·|p| of the root; (b)-(d) take 5.8-8.9 %
+    /// fewer evaluations, (a) 3.2 % more (a point accepted this way leaves
+    /// the mode's model unrefreshed, and the next one starts from an older
+    /// model; BENCHMARKS.md, "one evaluation for a smooth point"). At 1e-12
+    /// the first step is rarely small enough: the extrapolated starting
+    /// value is itself 1e-12-1e-10 off on smooth curves (the cubic's
+    /// truncation error and the roots' own round-off).
+    pub first_step_tol: f64,
     pub max_iterations: usize,
     /// Determinant evaluations so far (benchmarks count them: `cargo bench
     /// --bench flutter -- --counts`).
@@ -73,6 +87,7 @@ impl PkfSolver {
         PkfSolver {
             ws: Workspace::new(m),
             tol: 1e-12,
+            first_step_tol: 1e-10,
             max_iterations: 200,
             evaluations: 0,
             memory: vec![RootMemory::default(); m],
@@ -96,6 +111,7 @@ impl PkfSolver {
     ) -> Result<Complex64, PointFailure> {
         // squared moduli are compared: no hypot in the inner loop
         let tol2 = self.tol * self.tol;
+        let first2 = self.first_step_tol * self.first_step_tol;
         let (mut p1, mut p2) = (p1, p2);
         let mut f1 = self.determinant(sys, u, p1);
         let mut jac = None;
@@ -107,7 +123,7 @@ impl PkfSolver {
                 let p = p1 + step;
                 // (not remembered: the model is an extrapolation, and models
                 // extrapolated from extrapolations drift)
-                if step.norm_sqr() <= tol2 * p.norm_sqr() && p.im > 0.0 {
+                if step.norm_sqr() <= first2 * p.norm_sqr() && p.im > 0.0 {
                     return Ok(p);
                 }
                 // a Newton step of more than 5 % is not trusted: the model
@@ -195,6 +211,21 @@ impl PointSolver for PkfSolver {
             self.memory[mode].forget();
             self.iterate(sys, u, mode, (p1, p2), false)
         })
+    }
+
+    /// [`Self::solve`] with the first step held to [`Self::tol`].
+    fn solve_precise(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        mode: usize,
+        p1: Complex64,
+        p2: Complex64,
+    ) -> Result<Complex64, PointFailure> {
+        let first = std::mem::replace(&mut self.first_step_tol, self.tol);
+        let root = self.solve(sys, u, mode, p1, p2);
+        self.first_step_tol = first;
+        root
     }
 
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
