@@ -1,5 +1,5 @@
 //! The solver's own steps, on real cases (moved here from the unit tests of
-//! `solver/sweep.rs` and `solver/pkf.rs`: they read their cases with the
+//! `solver/sweep/` and `solver/pkf.rs`: they read their cases with the
 //! case reader, which sits above the solver, so that the solver imports
 //! nothing of the case; `tests/module_cycles.rs`).
 
