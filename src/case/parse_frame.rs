@@ -5,14 +5,16 @@
 use super::limits::{MAX_MEMBERS, MAX_NODES};
 use super::parse_modes::{mode_list, parse_header};
 use super::ranges::{DECK_WIDTH_M, MAX_MAG};
-use super::reader::{number_array, show, type_name, Obj, Problems, Range};
+use super::reader::{in_range, join_index, number_array, show, type_name, Obj, Problems, Range};
 use super::set_names::SetNames;
 use super::structure_checks::{check_member_geometry, check_portions, check_unique_names};
 use super::{Frame, FrameMode, Member};
-use crate::error::{join, ErrorCode};
+use crate::error::ErrorCode;
 use serde_json::Value;
 use std::collections::HashMap;
 
+/// The key of a node id: a string as it is, a number as JSON writes it (so
+/// that `"3"` and `3` name the same node).
 fn node_key(v: &Value) -> Option<String> {
     match v {
         Value::String(s) => Some(s.clone()),
@@ -57,11 +59,11 @@ pub fn parse_frame(
         );
         return None;
     }
-    let mut members = Vec::new();
+    let mut members = Vec::with_capacity(members_v.len());
     let members_path = o.path_of("members");
     for (k, mv) in members_v.iter().enumerate() {
-        let mp = join(&members_path, k);
-        match parse_member(p, mv, &mp, &nodes, names, default_set, deck_width) {
+        let mp = join_index(&members_path, k);
+        match parse_member(p, mv, mp, &nodes, names, default_set, deck_width) {
             Some(member) => members.push(member),
             None => ok = false,
         }
@@ -77,9 +79,9 @@ pub fn parse_frame(
         return None;
     }
     let list = mode_list(p, &o)?;
-    let mut modes = Vec::new();
+    let mut modes = Vec::with_capacity(list.len());
     for (m, mv) in list.iter().enumerate() {
-        let mp = join(&o.path_of("modes"), m);
+        let mp = join_index(&o.path_of("modes"), m);
         match parse_frame_mode(p, mv, &mp, m, nodes.count) {
             Some(mode) => modes.push(mode),
             None => ok = false,
@@ -116,13 +118,13 @@ fn parse_nodes(p: &mut Problems, o: &Obj) -> Option<(Nodes, bool)> {
         return None;
     }
     let mut ok = true;
-    let mut ids: HashMap<String, usize> = HashMap::new();
-    let mut nodes = Vec::new();
+    let mut ids: HashMap<String, usize> = HashMap::with_capacity(nodes_v.len());
+    let mut nodes = Vec::with_capacity(nodes_v.len());
     let nodes_path = o.path_of("nodes");
     let coordinate = ["x", "y", "z"].map(|k| (k, format!("node coordinate {k} in m")));
     for (i, nv) in nodes_v.iter().enumerate() {
-        let np = join(&nodes_path, i);
-        let Some(no) = Obj::new(p, nv, &np, "a node", &["id", "x", "y", "z"]) else {
+        let np = join_index(&nodes_path, i);
+        let Some(no) = Obj::at(p, nv, np, "a node", &["id", "x", "y", "z"]) else {
             ok = false;
             continue;
         };
@@ -145,10 +147,9 @@ fn parse_nodes(p: &mut Problems, o: &Obj) -> Option<(Nodes, bool)> {
                 }
             },
         };
-        let c: Vec<Option<f64>> = coordinate
-            .iter()
-            .map(|(k, what)| no.req_number(p, k, what, Range::Finite))
-            .collect();
+        let c = coordinate
+            .each_ref()
+            .map(|(k, what)| no.req_number(p, k, what, Range::Finite));
         if ids.insert(id.clone(), nodes.len()).is_some() {
             p.push(
                 ErrorCode::InvalidInput,
@@ -180,13 +181,13 @@ fn parse_nodes(p: &mut Problems, o: &Obj) -> Option<(Nodes, bool)> {
 fn parse_member(
     p: &mut Problems,
     mv: &Value,
-    mp: &str,
+    mp: String,
     nodes: &Nodes,
     names: &SetNames,
     default_set: Option<usize>,
     deck_width: f64,
 ) -> Option<Member> {
-    let mo = Obj::new(
+    let mo = Obj::at(
         p,
         mv,
         mp,
@@ -222,7 +223,9 @@ fn parse_member(
         deck_width,
     );
     let set = match mo.get("derivatives") {
-        Some(s) => names.lookup(p, s, &mo.path_of("derivatives")),
+        Some(s) => names
+            .find(s)
+            .or_else(|| names.lookup(p, s, &mo.path_of("derivatives"))),
         None if default_set.is_some() => default_set,
         None => {
             p.push(
@@ -235,7 +238,7 @@ fn parse_member(
     };
     let (i, j, width, set) = (i?, j?, width?, set?);
     let ends = (nodes.points[i], nodes.points[j]);
-    check_member_geometry(p, mp, mv, ends).then_some(Member { i, j, width, set })
+    check_member_geometry(p, &mo.path, mv, ends).then_some(Member { i, j, width, set })
 }
 
 /// Mode `m` of a frame with `n_nodes` nodes, at `mp`; None after a problem.
@@ -288,13 +291,18 @@ fn parse_frame_shape(p: &mut Problems, mo: &Obj, n_nodes: usize) -> Option<Vec<[
     let mut out = Vec::with_capacity(n_nodes);
     let mut ok = true;
     for (r, row) in rows.iter().enumerate() {
-        let rp = join(&sp, r);
+        if let Some(values) = shape_row(row) {
+            out.push(values);
+            continue;
+        }
+        // a row with a problem: read as before, for its messages
+        let rp = join_index(&sp, r);
         match number_array(
             p,
             row,
             &rp,
             "shape row [ux, uy, uz (m), rx, ry, rz (rad)]",
-            Range::Between(-1e6, 1e6),
+            SHAPE_VALUE,
         ) {
             Some(vals) if vals.len() == 6 => {
                 out.push([vals[0], vals[1], vals[2], vals[3], vals[4], vals[5]])
@@ -314,4 +322,22 @@ fn parse_frame_shape(p: &mut Problems, mo: &Obj, n_nodes: usize) -> Option<Vec<[
         }
     }
     ok.then_some(out)
+}
+
+/// Range of a mode-shape value (`parse_frame_shape`).
+const SHAPE_VALUE: Range = Range::Between(-1e6, 1e6);
+
+/// A shape row of six numbers in range, read without a path or a vector
+/// (every row of every mode comes here); None when the row has a problem,
+/// which `parse_frame_shape` then reads again for its messages.
+fn shape_row(row: &Value) -> Option<[f64; 6]> {
+    let items = row.as_array()?;
+    if items.len() != 6 {
+        return None;
+    }
+    let mut out = [0.0; 6];
+    for (x, v) in out.iter_mut().zip(items) {
+        *x = in_range(v, SHAPE_VALUE)?;
+    }
+    Some(out)
 }

@@ -60,7 +60,10 @@ pub enum Range {
 }
 
 impl Range {
-    pub fn check(self, x: f64) -> Result<(), String> {
+    /// Whether `x` satisfies the range (what [`Range::check`] tests, without
+    /// its message: inlined into the readers of every number).
+    #[inline]
+    pub fn holds(self, x: f64) -> bool {
         let ok = match self {
             Range::Finite => true,
             Range::Positive => x > 0.0,
@@ -68,7 +71,11 @@ impl Range {
             Range::Between(lo, hi) => x >= lo && x <= hi,
             Range::BetweenExclusiveHigh(lo, hi) => x >= lo && x < hi,
         };
-        if ok && x.abs() <= MAX_MAGNITUDE {
+        ok && x.abs() <= MAX_MAGNITUDE
+    }
+
+    pub fn check(self, x: f64) -> Result<(), String> {
+        if self.holds(x) {
             Ok(())
         } else {
             Err(match self {
@@ -154,9 +161,16 @@ pub fn number_array(
 
 /// `v` as a number if it is one and within `range` ([`number`] without the
 /// message, for the common case).
-fn in_range(v: &Value, range: Range) -> Option<f64> {
+pub fn in_range(v: &Value, range: Range) -> Option<f64> {
     let x = v.as_f64().filter(|_| v.is_number())?;
-    range.check(x).ok().map(|()| x)
+    range.holds(x).then_some(x)
+}
+
+/// `path` with the array index `i` appended: [`crate::error::join`] for an
+/// index (digits need no escaping) in one allocation, for the readers of
+/// long lists.
+pub fn join_index(path: &str, i: usize) -> String {
+    format!("{path}/{i}")
 }
 
 /// A JSON object being read, with its pointer.
@@ -175,10 +189,22 @@ impl<'a> Obj<'a> {
         what: &str,
         allowed: &[&str],
     ) -> Option<Self> {
+        Self::at(p, v, path.to_string(), what, allowed)
+    }
+
+    /// [`Obj::new`] taking its pointer as an owned string (no copy: for the
+    /// elements of long lists, whose paths are built per element).
+    pub fn at(
+        p: &mut Problems,
+        v: &'a Value,
+        path: String,
+        what: &str,
+        allowed: &[&str],
+    ) -> Option<Self> {
         let Some(map) = v.as_object() else {
             p.push(
                 ErrorCode::InvalidInput,
-                path,
+                path.as_str(),
                 format!(
                     "{what} is {} ({}), expected an object",
                     show(v),
@@ -191,7 +217,7 @@ impl<'a> Obj<'a> {
             if !allowed.contains(&key.as_str()) {
                 p.push(
                     ErrorCode::UnknownField,
-                    join(path, key),
+                    join(&path, key),
                     format!(
                         "unknown field \"{key}\" in {what}; expected one of: {}",
                         allowed.join(", ")
@@ -199,10 +225,7 @@ impl<'a> Obj<'a> {
                 );
             }
         }
-        Some(Obj {
-            map,
-            path: path.to_string(),
-        })
+        Some(Obj { map, path })
     }
 
     /// The one key of `keys` present (e.g. the kind of a structure), or a

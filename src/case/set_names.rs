@@ -11,6 +11,13 @@ pub struct SetNames<'a> {
 }
 
 impl SetNames<'_> {
+    /// The set that `v` names, if it is a string naming one ([`Self::lookup`]
+    /// without its problems, for the common case).
+    pub fn find(&self, v: &Value) -> Option<usize> {
+        let name = v.as_str()?;
+        self.names.iter().position(|n| n == name)
+    }
+
     /// Resolve a set reference (a string naming a key of `derivatives`).
     pub fn lookup(&self, p: &mut Problems, v: &Value, path: &str) -> Option<usize> {
         let Some(name) = v.as_str() else {
