@@ -54,14 +54,5 @@ pub mod uncertainty;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-/// The .wasm's allocator: talc in place of std's dlmalloc, which costs more
-/// instructions per allocation and free under V8 (a case of 2000 members
-/// allocates ~10^5 times while its JSON is read and dropped; BENCHMARKS.md
-/// "wasm/native, round three"). Single-threaded wasm only (each worker has
-/// its own instance); native builds keep the system allocator.
-#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
-#[global_allocator]
-static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
-
 pub use analysis::{analyze, analyze_case};
 pub use error::{Error, ErrorCode, Problem};
