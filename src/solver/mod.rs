@@ -53,7 +53,7 @@ pub trait PointSolver {
     /// [`Self::solve`] to the solver's full precision, for the flutter
     /// point's refinement ([`flutter::refine`]): a solver that accepts the
     /// curves' points to a looser test (the pK-F solver's
-    /// [`pkf::PkfSolver::first_step_tol`]) holds these to its tightest. The
+    /// [`pkf::PkfSolver::curve_tol`]) holds these to its tightest. The
     /// same as `solve` by default.
     fn solve_precise(
         &mut self,

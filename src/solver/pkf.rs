@@ -22,25 +22,23 @@ use std::any::Any;
 pub struct PkfSolver {
     ws: Workspace,
     /// Converged when |p_new − p_old| ≤ tol·|p_new|, or when the error
-    /// estimate of [`error_within`] is. A test on the step, not a bound on
-    /// the error: accepted roots of the benchmark cases re-solved to 1e-15
-    /// moved by up to 8.9e-11·|p| (BENCHMARKS.md, "fewer evaluations, round
-    /// two").
+    /// estimate of [`error_within`] is within tol. A test on the step, not a
+    /// bound on the error. The flutter point's refinement
+    /// ([`PointSolver::solve_precise`]) and the paper's secant alone (the
+    /// fallback) hold every step to it; a curve point's steps are tested
+    /// against [`Self::curve_tol`] instead, its error estimate against tol.
     pub tol: f64,
-    /// A point whose first Newton step, from the model remembered at the
-    /// mode's last roots, is at most `first_step_tol`·|p| is accepted after
-    /// that one evaluation (p + step). The curves' points only:
-    /// [`PointSolver::solve_precise`], which the flutter point's refinement
-    /// calls, holds the first step to [`Self::tol`] as every other step.
-    /// 1e-10: on benchmarks (a)-(d), re-solved to 1e-15, the points so
-    /// accepted lie within 5.4e-11·|p| of the root; (b)-(d) take 5.8-8.9 %
-    /// fewer evaluations, (a) 3.2 % more (a point accepted this way leaves
-    /// the mode's model unrefreshed, and the next one starts from an older
-    /// model; BENCHMARKS.md, "one evaluation for a smooth point"). At 1e-12
-    /// the first step is rarely small enough: the extrapolated starting
-    /// value is itself 1e-12-1e-10 off on smooth curves (the cubic's
-    /// truncation error and the roots' own round-off).
-    pub first_step_tol: f64,
+    /// The step test of a curve point: |p_new − p_old| ≤ curve_tol·|p_new|
+    /// (the first Newton step, from the model remembered at the mode's last
+    /// roots, included: a point that starts that close takes one
+    /// evaluation). 1e-10: on benchmarks (a)-(d), every accepted root
+    /// re-solved to 1e-15 lies within 1.6e-10·|p| of the root, for 0.8-11.8 %
+    /// fewer evaluations than tol = 1e-12 for every step (BENCHMARKS.md, "one
+    /// evaluation for a smooth point"). At 1e-12 the first step is rarely
+    /// small enough: the extrapolated starting value is itself 1e-12-1e-10
+    /// off on smooth curves (the cubic's truncation error and the roots' own
+    /// round-off), so F was evaluated once more only to confirm it.
+    pub curve_tol: f64,
     pub max_iterations: usize,
     /// Determinant evaluations so far (benchmarks count them: `cargo bench
     /// --bench flutter -- --counts`).
@@ -87,7 +85,7 @@ impl PkfSolver {
         PkfSolver {
             ws: Workspace::new(m),
             tol: 1e-12,
-            first_step_tol: 1e-10,
+            curve_tol: 1e-10,
             max_iterations: 200,
             evaluations: 0,
             memory: vec![RootMemory::default(); m],
@@ -111,7 +109,12 @@ impl PkfSolver {
     ) -> Result<Complex64, PointFailure> {
         // squared moduli are compared: no hypot in the inner loop
         let tol2 = self.tol * self.tol;
-        let first2 = self.first_step_tol * self.first_step_tol;
+        // the curve's step test (the paper's secant alone keeps tol's)
+        let step2 = if broyden {
+            self.curve_tol * self.curve_tol
+        } else {
+            tol2
+        };
         let (mut p1, mut p2) = (p1, p2);
         let mut f1 = self.determinant(sys, u, p1);
         let mut jac = None;
@@ -123,7 +126,7 @@ impl PkfSolver {
                 let p = p1 + step;
                 // (not remembered: the model is an extrapolation, and models
                 // extrapolated from extrapolations drift)
-                if step.norm_sqr() <= first2 * p.norm_sqr() && p.im > 0.0 {
+                if step.norm_sqr() <= step2 * p.norm_sqr() && p.im > 0.0 {
                     return Ok(p);
                 }
                 // a Newton step of more than 5 % is not trusted: the model
@@ -176,7 +179,7 @@ impl PkfSolver {
             let (s2, p32) = (step.norm_sqr(), p3.norm_sqr());
             // (the estimate only on the Broyden iteration: the paper's secant
             // alone, the fallback, keeps the plain test)
-            if s2 <= tol2 * p32 || (broyden && error_within(s2, last_step2, tol2 * p32)) {
+            if s2 <= step2 * p32 || (broyden && error_within(s2, last_step2, tol2 * p32)) {
                 self.memory[mode].remember(u, p3, model);
                 return Ok(p3);
             }
@@ -213,7 +216,7 @@ impl PointSolver for PkfSolver {
         })
     }
 
-    /// [`Self::solve`] with the first step held to [`Self::tol`].
+    /// [`Self::solve`] with every step held to [`Self::tol`].
     fn solve_precise(
         &mut self,
         sys: &FlutterSystem,
@@ -222,9 +225,9 @@ impl PointSolver for PkfSolver {
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
-        let first = std::mem::replace(&mut self.first_step_tol, self.tol);
+        let curve = std::mem::replace(&mut self.curve_tol, self.tol);
         let root = self.solve(sys, u, mode, p1, p2);
-        self.first_step_tol = first;
+        self.curve_tol = curve;
         root
     }
 
