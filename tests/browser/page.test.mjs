@@ -53,6 +53,13 @@ async function caseJson(page) {
 async function loadExample(page, file) {
   const name = JSON.parse(fs.readFileSync(path.join(root, "www", "examples", file), "utf8")).name;
   await page.selectOption('[data-testid="example-select"]', file);
+  // the status of the run before this one must not satisfy the wait below: loading the
+  // example already shown (the page opens on the first) leaves its name and "Done" in
+  // place until the fetched case's run starts
+  await page.evaluate(() => window.pkflutterPage.store.setStatus("(loading the example)"));
+  await page.waitForFunction(
+    () => document.querySelector('[data-testid="status"]')?.textContent === "(loading the example)",
+  );
   await page.click('[data-testid="example-load"]');
   await page.waitForFunction(
     (n) =>
