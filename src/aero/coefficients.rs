@@ -37,3 +37,49 @@ pub fn per_length(v: &Values, k: f64, b: f64) -> ([[f64; 3]; 3], [[f64; 3]; 3]) 
     ];
     (cs, cd)
 }
+
+/// Derivative index (storage order of [`crate::derivatives::NAMES`]) of each
+/// entry of Cs, pair (a, b) at 3a + b: H4 H6 H3 / P6 P4 P3 / A4 A6 A3.
+pub const STIFFNESS_DERIVATIVES: [usize; 9] = [3, 5, 2, 11, 9, 8, 15, 17, 14];
+/// Derivative index of each entry of Cd, pair (a, b) at 3a + b:
+/// H1 H5 H2 / P5 P1 P2 / A1 A5 A2.
+pub const DAMPING_DERIVATIVES: [usize; 9] = [0, 4, 1, 10, 6, 7, 12, 16, 13];
+
+/// The factors of Cs at 3a + b (K², K²B, K²B²): `scale[e] * d[STIFFNESS_DERIVATIVES[e]]`
+/// is [`per_length`]'s Cs entry bit for bit (same products, same order).
+pub fn stiffness_scales(k: f64, b: f64) -> [f64; 9] {
+    let (k2, b2) = (k * k, b * b);
+    let (s0, s1, s2) = (k2, k2 * b, k2 * b2);
+    [s0, s0, s1, s0, s0, s1, s1, s1, s2]
+}
+
+/// The factors of Cd at 3a + b (KB, KB², KB³): `scale[e] * d[DAMPING_DERIVATIVES[e]]`
+/// is [`per_length`]'s Cd entry bit for bit.
+pub fn damping_scales(k: f64, b: f64) -> [f64; 9] {
+    let (b2, b3) = (b * b, b * b * b);
+    let (s1, s2, s3) = (k * b, k * b2, k * b3);
+    [s1, s1, s2, s1, s1, s2, s2, s2, s3]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scales_times_derivatives_are_per_length_bit_for_bit() {
+        let mut v = Values::default();
+        for (i, x) in v.0.iter_mut().enumerate() {
+            *x = (i as f64 * 0.731 - 4.3).sin() * 3.7;
+        }
+        for (k, b) in [(0.013, 31.0), (0.7, 1.0), (2.9, 0.37), (1.0 / 3.0, 12.7)] {
+            let (cs, cd) = per_length(&v, k, b);
+            let (ss, sd) = (stiffness_scales(k, b), damping_scales(k, b));
+            for e in 0..9 {
+                let s = ss[e] * v.0[STIFFNESS_DERIVATIVES[e]];
+                let d = sd[e] * v.0[DAMPING_DERIVATIVES[e]];
+                assert_eq!(s.to_bits(), cs[e / 3][e % 3].to_bits());
+                assert_eq!(d.to_bits(), cd[e / 3][e % 3].to_bits());
+            }
+        }
+    }
+}

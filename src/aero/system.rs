@@ -9,7 +9,9 @@
 //! member matrices of eqs. 5-6 (half the member load at each end is the
 //! trapezoid rule).
 
-use super::coefficients::per_length;
+use super::coefficients::{
+    damping_scales, per_length, stiffness_scales, DAMPING_DERIVATIVES, STIFFNESS_DERIVATIVES,
+};
 use super::family_blocks::FamilyBlocks;
 use crate::derivatives::Source;
 
@@ -57,6 +59,10 @@ pub struct ShapeIntegrals {
     plan: std::sync::OnceLock<Option<OneTermPlan>>,
     /// [`FamilyBlocks`], made on first use after the last [`Self::add_point`].
     blocks: std::sync::OnceLock<Option<FamilyBlocks>>,
+    /// `diagonal[i][3a + b]` = `ab[a][b][i*m + i]`, made on first use after
+    /// the last [`Self::add_point`] (what [`FlutterSystem::aero_diagonal_stiffness`]
+    /// and [`FlutterSystem::aero_diagonal_damping`] read, one contiguous row per mode).
+    diagonal: std::sync::OnceLock<Vec<[f64; 9]>>,
 }
 
 /// Equal integrals are equal whatever has been derived from them yet.
@@ -109,6 +115,7 @@ impl ShapeIntegrals {
             support: [Vec::new(), Vec::new(), Vec::new()],
             plan: std::sync::OnceLock::new(),
             blocks: std::sync::OnceLock::new(),
+            diagonal: std::sync::OnceLock::new(),
         }
     }
 
@@ -118,6 +125,16 @@ impl ShapeIntegrals {
         self.blocks
             .get_or_init(|| FamilyBlocks::of(&self.ab, &self.support, self.m))
             .as_ref()
+    }
+
+    /// The diagonal integrals ∫φᵢᵃφᵢᵇ dx of every mode i, `[i][3a + b]`.
+    fn diagonal(&self) -> &[[f64; 9]] {
+        self.diagonal.get_or_init(|| {
+            let m = self.m;
+            (0..m)
+                .map(|i| std::array::from_fn(|e| self.ab[e / 3][e % 3][i * m + i]))
+                .collect()
+        })
     }
 
     fn one_term_plan(&self) -> Option<&OneTermPlan> {
@@ -139,6 +156,7 @@ impl ShapeIntegrals {
         }
         self.plan.take();
         self.blocks.take();
+        self.diagonal.take();
         // nz[a*m ..][..count[a]]: modes with a non-zero a-component here
         let mut nz = vec![0usize; 3 * m];
         let mut count = [0usize; 3];
@@ -326,9 +344,219 @@ impl FlutterSystem {
         (qs, qd)
     }
 
+    /// Qs_ii of [`Self::aero`] at K (Scanlan's frequency, eq. 28, needs only
+    /// this): [`Self::aero_diagonal`]'s first half, bit for bit.
+    pub fn aero_diagonal_stiffness(&self, k: f64, i: usize) -> f64 {
+        self.diagonal_half(k, i, &STIFFNESS_DERIVATIVES, stiffness_scales)
+    }
+
+    /// Qd_ii of [`Self::aero`] at K (Scanlan's net damping and the flutter
+    /// kind need only this): [`Self::aero_diagonal`]'s second half, bit for bit.
+    pub fn aero_diagonal_damping(&self, k: f64, i: usize) -> f64 {
+        self.diagonal_half(k, i, &DAMPING_DERIVATIVES, damping_scales)
+    }
+
+    /// Σ over groups and pairs (a, b), in [`Self::aero_diagonal`]'s order, of
+    /// scale·derivative·∫φᵢᵃφᵢᵇ, evaluating only the nine derivatives of this
+    /// half. Bit for bit the same sum: the terms keep their order; a term
+    /// whose coefficient is exactly ±0.0 (skipped here, or an absent table
+    /// column, which [`crate::derivatives::Table::eval`] gives as +0.0) would
+    /// add ±0.0·x = ±0.0 with x finite (a shape integral), and a sum that
+    /// starts at +0.0 never becomes −0.0, so adding ±0.0 changes nothing;
+    /// a table's present column is (1 − t)·y[i] + t·y[i+1] with the same i, t
+    /// and expression as `Table::eval_reduced_velocity`; the coefficient is
+    /// `per_length`'s product (`coefficients` tests both).
+    fn diagonal_half(
+        &self,
+        k: f64,
+        i: usize,
+        which: &[usize; 9],
+        scales: fn(f64, f64) -> [f64; 9],
+    ) -> f64 {
+        let mut q = 0.0;
+        for g in &self.groups {
+            let kg = k * g.width / self.b;
+            let scale = scales(kg, g.width);
+            let x = &g.integrals.diagonal()[i];
+            match &self.sets[g.set] {
+                Source::Table(t) => {
+                    let (r, w) = t.locate(2.0 * std::f64::consts::PI / kg);
+                    for e in 0..9 {
+                        if let Some(y) = &t.columns[which[e]] {
+                            let c = scale[e] * ((1.0 - w) * y[r] + w * y[r + 1]);
+                            if c != 0.0 {
+                                q += c * x[e];
+                            }
+                        }
+                    }
+                }
+                source => {
+                    let d = source.eval(kg).values.0;
+                    for e in 0..9 {
+                        let c = scale[e] * d[which[e]];
+                        if c != 0.0 {
+                            q += c * x[e];
+                        }
+                    }
+                }
+            }
+        }
+        q
+    }
+
     pub fn aero(&self, k: f64) -> AeroMatrices {
         let mut out = AeroMatrices::zeros(self.m());
         self.aero_into(k, &mut out);
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::derivatives::{QuasiSteady, Table};
+
+    fn mode(i: usize) -> ModeProps {
+        ModeProps {
+            name: format!("m{i}"),
+            frequency_hz: 0.1 + 0.05 * i as f64,
+            damping_ratio: 0.005,
+            generalized_mass: 1.0e6,
+        }
+    }
+
+    /// A table with every third column absent and one present column of
+    /// zeros (reduced velocities 1..12, so K = 2π/vr also extrapolates).
+    fn table(seed: f64) -> Source {
+        let vr: Vec<f64> = (1..=12).map(f64::from).collect();
+        let columns = std::array::from_fn(|d| match d % 3 {
+            0 => None,
+            1 if d == 4 => Some(vec![0.0; vr.len()]),
+            _ => Some(
+                vr.iter()
+                    .map(|v| (seed * v + d as f64).sin() * (1.0 + 0.3 * v))
+                    .collect(),
+            ),
+        });
+        Source::Table(Box::new(Table::new(vr, columns)))
+    }
+
+    /// `m` modes sampled at 40 points per group: `mixed` gives every mode all
+    /// three components (a frame), otherwise mode i moves only in i mod 3.
+    fn system(m: usize, mixed: bool) -> FlutterSystem {
+        let sets = vec![
+            table(0.37),
+            Source::Theodorsen,
+            Source::QuasiSteady(QuasiSteady {
+                cl: 0.1,
+                cd: 0.8,
+                cm: 0.02,
+                dcl_dalpha: 4.5,
+                dcd_dalpha: 0.0,
+                dcm_dalpha: 1.1,
+                rotation_lag: 0.25,
+            }),
+            table(1.9),
+        ];
+        let widths = [31.0, 12.5, 4.0, 31.0];
+        let groups = (0..sets.len())
+            .map(|g| {
+                let mut integrals = ShapeIntegrals::zeros(m);
+                for p in 0..40 {
+                    let x = p as f64 / 39.0 + g as f64;
+                    let shape: Vec<[f64; 3]> = (0..m)
+                        .map(|i| {
+                            std::array::from_fn(|a| {
+                                if mixed || a == i % 3 {
+                                    ((i + 1) as f64 * x + a as f64).sin()
+                                } else {
+                                    0.0
+                                }
+                            })
+                        })
+                        .collect();
+                    integrals.add_point(0.5 + (p % 3) as f64 * 0.25, &shape);
+                }
+                AeroGroup {
+                    set: g,
+                    width: widths[g],
+                    integrals,
+                }
+            })
+            .collect();
+        FlutterSystem {
+            b: 31.0,
+            rho: 1.225,
+            modes: (0..m).map(mode).collect(),
+            set_names: (0..sets.len()).map(|s| format!("s{s}")).collect(),
+            sets,
+            groups,
+        }
+    }
+
+    fn systems() -> Vec<FlutterSystem> {
+        let mut out = vec![
+            system(1, false),
+            system(5, false),
+            system(7, true),
+            system(3, true),
+        ];
+        // one group only, and the groups one at a time
+        for g in 0..4 {
+            let mut s = system(4, g % 2 == 0);
+            s.groups = vec![s.groups[g].clone()];
+            out.push(s);
+        }
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        for dir in ["examples", "tests/data/validation"] {
+            for entry in std::fs::read_dir(root.join(dir)).unwrap() {
+                let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+                let case = crate::case::parse_case_text(&text).unwrap();
+                out.push(case.system(&case.structure, None));
+            }
+        }
+        out
+    }
+
+    const KS: [f64; 7] = [0.01, 0.08, 0.3, 0.61, 1.0, 2.5, 9.0];
+
+    #[test]
+    fn halves_equal_the_pair_bit_for_bit() {
+        for sys in systems() {
+            for i in 0..sys.m() {
+                for k in KS {
+                    let (qs, qd) = sys.aero_diagonal(k, i);
+                    assert_eq!(sys.aero_diagonal_stiffness(k, i).to_bits(), qs.to_bits());
+                    assert_eq!(sys.aero_diagonal_damping(k, i).to_bits(), qd.to_bits());
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn diagonal_equals_the_full_matrices_bit_for_bit() {
+        for sys in systems() {
+            let m = sys.m();
+            for k in KS {
+                let full = sys.aero(k);
+                for i in 0..m {
+                    let (qs, qd) = sys.aero_diagonal(k, i);
+                    assert_eq!(qs.to_bits(), full.qs[i * m + i].to_bits());
+                    assert_eq!(qd.to_bits(), full.qd[i * m + i].to_bits());
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn diagonal_follows_points_added_after_first_use() {
+        let mut sys = system(3, true);
+        let before = sys.aero_diagonal_stiffness(0.3, 1);
+        sys.groups[0]
+            .integrals
+            .add_point(2.0, &[[1.0, 0.5, 0.2]; 3]);
+        let after = sys.aero_diagonal_stiffness(0.3, 1);
+        assert_ne!(before, after);
+        assert_eq!(after.to_bits(), sys.aero(0.3).qs[4].to_bits());
     }
 }

@@ -46,7 +46,7 @@ pub fn frequency(sys: &FlutterSystem, mode: usize, u: f64, start: f64) -> Option
     let md = &sys.modes[mode];
     let q = 0.5 * sys.rho * u * u;
     let phi = |w: f64| -> Option<f64> {
-        let qs = sys.aero_diagonal(sys.b * w / u, mode).0;
+        let qs = sys.aero_diagonal_stiffness(sys.b * w / u, mode);
         let w2 = (md.kg() - q * qs) / md.generalized_mass;
         (w2 > 0.0).then(|| w2.sqrt())
     };
@@ -93,7 +93,7 @@ fn secant_fixed_point(phi: &impl Fn(f64) -> Option<f64>, start: f64) -> Option<f
 /// Net modal damping Dg − ½ρU·Agd_ii(K) at speed u and frequency ω.
 fn net_damping(sys: &FlutterSystem, mode: usize, u: f64, w: f64) -> f64 {
     let k = sys.b * w / u;
-    sys.modes[mode].dg() - 0.5 * sys.rho * u * sys.aero_diagonal(k, mode).1
+    sys.modes[mode].dg() - 0.5 * sys.rho * u * sys.aero_diagonal_damping(k, mode)
 }
 
 /// The criterion for `mode` over `speeds` (m/s, increasing), the crossing

@@ -57,7 +57,7 @@ pub struct FlutterPoint {
 /// Dg − ½ρU·Agd_cc(K) ≤ 0; otherwise the instability comes from coupling.
 pub fn classify(sys: &FlutterSystem, mode: usize, u: f64, k: f64) -> Kind {
     let mechanical = sys.modes[mode].dg();
-    let aerodynamic = 0.5 * sys.rho * u * sys.aero_diagonal(k, mode).1;
+    let aerodynamic = 0.5 * sys.rho * u * sys.aero_diagonal_damping(k, mode);
     let own = mechanical - aerodynamic;
     // rounding allowance: an uncoupled mode sits at own = 0 to round-off
     if own <= 1e-6 * mechanical.abs().max(aerodynamic.abs()) {
