@@ -507,14 +507,8 @@ mod tests {
             s.groups = vec![s.groups[g].clone()];
             out.push(s);
         }
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-        for dir in ["examples", "tests/data/validation"] {
-            for entry in std::fs::read_dir(root.join(dir)).unwrap() {
-                let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
-                let case = crate::case::parse_case_text(&text).unwrap();
-                out.push(case.system(&case.structure, None));
-            }
-        }
+        // (the cases of examples/ are left to scripts/compare-to-saved.sh:
+        // reading them here would make `aero` import `case`, tests/module_cycles.rs)
         out
     }
 
