@@ -32,7 +32,7 @@ impl SetNames<'_> {
             );
             return None;
         };
-        let found = self.names.iter().position(|n| n == name);
+        let found = self.find(v);
         if found.is_none() {
             p.push(
                 ErrorCode::UnknownReference,

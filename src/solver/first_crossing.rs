@@ -86,16 +86,24 @@ impl<'a> StopAtCrossing<'a> {
         }
     }
 
-    /// Whether the roots kept so far settle the outcome.
-    /// Whether the sweep has stopped by speed `u` (checked once per speed).
-    fn stop_at(&mut self, u: f64) -> bool {
+    /// `solve` by the inner solver, or no root once the sweep has stopped
+    /// (checked once per speed).
+    fn unless_stopped(
+        &mut self,
+        u: f64,
+        solve: impl FnOnce(&mut dyn PointSolver) -> Result<Complex64, PointFailure>,
+    ) -> Result<Complex64, PointFailure> {
         if u != self.speed {
             self.speed = u;
             self.stopped = self.stopped || self.settled();
         }
-        self.stopped
+        if self.stopped {
+            return Err(PointFailure::NoConvergence { iterations: 0 });
+        }
+        solve(&mut *self.inner)
     }
 
+    /// Whether the roots kept so far settle the outcome.
     fn settled(&self) -> bool {
         if self.modes.iter().any(|t| t.first.is_some_and(|d| d >= 0.0)) {
             return true;
@@ -123,10 +131,7 @@ impl PointSolver for StopAtCrossing<'_> {
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
-        if self.stop_at(u) {
-            return Err(PointFailure::NoConvergence { iterations: 0 });
-        }
-        self.inner.solve(sys, u, mode, p1, p2)
+        self.unless_stopped(u, |inner| inner.solve(sys, u, mode, p1, p2))
     }
 
     fn solve_precise(
@@ -137,10 +142,7 @@ impl PointSolver for StopAtCrossing<'_> {
         p1: Complex64,
         p2: Complex64,
     ) -> Result<Complex64, PointFailure> {
-        if self.stop_at(u) {
-            return Err(PointFailure::NoConvergence { iterations: 0 });
-        }
-        self.inner.solve_precise(sys, u, mode, p1, p2)
+        self.unless_stopped(u, |inner| inner.solve_precise(sys, u, mode, p1, p2))
     }
 
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
