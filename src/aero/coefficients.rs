@@ -21,20 +21,20 @@ pub const H: usize = 0;
 pub const P: usize = 1;
 pub const A: usize = 2;
 
-/// (Cs, Cd) per unit length at reduced frequency `k` for deck width `b`.
+/// (Cs, Cd) per unit length at reduced frequency `k` for deck width `b`:
+/// entry (a, b) is scale[3a + b]·derivative[3a + b] of
+/// [`stiffness_scales`]/[`STIFFNESS_DERIVATIVES`] and
+/// [`damping_scales`]/[`DAMPING_DERIVATIVES`] (the matrices of the module
+/// comment).
 pub fn per_length(v: &Values, k: f64, b: f64) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
     let d = &v.0;
-    let (k2, b2, b3) = (k * k, b * b, b * b * b);
-    let cs = [
-        [k2 * d[3], k2 * d[5], k2 * b * d[2]],
-        [k2 * d[11], k2 * d[9], k2 * b * d[8]],
-        [k2 * b * d[15], k2 * b * d[17], k2 * b2 * d[14]],
-    ];
-    let cd = [
-        [k * b * d[0], k * b * d[4], k * b2 * d[1]],
-        [k * b * d[10], k * b * d[6], k * b2 * d[7]],
-        [k * b2 * d[12], k * b2 * d[16], k * b3 * d[13]],
-    ];
+    let (ss, sd) = (stiffness_scales(k, b), damping_scales(k, b));
+    let cs = std::array::from_fn(|r| {
+        std::array::from_fn(|c| ss[3 * r + c] * d[STIFFNESS_DERIVATIVES[3 * r + c]])
+    });
+    let cd = std::array::from_fn(|r| {
+        std::array::from_fn(|c| sd[3 * r + c] * d[DAMPING_DERIVATIVES[3 * r + c]])
+    });
     (cs, cd)
 }
 
@@ -65,6 +65,23 @@ pub fn damping_scales(k: f64, b: f64) -> [f64; 9] {
 mod tests {
     use super::*;
 
+    /// The matrices of the module comment written out, entry by entry, as
+    /// `per_length` computed them before it was built from the scales.
+    fn written_out(d: &[f64; 18], k: f64, b: f64) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
+        let (k2, b2, b3) = (k * k, b * b, b * b * b);
+        let cs = [
+            [k2 * d[3], k2 * d[5], k2 * b * d[2]],
+            [k2 * d[11], k2 * d[9], k2 * b * d[8]],
+            [k2 * b * d[15], k2 * b * d[17], k2 * b2 * d[14]],
+        ];
+        let cd = [
+            [k * b * d[0], k * b * d[4], k * b2 * d[1]],
+            [k * b * d[10], k * b * d[6], k * b2 * d[7]],
+            [k * b2 * d[12], k * b2 * d[16], k * b3 * d[13]],
+        ];
+        (cs, cd)
+    }
+
     #[test]
     fn scales_times_derivatives_are_per_length_bit_for_bit() {
         let mut v = Values::default();
@@ -73,12 +90,15 @@ mod tests {
         }
         for (k, b) in [(0.013, 31.0), (0.7, 1.0), (2.9, 0.37), (1.0 / 3.0, 12.7)] {
             let (cs, cd) = per_length(&v, k, b);
+            let (ws, wd) = written_out(&v.0, k, b);
             let (ss, sd) = (stiffness_scales(k, b), damping_scales(k, b));
             for e in 0..9 {
                 let s = ss[e] * v.0[STIFFNESS_DERIVATIVES[e]];
                 let d = sd[e] * v.0[DAMPING_DERIVATIVES[e]];
                 assert_eq!(s.to_bits(), cs[e / 3][e % 3].to_bits());
                 assert_eq!(d.to_bits(), cd[e / 3][e % 3].to_bits());
+                assert_eq!(ws[e / 3][e % 3].to_bits(), cs[e / 3][e % 3].to_bits());
+                assert_eq!(wd[e / 3][e % 3].to_bits(), cd[e / 3][e % 3].to_bits());
             }
         }
     }

@@ -363,9 +363,8 @@ impl FlutterSystem {
     /// column, which [`crate::derivatives::Table::eval`] gives as +0.0) would
     /// add ±0.0·x = ±0.0 with x finite (a shape integral), and a sum that
     /// starts at +0.0 never becomes −0.0, so adding ±0.0 changes nothing;
-    /// a table's present column is (1 − t)·y[i] + t·y[i+1] with the same i, t
-    /// and expression as `Table::eval_reduced_velocity`; the coefficient is
-    /// `per_length`'s product (`coefficients` tests both).
+    /// the derivatives are [`Source::eval`]'s ([`Source::eval_columns`]) and
+    /// the coefficient is `per_length`'s product.
     fn diagonal_half(
         &self,
         k: f64,
@@ -378,26 +377,11 @@ impl FlutterSystem {
             let kg = k * g.width / self.b;
             let scale = scales(kg, g.width);
             let x = &g.integrals.diagonal()[i];
-            match &self.sets[g.set] {
-                Source::Table(t) => {
-                    let (r, w) = t.locate(2.0 * std::f64::consts::PI / kg);
-                    for e in 0..9 {
-                        if let Some(y) = &t.columns[which[e]] {
-                            let c = scale[e] * ((1.0 - w) * y[r] + w * y[r + 1]);
-                            if c != 0.0 {
-                                q += c * x[e];
-                            }
-                        }
-                    }
-                }
-                source => {
-                    let d = source.eval(kg).values.0;
-                    for e in 0..9 {
-                        let c = scale[e] * d[which[e]];
-                        if c != 0.0 {
-                            q += c * x[e];
-                        }
-                    }
+            let d = self.sets[g.set].eval_columns(kg, which);
+            for e in 0..9 {
+                let c = scale[e] * d[e];
+                if c != 0.0 {
+                    q += c * x[e];
                 }
             }
         }

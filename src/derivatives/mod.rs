@@ -47,6 +47,18 @@ impl Source {
         }
     }
 
+    /// The derivatives `which` (storage order of `NAMES`) of [`Self::eval`]
+    /// at K, bit for bit; a table interpolates only those columns.
+    pub fn eval_columns<const N: usize>(&self, k: f64, which: &[usize; N]) -> [f64; N] {
+        match self {
+            Source::Table(t) => t.eval_columns(2.0 * std::f64::consts::PI / k, which),
+            _ => {
+                let d = self.eval(k).values.0;
+                which.map(|c| d[c])
+            }
+        }
+    }
+
     /// [`Self::eval`] at reduced velocity U/(NB) = 2π/K (K = Bω/U; Namini
     /// et al. 1992, step 7): a table is read at exactly `vr`, so its
     /// tabulated points come back exactly.

@@ -73,11 +73,10 @@ impl Table {
     #[inline]
     pub fn eval_reduced_velocity(&self, vr: f64) -> Evaluated {
         let (i, t) = self.locate(vr);
-        // an absent column gives (1 − t)·0 + t·0 = +0.0, as if skipped
         let (y0, y1) = (&self.rows[i], &self.rows[i + 1]);
         let mut values = [0.0; 18];
-        for ((out, a), b) in values.iter_mut().zip(y0).zip(y1) {
-            *out = (1.0 - t) * a + t * b;
+        for ((out, &a), &b) in values.iter_mut().zip(y0).zip(y1) {
+            *out = lerp(t, a, b);
         }
         let (lo, hi) = self.range();
         Evaluated {
@@ -85,4 +84,20 @@ impl Table {
             extrapolated: vr < lo || vr > hi,
         }
     }
+
+    /// The derivatives `which` (storage order of `NAMES`) at reduced
+    /// velocity `vr`: [`Self::eval_reduced_velocity`]'s values of those
+    /// columns, bit for bit, without interpolating the others.
+    pub fn eval_columns<const N: usize>(&self, vr: f64, which: &[usize; N]) -> [f64; N] {
+        let (i, t) = self.locate(vr);
+        let (y0, y1) = (&self.rows[i], &self.rows[i + 1]);
+        which.map(|c| lerp(t, y0[c], y1[c]))
+    }
+}
+
+/// (1 − t)·a + t·b, the linear inter- and extrapolation of every table
+/// value. An absent column (a = b = 0) gives +0.0, as if skipped.
+#[inline(always)]
+fn lerp(t: f64, a: f64, b: f64) -> f64 {
+    (1.0 - t) * a + t * b
 }
