@@ -30,9 +30,11 @@
 //! document's types) → [`analysis`] (solve, findings, warnings, assemble) →
 //! [`export`] (CSV) and [`api`] (the JSON-level API; [`api::text`] its
 //! JSON-text form that the WebAssembly binding calls). [`io`] reads pasted
-//! text (derivative tables, mode shapes). Two leaves under everything:
-//! [`lanes`] (two f64 lanes, SSE2/simd128, for the determinant's hot loops)
-//! and [`sort`] (one stable sort for every list, for the .wasm's size).
+//! text (derivative tables, mode shapes). Leaves under everything:
+//! [`lanes`] (two f64 lanes, SSE2/simd128, for the determinant's hot loops),
+//! [`sort`] (one stable sort for every list, for the .wasm's size) and
+//! [`finite_value`] (a typed result as JSON, refusing a non-finite number
+//! with its JSON pointer, over [`error`]).
 
 pub mod aero;
 pub mod analysis;
@@ -42,6 +44,7 @@ pub mod criterion;
 pub mod derivatives;
 pub mod error;
 pub mod export;
+pub mod finite_value;
 pub mod io;
 pub mod lanes;
 pub mod mechanism;

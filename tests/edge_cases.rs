@@ -19,7 +19,7 @@ use serde_json::{json, Value};
 fn analyse(v: &Value) -> Analysis {
     let c = parse_case(v).unwrap_or_else(|e| panic!("{e}"));
     let a = pkflutter::analyze_case(&c).unwrap_or_else(|e| panic!("{e}"));
-    assert_finite(&a.to_json(), "");
+    assert_finite(&a);
     a
 }
 
@@ -33,17 +33,11 @@ fn codes(a: &Analysis) -> Vec<&'static str> {
 
 /// Every number in the result is finite (serde_json would print NaN as null,
 /// so the raw curves are checked by `analyze_case` itself; here the JSON).
-fn assert_finite(v: &Value, path: &str) {
-    match v {
-        Value::Number(n) => assert!(n.as_f64().unwrap().is_finite(), "{path}: {n}"),
-        Value::Array(a) => a
-            .iter()
-            .enumerate()
-            .for_each(|(i, x)| assert_finite(x, &format!("{path}/{i}"))),
-        Value::Object(o) => o
-            .iter()
-            .for_each(|(k, x)| assert_finite(x, &format!("{path}/{k}"))),
-        _ => {}
+/// Every number of the result is finite, checked on the typed result
+/// (`to_json` would have written a non-finite one as null).
+fn assert_finite(a: &Analysis) {
+    if let Err(e) = pkflutter::finite_value::to_finite_value(a) {
+        panic!("{e}");
     }
 }
 
@@ -57,6 +51,47 @@ fn both_methods(v: &Value) -> [(&'static str, Value); 2] {
     let mut b = v.clone();
     b["method"] = json!("eigen");
     [("pkf", a), ("eigen", b)]
+}
+
+// ---- the result's last line of defence: non-finite numbers ----------------
+
+/// A non-finite number anywhere in a result is an error at its JSON pointer,
+/// even where `serde_json::to_value` (and so any walk over `to_json`) sees
+/// only a `null`. The analysis checks every result this way
+/// (`assemble::check_finite` is `finite_document(result, "")`).
+#[test]
+fn a_non_finite_number_in_a_result_is_reported_at_its_pointer() {
+    use pkflutter::finite_value::finite_document;
+    let a = analyse(&flat_plate());
+    assert!(finite_document(&a, "").is_ok());
+    type Poison = fn(&mut Analysis, f64);
+    let places: [(&str, Poison); 4] = [
+        ("/modes/1/curve/delta/5", |a, x| {
+            a.main.modes[1].curve.delta[5] = x
+        }),
+        ("/flutter/frequency_hz", |a, x| {
+            a.main.flutter.as_mut().unwrap().frequency_hz = x
+        }),
+        ("/flutter/participation/0/phase_deg", |a, x| {
+            a.main.flutter.as_mut().unwrap().mechanism.participation[0].phase_deg = x
+        }),
+        ("/wind_m_s/2", |a, x| a.wind_m_s[2] = x),
+    ];
+    for (pointer, poison) in places {
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut b = a.clone();
+            poison(&mut b, x);
+            assert_eq!(
+                b.to_json().pointer(pointer),
+                Some(&Value::Null),
+                "{pointer}"
+            );
+            let e = finite_document(&b, "").unwrap_err();
+            assert_eq!(e.problems.len(), 1);
+            assert_eq!(e.problems[0].path, pointer);
+            assert_eq!(e.problems[0].code.as_str(), "no_convergence");
+        }
+    }
 }
 
 // ---- no flutter / unstable at the start ----------------------------------
@@ -472,7 +507,7 @@ fn a_sweep_where_nothing_converges_does_not_claim_stability() {
         "{}",
         nf[0].message
     );
-    assert_finite(&a.to_json(), "");
+    assert_finite(&a);
 }
 
 // ---- outside the table -----------------------------------------------------------

@@ -27,7 +27,11 @@ fn every_example_runs_without_error() {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "json") {
             let rel = format!("examples/{}", p.file_name().unwrap().to_string_lossy());
-            run(&case(&rel));
+            let a = run(&case(&rel));
+            // the checked document is serde_json's own, node for node
+            let checked = pkflutter::finite_value::to_finite_value(&a)
+                .unwrap_or_else(|e| panic!("{rel}: {e}"));
+            assert_eq!(checked, a.to_json(), "{rel}");
             n += 1;
         }
     }

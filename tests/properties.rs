@@ -149,27 +149,12 @@ fn check_analysis(a: &Analysis) -> Result<(), TestCaseError> {
             finite(u, "warning speed")?;
         }
     }
-    check_json(&a.to_json(), "")
-}
-
-fn check_json(v: &Value, path: &str) -> Result<(), TestCaseError> {
-    match v {
-        Value::Number(n) => {
-            prop_assert!(n.as_f64().is_some_and(f64::is_finite), "{path}: {n}");
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                check_json(x, &format!("{path}/{i}"))?;
-            }
-        }
-        Value::Object(o) => {
-            for (k, x) in o {
-                check_json(x, &format!("{path}/{k}"))?;
-            }
-        }
-        _ => {}
+    // on the typed result: to_json's serde_json::to_value would have
+    // written a non-finite number as null, where no walk can find it
+    match pkflutter::finite_value::to_finite_value(a) {
+        Ok(_) => Ok(()),
+        Err(e) => Err(TestCaseError::fail(format!("{e}"))),
     }
-    Ok(())
 }
 
 /// Work of a run in point solves (speeds × modes over every structure).

@@ -6,7 +6,8 @@
 use super::solve::{Solved, StructureJob};
 use crate::case::{Case, Incidence};
 use crate::criterion::scanlan::Outcome;
-use crate::error::{join, Error, ErrorCode};
+use crate::error::Error;
+use crate::finite_value::finite_document;
 use crate::result::*;
 use crate::solver::flutter::{self, Onset};
 use serde_json::Value;
@@ -142,57 +143,9 @@ pub fn analysis(
 }
 
 /// Last line of defence: a result never carries NaN or infinity. Returns the
-/// result document.
+/// result document, or an error at the JSON pointer of the first non-finite
+/// number ([`finite_document`]: checked on the typed result, since
+/// `serde_json::to_value` would have written it as `null`).
 pub fn check_finite(a: &Analysis) -> Result<Value, Error> {
-    /// Whether some number is not finite; cheap (no path strings), so that
-    /// the path is only built, by `walk`, when there is one to report.
-    fn any_bad(v: &Value) -> bool {
-        match v {
-            Value::Number(n) => !n.as_f64().is_some_and(f64::is_finite),
-            Value::Array(a) => a.iter().any(any_bad),
-            Value::Object(o) => o.values().any(any_bad),
-            _ => false,
-        }
-    }
-    fn walk(v: &Value, path: &str) -> Option<String> {
-        match v {
-            Value::Null => None,
-            Value::Number(n) if n.as_f64().is_some_and(f64::is_finite) => None,
-            Value::Number(_) => Some(path.to_string()),
-            Value::Array(a) => a
-                .iter()
-                .enumerate()
-                .find_map(|(i, x)| walk(x, &join(path, i))),
-            Value::Object(o) => o.iter().find_map(|(k, x)| walk(x, &join(path, k))),
-            _ => None,
-        }
-    }
-    // serde_json turns non-finite floats into null, so check the raw curves too
-    let bad = a.main.modes.iter().any(|m| {
-        let c = &m.curve;
-        c.delta
-            .iter()
-            .chain(&c.frequency_hz)
-            .chain(&c.damping_ratio)
-            .any(|x| !x.is_finite())
-    });
-    let json = a.to_json();
-    let found = if any_bad(&json) {
-        walk(&json, "")
-    } else {
-        None
-    };
-    match found {
-        Some(path) => Err(Error::one(
-            ErrorCode::NoConvergence,
-            path,
-            "the computation produced a non-finite number; please report this case",
-        )),
-        None if bad => Err(Error::one(
-            ErrorCode::NoConvergence,
-            "/modes",
-            "the computation produced a non-finite number; please report this case",
-        )),
-        None => Ok(json),
-    }
+    finite_document(a, "")
 }

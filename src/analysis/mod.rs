@@ -104,7 +104,7 @@ pub fn sensitivity_of_case(
     if let Value::Object(o) = &mut doc {
         o.insert(
             "sensitivity".into(),
-            serde_json::to_value(&s).expect("finite numbers and strings"),
+            crate::finite_value::finite_document(&s, "/sensitivity")?,
         );
     }
     Ok((doc, s))

@@ -40,7 +40,7 @@ pub fn uncertainty_summary(case: &Value, samples: &Value) -> Result<Value, Error
     let spec = monte_carlo::spec_of(&c)?;
     let list = read_samples(samples, spec.samples)?;
     let s = uncertainty::summarize(&c, &list)?;
-    Ok(serde_json::to_value(s).expect("a summary holds finite numbers"))
+    crate::finite_value::finite_document(&s, "")
 }
 
 fn sample_json(s: &FirstCrossing) -> Value {
