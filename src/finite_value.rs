@@ -71,7 +71,18 @@ impl ser::Error for NotFinite {
 
 /// `value` as serde_json's `Value`, or where its first non-finite number is.
 pub fn to_finite_value<T: Serialize + ?Sized>(value: &T) -> Result<Value, NotFinite> {
-    value.serialize(Finite)
+    value.serialize(Finite { strict: true })
+}
+
+/// `value` as `serde_json::to_value` gives it: a non-finite number as
+/// `null`. For documents already checked by [`to_finite_value`] (so that
+/// the result types are serialized by one serializer only: a second one
+/// would double their serialization code in the .wasm, +11 KB gzip,
+/// measured); `null` for a value serde_json's value serializer refuses.
+pub fn to_value_lenient<T: Serialize + ?Sized>(value: &T) -> Value {
+    value
+        .serialize(Finite { strict: false })
+        .unwrap_or(Value::Null)
 }
 
 /// [`to_finite_value`] with the crate's error: a non-finite number is
@@ -100,19 +111,28 @@ fn plain<T: Serialize>(v: T) -> Result<Value, NotFinite> {
         .map_err(|e| NotFinite::Other(e.to_string()))
 }
 
-fn float(x: f64) -> Result<Value, NotFinite> {
-    if x.is_finite() {
-        plain(x)
-    } else {
-        Err(NotFinite::Number { tokens: Vec::new() })
+/// The serializer: a `Value`, checking every float (`strict`), or writing
+/// a non-finite one as `null` as serde_json does.
+#[derive(Clone, Copy)]
+struct Finite {
+    strict: bool,
+}
+
+impl Finite {
+    fn float(self, x: f64) -> Result<Value, NotFinite> {
+        if x.is_finite() {
+            plain(x)
+        } else if self.strict {
+            Err(NotFinite::Number { tokens: Vec::new() })
+        } else {
+            Ok(Value::Null)
+        }
     }
 }
 
-/// The serializer: a `Value`, checking every float.
-struct Finite;
-
 /// The elements of a sequence, tuple or tuple variant.
 struct Seq {
+    ser: Finite,
     items: Vec<Value>,
     /// The variant's name, for a tuple variant (`{"Name": [...]}`).
     variant: Option<&'static str>,
@@ -120,6 +140,7 @@ struct Seq {
 
 /// The entries of a map, struct or struct variant.
 struct Obj {
+    ser: Finite,
     map: Map<String, Value>,
     /// The key waiting for its value (`serialize_key`).
     key: Option<String>,
@@ -148,7 +169,7 @@ fn in_variant(e: NotFinite, variant: Option<&'static str>) -> NotFinite {
 impl Seq {
     fn push<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
         let i = self.items.len();
-        let v = v.serialize(Finite);
+        let v = v.serialize(self.ser);
         self.items
             .push(v.map_err(|e| in_variant(e.under(i), self.variant))?);
         Ok(())
@@ -159,15 +180,16 @@ impl Seq {
 }
 
 impl Obj {
-    fn new(variant: Option<&'static str>) -> Self {
+    fn new(ser: Finite, variant: Option<&'static str>) -> Self {
         Obj {
+            ser,
             map: Map::new(),
             key: None,
             variant,
         }
     }
     fn insert<T: Serialize + ?Sized>(&mut self, key: String, v: &T) -> Result<(), NotFinite> {
-        let v = v.serialize(Finite);
+        let v = v.serialize(self.ser);
         let v = v.map_err(|e| in_variant(e.under(&key), self.variant))?;
         self.map.insert(key, v);
         Ok(())
@@ -179,8 +201,8 @@ impl Obj {
 
 /// A map key as serde_json writes it: a string, or a number or bool as
 /// its text.
-fn key_text<T: Serialize + ?Sized>(key: &T) -> Result<String, NotFinite> {
-    match key.serialize(Finite)? {
+fn key_text<T: Serialize + ?Sized>(ser: Finite, key: &T) -> Result<String, NotFinite> {
+    match key.serialize(ser)? {
         Value::String(s) => Ok(s),
         v @ (Value::Number(_) | Value::Bool(_)) => Ok(v.to_string()),
         _ => Err(NotFinite::Other("key must be a string".into())),
@@ -215,11 +237,11 @@ impl ser::Serializer for Finite {
         if v.is_finite() {
             plain(v)
         } else {
-            float(f64::NAN)
+            self.float(f64::NAN)
         }
     }
     fn serialize_f64(self, v: f64) -> Result<Value, NotFinite> {
-        float(v)
+        self.float(v)
     }
     fn serialize_none(self) -> Result<Value, NotFinite> {
         Ok(Value::Null)
@@ -255,12 +277,13 @@ impl ser::Serializer for Finite {
         variant: &'static str,
         v: &T,
     ) -> Result<Value, NotFinite> {
-        let mut o = Obj::new(None);
+        let mut o = Obj::new(self, None);
         o.insert(variant.to_string(), v)?;
         o.done()
     }
     fn serialize_seq(self, len: Option<usize>) -> Result<Seq, NotFinite> {
         Ok(Seq {
+            ser: self,
             items: Vec::with_capacity(len.unwrap_or(0)),
             variant: None,
         })
@@ -279,15 +302,16 @@ impl ser::Serializer for Finite {
         len: usize,
     ) -> Result<Seq, NotFinite> {
         Ok(Seq {
+            ser: self,
             items: Vec::with_capacity(len),
             variant: Some(variant),
         })
     }
     fn serialize_map(self, _: Option<usize>) -> Result<Obj, NotFinite> {
-        Ok(Obj::new(None))
+        Ok(Obj::new(self, None))
     }
     fn serialize_struct(self, _: &'static str, _: usize) -> Result<Obj, NotFinite> {
-        Ok(Obj::new(None))
+        Ok(Obj::new(self, None))
     }
     fn serialize_struct_variant(
         self,
@@ -296,7 +320,7 @@ impl ser::Serializer for Finite {
         variant: &'static str,
         _: usize,
     ) -> Result<Obj, NotFinite> {
-        Ok(Obj::new(Some(variant)))
+        Ok(Obj::new(self, Some(variant)))
     }
 }
 
@@ -325,7 +349,7 @@ impl ser::SerializeMap for Obj {
     type Ok = Value;
     type Error = NotFinite;
     fn serialize_key<T: Serialize + ?Sized>(&mut self, key: &T) -> Result<(), NotFinite> {
-        self.key = Some(key_text(key)?);
+        self.key = Some(key_text(self.ser, key)?);
         Ok(())
     }
     fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
@@ -449,6 +473,14 @@ mod tests {
         assert_eq!(e.pointer().as_deref(), Some(""));
         let e = to_finite_value(&BTreeMap::from([(3u8, f32::NAN)])).unwrap_err();
         assert_eq!(e.pointer().as_deref(), Some("/3"));
+    }
+
+    #[test]
+    fn the_lenient_form_is_serde_json_to_value_nan_as_null() {
+        for x in [0.5, f64::NAN, f64::NEG_INFINITY] {
+            let d = doc(x);
+            assert_eq!(to_value_lenient(&d), serde_json::to_value(&d).unwrap());
+        }
     }
 
     #[test]

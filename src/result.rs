@@ -151,7 +151,10 @@ pub struct Analysis {
 }
 
 impl Analysis {
+    /// The result document, as `serde_json::to_value` gives it (a
+    /// non-finite number as `null`: the analysis has refused those already,
+    /// [`crate::finite_value::to_finite_value`]).
     pub fn to_json(&self) -> serde_json::Value {
-        serde_json::to_value(self).expect("result holds only finite numbers and strings")
+        crate::finite_value::to_value_lenient(self)
     }
 }
