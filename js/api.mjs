@@ -7,12 +7,14 @@
 //                js/build.mjs generates from this file: never edit api.cjs)
 //   js/worker*.mjs, js/pool*.mjs  the worker pool (prepareCall/finishCall)
 //
-// The raw exports take JSON text and return JSON text (the CSV exports: CSV
+// The raw exports take JSON text as UTF-8 bytes (a Uint8Array per argument,
+// undefined for an absent one) and return JSON text (the CSV exports: CSV
 // text); on failure they throw a *string*, the JSON array of problems. This
 // layer serialises JS arguments strictly (toJsonText: NaN, undefined in
 // arrays, Maps, class instances, cycles, ... are refused with the JSON
-// pointer of the value), parses the answers, and turns thrown problems into
-// PkflutterErrors.
+// pointer of the value), encodes the texts where the export is called
+// (callExport, for every caller of the raw glue), parses the answers, and
+// turns thrown problems into PkflutterErrors.
 //
 // Keep this file free of imports and of anything environment-specific: it
 // runs in browsers, workers and Node, as ESM and (as api.cjs) as CommonJS.
@@ -572,13 +574,38 @@ export function finishCall(name, out) {
   return FUNCTIONS[name].out === JSON_OUT ? JSON.parse(out) : out;
 }
 
+/** The UTF-8 encoder of callExport (TextEncoder writes U+FFFD for a lone
+ * surrogate, as wasm-bindgen's own string glue did). */
+const UTF8 = new TextEncoder();
+
+/**
+ * Call raw export `exportName` of the glue `raw` with `texts` (as prepareCall
+ * gives them), each text as its UTF-8 bytes: the only place that hands texts
+ * to the raw exports (callRaw here, the pool's workers in js/pool-serve.mjs).
+ * Bytes because wasm-bindgen's glue copies a string into the module's memory
+ * one character at a time in JS, and a Uint8Array in one memcpy
+ * (BENCHMARKS.md, "the case text as bytes").
+ * @param {Record<string, Function>} raw
+ * @param {string} exportName
+ * @param {Array<string | undefined>} texts
+ * @returns {string}
+ */
+export function callExport(raw, exportName, texts) {
+  const bytes = new Array(texts.length);
+  for (let i = 0; i < texts.length; i++) {
+    const t = texts[i];
+    bytes[i] = t === undefined ? undefined : UTF8.encode(t);
+  }
+  return raw[exportName](...bytes);
+}
+
 /** Call `name` on the raw glue `raw` (prepareCall, the export, finishCall). */
 export function callRaw(raw, name, args, notLoaded) {
   const p = prepareCall(name, args);
   if ("result" in p) return p.result;
   let out;
   try {
-    out = raw[p.raw](...p.texts);
+    out = callExport(raw, p.raw, p.texts);
   } catch (e) {
     if (typeof e === "string") throw errorFromProblemsText(e);
     if (notLoaded !== undefined && e instanceof TypeError && notLoaded()) {

@@ -1,6 +1,9 @@
 // Inside a pool worker (js/pool-worker.mjs in browsers, js/pool-worker-node.mjs
 // under Node): load the raw glue once, then run each call on it and post
-// the answer's text back (protocol: js/pool.mjs).
+// the answer's text back (protocol: js/pool.mjs). The texts arrive as
+// strings and are encoded here, by the layer's callExport, as the export
+// takes them.
+import { callExport } from "./api.mjs";
 
 /**
  * @param {(wasm: unknown) => Promise<Record<string, Function>>} load the raw glue, loaded
@@ -38,7 +41,7 @@ export function serve(load, post) {
     }
     let out;
     try {
-      out = glue[m.raw](...m.texts);
+      out = callExport(glue, m.raw, m.texts);
     } catch (e) {
       if (typeof e === "string") post({ id: m.id, problems: e });
       else fail(m.id, e);

@@ -6,7 +6,8 @@
 // Arguments are serialised on the calling thread with the layer's strict
 // serializer (prepareCall: the same errors as the synchronous functions, and
 // only strings cross to the worker); the worker calls the raw export
-// (js/pool-serve.mjs) and posts back its text; finishCall parses it here. So
+// (js/pool-serve.mjs, through the layer's callExport, which encodes the texts
+// as the export takes them) and posts back its text; finishCall parses it here. So
 // a result does not depend on the pool, its size or which worker ran it.
 //
 // Messages to a worker: {type: "init", wasm}, then {type: "call", id, raw,

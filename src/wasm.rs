@@ -2,16 +2,24 @@
 //! hand-written JS layer (`js/`), which owns the public API.
 //!
 //! This is the only module that imports `wasm_bindgen`, and it holds no
-//! engineering and no argument checking: each export passes its strings to
-//! the matching function of [`crate::api::text`] and returns the answer.
+//! engineering and no argument checking beyond reading the bytes as UTF-8:
+//! each export passes its texts to the matching function of
+//! [`crate::api::text`] and returns the answer.
 //!
 //! Conventions of every export:
 //!
-//! - **Input.** Every parameter is the JSON text of one JS argument, `None`
-//!   when the argument was `undefined`. The JS layer serialises objects
-//!   strictly (refusing NaN, `undefined` in arrays, Maps, ... with their
-//!   path) and passes a case, table or reduced-velocity argument that the
-//!   user gave as a string through unchanged.
+//! - **Input.** Every parameter is the JSON text of one JS argument as UTF-8
+//!   bytes (a `Uint8Array`, `TextEncoder.encode` of the text), `None` when
+//!   the argument was `undefined`; scalars and options too, so that one rule
+//!   covers every parameter. Bytes rather than a JS string because
+//!   wasm-bindgen's glue copies a string into memory one character at a
+//!   time in a JS loop, while bytes are one `Uint8Array.set` (BENCHMARKS.md,
+//!   "round four"). Bytes that are not UTF-8 are an `invalid_input` at the
+//!   argument's path (see [`utf8`]). The JS layer (`js/api.mjs`, `callExport`)
+//!   serialises objects strictly (refusing NaN, `undefined` in arrays,
+//!   Maps, ... with their path), passes a case, table or reduced-velocity
+//!   argument that the user gave as a string through unchanged, and encodes
+//!   each text just before the call.
 //! - **Output.** JSON text (the CSV exports: the CSV text itself).
 //! - **Errors.** The export throws a JS *string*: the JSON array of problems
 //!   `[{"code","path","message"}, ...]`, the most relevant first, never
@@ -30,7 +38,7 @@
 //! calls, `console.error`, is declared by the `extern` block below.
 
 use crate::api::text;
-use crate::error::Error;
+use crate::error::{Error, ErrorCode};
 use std::sync::Once;
 use wasm_bindgen::prelude::*;
 
@@ -58,138 +66,201 @@ fn throw(e: Error) -> JsValue {
     JsValue::from_str(&text::problems_json(&e))
 }
 
+/// The body of an export: `answer`, its error thrown as problems text.
+fn run(answer: impl FnOnce() -> Result<String, Error>) -> Result<String, JsValue> {
+    install_panic_hook();
+    answer().map_err(throw)
+}
+
+/// Names of the arguments in [`utf8`]'s message (as the core names them).
+const CASE: &str = "the case";
+const RESULT: &str = "the result";
+const TEXT: &str = "text";
+const OPTIONS: &str = "options";
+
+/// The text of argument `name` (located at `path`, as the core locates its
+/// problems) from its UTF-8 bytes; `None` stays `None` (an `undefined`
+/// argument). Bytes that are not UTF-8 are an `invalid_input` problem.
+fn utf8<'a>(bytes: &'a Option<Vec<u8>>, name: &str, path: &str) -> Result<Option<&'a str>, Error> {
+    let Some(bytes) = bytes else { return Ok(None) };
+    std::str::from_utf8(bytes).map(Some).map_err(|e| {
+        Error::one(
+            ErrorCode::InvalidInput,
+            path,
+            format!(
+                "{name} is not UTF-8 text (its bytes are valid UTF-8 up to offset {} of {}); \
+                 the JS layer must pass TextEncoder.encode(text)",
+                e.valid_up_to(),
+                bytes.len()
+            ),
+        )
+    })
+}
+
 /// The result document of a case.
 #[wasm_bindgen(js_name = analyzeText)]
-pub fn analyze_text(case: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::analyze(case.as_deref()).map_err(throw)
+pub fn analyze_text(case: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::analyze(utf8(&case, CASE, "")?))
 }
 
 /// The result document of a case with its sensitivities.
 #[wasm_bindgen(js_name = sensitivityText)]
-pub fn sensitivity_text(case: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::sensitivity(case.as_deref()).map_err(throw)
+pub fn sensitivity_text(case: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::sensitivity(utf8(&case, CASE, "")?))
 }
 
-/// Every problem of a case as a JSON array, `[]` when it is valid.
+/// Every problem of a case as a JSON array, `[]` when it is valid (bytes
+/// that are not UTF-8 are such a problem too).
 #[wasm_bindgen(js_name = validateText)]
-pub fn validate_text(case: Option<String>) -> String {
+pub fn validate_text(case: Option<Vec<u8>>) -> String {
     install_panic_hook();
-    text::validate(case.as_deref())
+    match utf8(&case, CASE, "") {
+        Ok(case) => text::validate(case),
+        Err(e) => text::problems_json(&e),
+    }
 }
 
 /// The case with its `suspension_bridge` structures replaced by their
 /// equivalent modal structures.
 #[wasm_bindgen(js_name = bridgeModesText)]
-pub fn bridge_modes_text(case: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::bridge_modes(case.as_deref()).map_err(throw)
+pub fn bridge_modes_text(case: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::bridge_modes(utf8(&case, CASE, "")?))
 }
 
 /// Scanlan's single-mode criterion per mode of the main structure.
 #[wasm_bindgen(js_name = scanlanCriterionText)]
-pub fn scanlan_criterion_text(case: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::scanlan_criterion(case.as_deref()).map_err(throw)
+pub fn scanlan_criterion_text(case: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::scanlan_criterion(utf8(&case, CASE, "")?))
 }
 
 /// Theodorsen's flat-plate derivatives at reduced velocities U/(NB).
 #[wasm_bindgen(js_name = theodorsenTableText)]
 pub fn theodorsen_table_text(
-    reduced_velocities: Option<String>,
-    convention: Option<String>,
+    reduced_velocities: Option<Vec<u8>>,
+    convention: Option<Vec<u8>>,
 ) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::theodorsen_table(reduced_velocities.as_deref(), convention.as_deref()).map_err(throw)
+    run(|| {
+        text::theodorsen_table(
+            utf8(
+                &reduced_velocities,
+                "reducedVelocities",
+                "/reduced_velocities",
+            )?,
+            utf8(&convention, "convention", "/convention")?,
+        )
+    })
 }
 
 /// A derivative table converted between conventions.
 #[wasm_bindgen(js_name = convertTableText)]
 pub fn convert_table_text(
-    table: Option<String>,
-    from: Option<String>,
-    to: Option<String>,
+    table: Option<Vec<u8>>,
+    from: Option<Vec<u8>>,
+    to: Option<Vec<u8>>,
 ) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::convert_table(table.as_deref(), from.as_deref(), to.as_deref()).map_err(throw)
+    run(|| {
+        text::convert_table(
+            utf8(&table, "the table", "")?,
+            utf8(&from, "from", "/from")?,
+            utf8(&to, "to", "/to")?,
+        )
+    })
 }
 
 /// A derivative table read from pasted text.
 #[wasm_bindgen(js_name = parseTableText)]
-pub fn parse_table_text(text: Option<String>, options: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::parse_table(text.as_deref(), options.as_deref()).map_err(throw)
+pub fn parse_table_text(
+    text: Option<Vec<u8>>,
+    options: Option<Vec<u8>>,
+) -> Result<String, JsValue> {
+    run(|| {
+        text::parse_table(
+            utf8(&text, TEXT, "/text")?,
+            utf8(&options, OPTIONS, "/options")?,
+        )
+    })
 }
 
 /// Derivative curves of a case's sets at chosen reduced velocities.
 #[wasm_bindgen(js_name = derivativeCurvesText)]
 pub fn derivative_curves_text(
-    case: Option<String>,
-    options: Option<String>,
+    case: Option<Vec<u8>>,
+    options: Option<Vec<u8>>,
 ) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::derivative_curves(case.as_deref(), options.as_deref()).map_err(throw)
+    run(|| text::derivative_curves(utf8(&case, CASE, "")?, utf8(&options, OPTIONS, "/options")?))
 }
 
 /// The curves CSV of a result document (as `pkflutter --csv`).
 #[wasm_bindgen(js_name = curvesCsvText)]
-pub fn curves_csv_text(result: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::curves_csv(result.as_deref()).map_err(throw)
+pub fn curves_csv_text(result: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::curves_csv(utf8(&result, RESULT, "")?))
 }
 
 /// The summary CSV of a result document (as `pkflutter --summary-csv`).
 #[wasm_bindgen(js_name = summaryCsvText)]
-pub fn summary_csv_text(result: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::summary_csv(result.as_deref()).map_err(throw)
+pub fn summary_csv_text(result: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::summary_csv(utf8(&result, RESULT, "")?))
 }
 
 /// The flutter-mode CSV of a result document (participation, works, shares,
 /// deck motion of every flutter point).
 #[wasm_bindgen(js_name = mechanismCsvText)]
-pub fn mechanism_csv_text(result: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::mechanism_csv(result.as_deref()).map_err(throw)
+pub fn mechanism_csv_text(result: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::mechanism_csv(utf8(&result, RESULT, "")?))
 }
 
 /// Mode shapes read from pasted text.
 #[wasm_bindgen(js_name = parseShapesText)]
-pub fn parse_shapes_text(text: Option<String>, options: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::parse_shapes(text.as_deref(), options.as_deref()).map_err(throw)
+pub fn parse_shapes_text(
+    text: Option<Vec<u8>>,
+    options: Option<Vec<u8>>,
+) -> Result<String, JsValue> {
+    run(|| {
+        text::parse_shapes(
+            utf8(&text, TEXT, "/text")?,
+            utf8(&options, OPTIONS, "/options")?,
+        )
+    })
 }
 
 /// A frame model from the text of a JSON file.
 #[wasm_bindgen(js_name = importFrameText)]
-pub fn import_frame_text(text: Option<String>) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::import_frame(text.as_deref()).map_err(throw)
+pub fn import_frame_text(text: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::import_frame(utf8(&text, TEXT, "/text")?))
 }
 
 /// Samples start..start+count of a case's Monte Carlo run (issue 12).
 #[wasm_bindgen(js_name = uncertaintySamplesText)]
 pub fn uncertainty_samples_text(
-    case: Option<String>,
-    start: Option<String>,
-    count: Option<String>,
+    case: Option<Vec<u8>>,
+    start: Option<Vec<u8>>,
+    count: Option<Vec<u8>>,
 ) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::uncertainty_samples(case.as_deref(), start.as_deref(), count.as_deref()).map_err(throw)
+    run(|| {
+        text::uncertainty_samples(
+            utf8(&case, CASE, "")?,
+            utf8(&start, "start", "/start")?,
+            utf8(&count, "count", "/count")?,
+        )
+    })
 }
 
 /// The Monte Carlo summary of collected samples.
 #[wasm_bindgen(js_name = uncertaintySummaryText)]
 pub fn uncertainty_summary_text(
-    case: Option<String>,
-    samples: Option<String>,
+    case: Option<Vec<u8>>,
+    samples: Option<Vec<u8>>,
 ) -> Result<String, JsValue> {
-    install_panic_hook();
-    text::uncertainty_summary(case.as_deref(), samples.as_deref()).map_err(throw)
+    run(|| {
+        text::uncertainty_summary(
+            utf8(&case, CASE, "")?,
+            utf8(&samples, "samples", "/samples")?,
+        )
+    })
 }
 
-/// The version of pkflutter (the crate's version), e.g. `"0.1.0"`.
+/// The version of pkflutter (the crate's version), e.g. `"0.1.0"` (no
+/// argument, so nothing to encode).
 #[wasm_bindgen]
 pub fn version() -> String {
     text::version()

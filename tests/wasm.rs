@@ -1,6 +1,6 @@
 //! The WebAssembly build computes the same numbers as the native one, through
-//! the raw exports (`pkflutter::wasm`, JSON text in and out), to 1e-12
-//! relative.
+//! the raw exports (`pkflutter::wasm`, JSON text in as UTF-8 bytes, JSON text
+//! out), to 1e-12 relative.
 //!
 //! Run: `npm run test:wasm`, which is
 //!
@@ -162,7 +162,7 @@ fn every_case_gives_the_native_result() {
             ("file text", text.to_string()),
             ("serialised object", compact),
         ] {
-            let got = pkflutter::wasm::analyze_text(Some(input));
+            let got = pkflutter::wasm::analyze_text(Some(input.into_bytes()));
             match (&e["result"], &e["error"]) {
                 (want @ Value::Object(_), _) => {
                     let got =
@@ -191,7 +191,7 @@ fn every_case_gives_the_native_result() {
 fn validate_agrees_with_analyze() {
     for e in entries() {
         let list = problem_list(&pkflutter::wasm::validate_text(Some(
-            e["case"].as_str().unwrap().to_string(),
+            e["case"].as_str().unwrap().into(),
         )));
         let valid = e["result"].is_object();
         assert_eq!(list.is_empty(), valid, "{}", e["file"]);
@@ -214,8 +214,8 @@ fn bad_arguments_throw_structured_errors() {
         (Some("{\"deck_width\": 1}"), "missing_field", "/derivatives"),
     ];
     for (input, code, path) in cases {
-        let err = pkflutter::wasm::analyze_text(input.map(str::to_string))
-            .expect_err(&format!("{input:?}"));
+        let err =
+            pkflutter::wasm::analyze_text(input.map(Vec::from)).expect_err(&format!("{input:?}"));
         let all = problems(&err);
         assert_eq!(
             (all[0].0.as_str(), all[0].1.as_str()),
@@ -224,7 +224,7 @@ fn bad_arguments_throw_structured_errors() {
         );
         assert!(!all[0].2.is_empty());
         // validate reports the same first problem instead of throwing
-        let listed = problem_list(&pkflutter::wasm::validate_text(input.map(str::to_string)));
+        let listed = problem_list(&pkflutter::wasm::validate_text(input.map(Vec::from)));
         assert_eq!(listed[0], all[0], "{input:?}");
     }
     let err = pkflutter::wasm::analyze_text(Some("{\n \"a\": }".into())).unwrap_err();
@@ -238,16 +238,12 @@ fn bad_arguments_throw_structured_errors() {
 #[wasm_bindgen_test]
 fn every_raw_export_reads_and_writes_text() {
     use pkflutter::wasm::*;
-    let s = |x: &str| Some(x.to_string());
+    let s = |x: &str| Some(Vec::from(x));
     let table = theodorsen_table_text(s("[2, 4, 8]"), s("\"namini1992\"")).expect("table");
     let t: Value = serde_json::from_str(&table).unwrap();
     let rv: Vec<f64> = serde_json::from_value(t["reduced_velocity"].clone()).unwrap();
     assert_eq!(rv, [2.0, 4.0, 8.0]);
-    let back = convert_table_text(
-        Some(table.clone()),
-        s("\"namini1992\""),
-        s("\"simiu-scanlan\""),
-    );
+    let back = convert_table_text(s(&table), s("\"namini1992\""), s("\"simiu-scanlan\""));
     let back: Value = serde_json::from_str(&back.expect("converted")).unwrap();
     let a2 = |v: &Value| v["A2"][1].as_f64().unwrap();
     assert!((a2(&back) - 2.0 * a2(&t)).abs() < 1e-12 * a2(&back).abs());
@@ -268,11 +264,11 @@ fn every_raw_export_reads_and_writes_text() {
         (theodorsen_table_text(s("[2, 4]"), s("1992")), "/convention"),
         (theodorsen_table_text(s("[2, 4]"), None), "/convention"),
         (
-            convert_table_text(Some(table.clone()), s("\"simiu\""), s("\"namini1992\"")),
+            convert_table_text(s(&table), s("\"simiu\""), s("\"namini1992\"")),
             "/from",
         ),
         (
-            convert_table_text(Some(table), s("\"namini1992\""), s("null")),
+            convert_table_text(s(&table), s("\"namini1992\""), s("null")),
             "/to",
         ),
         (parse_table_text(s("5"), None), "/text"),
@@ -292,9 +288,9 @@ fn every_raw_export_reads_and_writes_text() {
         assert_eq!(problems(&err)[0].1, path, "case {i}");
     }
     let e = &entries()[0];
-    let case = e["case"].as_str().unwrap().to_string();
+    let case = e["case"].as_str().unwrap();
     let scanlan: Value =
-        serde_json::from_str(&scanlan_criterion_text(Some(case)).expect("scanlan")).unwrap();
+        serde_json::from_str(&scanlan_criterion_text(s(case)).expect("scanlan")).unwrap();
     if let Value::Object(result) = &e["result"] {
         assert_eq!(
             scanlan.as_array().map(Vec::len),
@@ -302,6 +298,86 @@ fn every_raw_export_reads_and_writes_text() {
         );
     }
     assert_eq!(version(), env!("CARGO_PKG_VERSION"));
+}
+
+/// Bytes that are not UTF-8 (which the JS layer never passes: TextEncoder
+/// writes UTF-8) are an `invalid_input` naming the argument, at its path,
+/// thrown as any problem is (listed by `validateText`), never a trap; and
+/// they are found before any other argument is read.
+#[wasm_bindgen_test]
+fn bytes_that_are_not_utf8_are_a_problem_of_their_argument() {
+    use pkflutter::wasm::*;
+    // "Tórsion" in Latin-1: 0xF3 is no UTF-8 continuation of what precedes
+    let latin1: &[u8] = b"{\"name\": \"T\xf3rsion\"}";
+    let bad = || Some(latin1.to_vec());
+    let s = |x: &str| Some(Vec::from(x));
+    // (export's answer, name in the message, path)
+    let calls: Vec<(Result<String, JsValue>, &str, &str)> = vec![
+        (analyze_text(bad()), "the case", ""),
+        (sensitivity_text(bad()), "the case", ""),
+        (bridge_modes_text(bad()), "the case", ""),
+        (scanlan_criterion_text(bad()), "the case", ""),
+        (
+            theodorsen_table_text(bad(), s("\"namini1992\"")),
+            "reducedVelocities",
+            "/reduced_velocities",
+        ),
+        (
+            theodorsen_table_text(s("[2]"), bad()),
+            "convention",
+            "/convention",
+        ),
+        (
+            convert_table_text(bad(), s("\"namini1992\""), s("\"namini1992\"")),
+            "the table",
+            "",
+        ),
+        (convert_table_text(s("{}"), bad(), None), "from", "/from"),
+        (convert_table_text(s("{}"), None, bad()), "to", "/to"),
+        (parse_table_text(bad(), None), "text", "/text"),
+        (parse_table_text(None, bad()), "options", "/options"),
+        (derivative_curves_text(bad(), None), "the case", ""),
+        (derivative_curves_text(None, bad()), "options", "/options"),
+        (curves_csv_text(bad()), "the result", ""),
+        (summary_csv_text(bad()), "the result", ""),
+        (mechanism_csv_text(bad()), "the result", ""),
+        (parse_shapes_text(bad(), None), "text", "/text"),
+        (parse_shapes_text(None, bad()), "options", "/options"),
+        (import_frame_text(bad()), "text", "/text"),
+        (uncertainty_samples_text(bad(), None, None), "the case", ""),
+        (
+            uncertainty_samples_text(None, bad(), None),
+            "start",
+            "/start",
+        ),
+        (
+            uncertainty_samples_text(None, None, bad()),
+            "count",
+            "/count",
+        ),
+        (uncertainty_summary_text(bad(), None), "the case", ""),
+        (uncertainty_summary_text(None, bad()), "samples", "/samples"),
+    ];
+    let want = |name: &str, path: &str| {
+        (
+            "invalid_input".to_string(),
+            path.to_string(),
+            format!(
+                "{name} is not UTF-8 text (its bytes are valid UTF-8 up to offset 11 of 19); \
+                 the JS layer must pass TextEncoder.encode(text)"
+            ),
+        )
+    };
+    assert_eq!(latin1.len(), 19);
+    for (i, (got, name, path)) in calls.into_iter().enumerate() {
+        let err = got.expect_err(&format!("call {i} ({path})"));
+        assert_eq!(problems(&err), [want(name, path)], "call {i}");
+    }
+    assert_eq!(problem_list(&validate_text(bad())), [want("the case", "")]);
+    // the same text as UTF-8 is read (and is a case with problems of its own)
+    let utf8 = "{\"name\": \"T\u{f3}rsion\"}";
+    let err = analyze_text(s(utf8)).unwrap_err();
+    assert_ne!(problems(&err)[0].2, want("the case", "").2);
 }
 
 /// The numbers of a CSV row after the first `text_columns` cells.
@@ -320,7 +396,8 @@ fn csv_exports_of_the_native_results_read_back_exactly() {
             continue;
         };
         let result = serde_json::to_string(&e["result"]).unwrap();
-        let csv = pkflutter::wasm::curves_csv_text(Some(result.clone())).expect("curves CSV");
+        let csv = pkflutter::wasm::curves_csv_text(Some(result.clone().into_bytes()))
+            .expect("curves CSV");
         let mut lines = csv.lines();
         assert_eq!(
             lines.next(),
@@ -340,7 +417,8 @@ fn csv_exports_of_the_native_results_read_back_exactly() {
                 assert_eq!(got[1], want[0] * 3.6);
             }
         }
-        let summary = pkflutter::wasm::summary_csv_text(Some(result)).expect("summary CSV");
+        let summary =
+            pkflutter::wasm::summary_csv_text(Some(result.into_bytes())).expect("summary CSV");
         let modes = e["result"]["modes"].as_array().unwrap().len();
         let angles = e["result"]["profile"].as_array().map_or(0, Vec::len);
         assert!(
@@ -489,22 +567,22 @@ fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
         let mut samples = Vec::new();
         for (start, count) in [(0, n / 3), (n / 3, n / 2 - n / 3), (n / 2, n - n / 2)] {
             let chunk = pkflutter::wasm::uncertainty_samples_text(
-                Some(text.to_string()),
-                Some(start.to_string()),
-                Some(count.to_string()),
+                Some(text.into()),
+                Some(start.to_string().into_bytes()),
+                Some(count.to_string().into_bytes()),
             )
             .unwrap_or_else(|err| panic!("{file}: {err:?}"));
             let chunk: Value = serde_json::from_str(&chunk).unwrap();
             samples.extend(chunk["samples"].as_array().unwrap().iter().cloned());
         }
         let got = pkflutter::wasm::uncertainty_summary_text(
-            Some(text.to_string()),
-            Some(Value::Array(samples).to_string()),
+            Some(text.into()),
+            Some(Value::Array(samples).to_string().into_bytes()),
         )
         .unwrap_or_else(|err| panic!("{file}: {err:?}"));
         let got: Value = serde_json::from_str(&got).unwrap();
         let own: Value =
-            serde_json::from_str(&pkflutter::wasm::analyze_text(Some(text.to_string())).unwrap())
+            serde_json::from_str(&pkflutter::wasm::analyze_text(Some(text.into())).unwrap())
                 .unwrap();
         assert_eq!(
             got, own["uncertainty"]["monte_carlo"],

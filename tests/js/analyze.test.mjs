@@ -3,7 +3,17 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { nativeCli } from "../../js/native-results.mjs";
-import { assertClose, assertPlainJson, assertProblemShape, pk, readCase, smallCase, throwsPk } from "./helpers.mjs";
+import {
+  ACCENTED,
+  accentedCase,
+  assertClose,
+  assertPlainJson,
+  assertProblemShape,
+  pk,
+  readCase,
+  smallCase,
+  throwsPk,
+} from "./helpers.mjs";
 
 test("analyze gives the native CLI's result for every example", () => {
   const run = nativeCli();
@@ -22,6 +32,35 @@ test("analyze gives the native CLI's result for every example", () => {
 test("analyze accepts the case as JSON text", () => {
   const c = smallCase();
   assertClose(pk.analyze(JSON.stringify(c)), pk.analyze(c), 1e-12);
+});
+
+test("non-ASCII names round-trip intact, from an object and from JSON text", () => {
+  const c = accentedCase();
+  for (const input of [c, JSON.stringify(c), JSON.stringify(c, null, 2)]) {
+    const r = pk.analyze(input);
+    assert.equal(r.name, ACCENTED.case);
+    assert.deepEqual(
+      r.modes.map((m) => m.name),
+      ["heave", ACCENTED.mode],
+    );
+    assert.equal(r.flutter.mode, ACCENTED.mode);
+  }
+  assert.deepEqual(pk.validate(c), []);
+});
+
+test("a lone surrogate reads as U+FFFD (TextEncoder, as wasm-bindgen's string glue did)", () => {
+  const c = smallCase();
+  c.structure.section.modes[1].name = "T@x";
+  // the lone surrogate itself in JSON text (JSON.stringify of an object would escape it)
+  const text = JSON.stringify(c).replace("T@x", "T\uD800x");
+  assert.ok(text.includes("T\uD800x"));
+  const r = pk.analyze(text);
+  assert.equal(r.modes[1].name, "T\uFFFDx");
+  assert.equal(r.flutter.mode, "T\uFFFDx");
+  // in a scalar argument: shown as U+FFFD in the message
+  const table = pk.theodorsenTable([2, 4], "namini1992");
+  const e = throwsPk(() => pk.convertTable(table, "a\uD800", "namini1992"), { code: "invalid_input", path: "/from" });
+  assert.ok(e.message.includes('"a\uFFFD"'), e.message);
 });
 
 test("a property set to undefined counts as absent", () => {

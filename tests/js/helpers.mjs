@@ -41,6 +41,17 @@ export function smallCase() {
   return c;
 }
 
+/** The names of accentedCase: 2-, 3- and 4-byte UTF-8 (a surrogate pair in JS). */
+export const ACCENTED = Object.freeze({ case: "Brücke – 橋 🌉", mode: "Tórsion 1 – ž" });
+
+/** smallCase with non-ASCII names (the texts cross into wasm as UTF-8 bytes). */
+export function accentedCase() {
+  const c = smallCase();
+  c.name = ACCENTED.case;
+  c.structure.section.modes[1].name = ACCENTED.mode;
+  return c;
+}
+
 /** A modal case that takes about a second (16-24 modes, a fine sweep). */
 export function slowCase(modes = 24, step = 0.05) {
   const stations = Array.from({ length: 101 }, (_, i) => i * 10);

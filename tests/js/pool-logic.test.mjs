@@ -1,11 +1,19 @@
 // js/pool.mjs with fake workers: what a real pool cannot be made to do on
 // demand (a WebAssembly trap in a worker, a worker that dies), and that the
-// protocol carries the raw exports' text unchanged.
+// protocol carries the raw exports' text unchanged. The fake raw exports take
+// what the real ones take: each text as UTF-8 bytes (a Uint8Array).
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import * as codec from "../../js/api.mjs";
 import { poolFactory } from "../../js/pool.mjs";
 import { serve } from "../../js/pool-serve.mjs";
+
+/** The text of a raw export's argument: UTF-8 bytes (checked), or undefined. */
+function text(bytes) {
+  if (bytes === undefined) return undefined;
+  assert.ok(bytes instanceof Uint8Array, `a raw export got ${typeof bytes}, not bytes`);
+  return new TextDecoder("utf-8", { fatal: true }).decode(bytes);
+}
 
 /** Fake workers running `serve` over `raw` in this thread; `log` records
  * starts and terminations. */
@@ -36,9 +44,10 @@ function fakes(raw, log) {
 test("a trap in a worker rejects with a WebAssembly.RuntimeError and replaces the worker", async () => {
   const log = [];
   const raw = {
-    analyzeText(text) {
-      if (text.includes("trap")) throw new WebAssembly.RuntimeError("unreachable");
-      return `{"ok":${text}}`;
+    analyzeText(bytes) {
+      const t = text(bytes);
+      if (t.includes("trap")) throw new WebAssembly.RuntimeError("unreachable");
+      return `{"ok":${t}}`;
     },
     validateText: () => "[]",
   };
@@ -78,7 +87,7 @@ test("problems thrown in a worker arrive as the codec's PkflutterError", async (
 
 test("a worker that dies rejects its call; the next call gets a new worker", async () => {
   const log = [];
-  const raw = { analyzeText: (t) => t };
+  const raw = { analyzeText: (bytes) => text(bytes) };
   const spawn = fakes(raw, log);
   const createPool = poolFactory(
     {
@@ -98,8 +107,8 @@ test("a worker that dies rejects its call; the next call gets a new worker", asy
 test("texts cross unchanged: what the raw export gets is what the synchronous layer passes", async () => {
   const seen = [];
   const raw = {
-    theodorsenTableText: (...texts) => {
-      seen.push(texts);
+    theodorsenTableText: (...bytes) => {
+      seen.push(bytes.map(text));
       return "{}";
     },
   };

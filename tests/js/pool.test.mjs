@@ -7,7 +7,7 @@ import assert from "node:assert/strict";
 import { spawnSync } from "node:child_process";
 import { after, test } from "node:test";
 import { createPool, PkflutterError } from "pkflutter/worker";
-import { assertPkError, pk, readCase, root, slowCase, smallCase } from "./helpers.mjs";
+import { ACCENTED, accentedCase, assertPkError, pk, readCase, root, slowCase, smallCase } from "./helpers.mjs";
 
 function cases() {
   const list = [
@@ -42,6 +42,16 @@ test("the same cases through pools of size 1 and 2 give the synchronous results"
   ]);
   assert.deepEqual(a, want);
   assert.deepEqual(b, want);
+});
+
+test("non-ASCII names reach the worker's export and come back intact", async () => {
+  const p = pool({ size: 1 });
+  const c = accentedCase();
+  for (const input of [c, JSON.stringify(c)]) {
+    const r = await p.analyze(input);
+    assert.equal(r.name, ACCENTED.case);
+    assert.equal(r.flutter.mode, ACCENTED.mode);
+  }
 });
 
 test("call runs any function of the package", async () => {
