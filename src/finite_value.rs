@@ -106,6 +106,7 @@ pub fn finite_document<T: Serialize + ?Sized>(value: &T, root: &str) -> Result<V
 
 /// A scalar through serde_json's own value serializer (the same `Value`
 /// `serde_json::to_value` gives).
+#[inline(never)]
 fn plain<T: Serialize>(v: T) -> Result<Value, NotFinite> {
     v.serialize(serde_json::value::Serializer)
         .map_err(|e| NotFinite::Other(e.to_string()))
@@ -119,6 +120,7 @@ struct Finite {
 }
 
 impl Finite {
+    #[inline(never)]
     fn float(self, x: f64) -> Result<Value, NotFinite> {
         if x.is_finite() {
             plain(x)
@@ -167,6 +169,7 @@ fn in_variant(e: NotFinite, variant: Option<&'static str>) -> NotFinite {
 }
 
 impl Seq {
+    #[inline(never)]
     fn push<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
         let i = self.items.len();
         let v = v.serialize(self.ser);
@@ -188,6 +191,7 @@ impl Obj {
             variant,
         }
     }
+    #[inline(never)]
     fn insert<T: Serialize + ?Sized>(&mut self, key: String, v: &T) -> Result<(), NotFinite> {
         let v = v.serialize(self.ser);
         let v = v.map_err(|e| in_variant(e.under(&key), self.variant))?;
