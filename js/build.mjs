@@ -80,5 +80,6 @@ function main() {
     // pkg-node/ as CommonJS whatever the top-level package.json says.
     writeFileSync(join(root, dir, "package.json"), JSON.stringify({ type }, null, 2) + "\n");
   }
-  report(join(root, "pkg", "pkflutter_bg.wasm"));
+  // the size of what was just built (pkg-node/ alone for `node js/build.mjs nodejs`)
+  report(join(root, targets[0].dir, "pkflutter_bg.wasm"));
 }
