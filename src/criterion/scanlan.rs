@@ -101,8 +101,22 @@ fn net_damping(sys: &FlutterSystem, mode: usize, u: f64, w: f64) -> f64 {
 pub fn single_mode(sys: &FlutterSystem, mode: usize, speeds: &[f64]) -> Outcome {
     let mut w = sys.modes[mode].omega();
     let mut prev: Option<(f64, f64, f64)> = None; // (u, w, net damping)
+    let mut before: Option<(f64, f64)> = None; // the (u, w) before prev
     for &u in speeds {
-        let Some(wu) = frequency(sys, mode, u, w) else {
+        // the secant starts from ω extrapolated along the line through the
+        // last two speeds' (fewer steps than from the last ω alone)
+        let start = match (prev, before) {
+            (Some((ua, wa, _)), Some((ub, wb))) if ua > ub => {
+                let guess = wa + (wa - wb) * (u - ua) / (ua - ub);
+                if guess > 0.0 && guess.is_finite() {
+                    guess
+                } else {
+                    wa
+                }
+            }
+            _ => w,
+        };
+        let Some(wu) = frequency(sys, mode, u, start) else {
             return Outcome::Divergence { velocity: u };
         };
         w = wu;
@@ -114,6 +128,7 @@ pub fn single_mode(sys: &FlutterSystem, mode: usize, speeds: &[f64]) -> Outcome 
             }
             _ => {}
         }
+        before = prev.map(|(ua, wa, _)| (ua, wa));
         prev = Some((u, w, g));
     }
     Outcome::None
@@ -130,7 +145,8 @@ fn refine(
             break;
         }
         let c = 0.5 * (a + b);
-        match frequency(sys, mode, c, wa) {
+        // from ω halfway between the ends' (closer than either end's)
+        match frequency(sys, mode, c, 0.5 * (wa + wb)) {
             Some(wc) if net_damping(sys, mode, c, wc) > 0.0 => (a, wa) = (c, wc),
             Some(wc) => (b, wb) = (c, wc),
             None => (b, wb) = (c, wb),
