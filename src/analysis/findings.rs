@@ -116,18 +116,27 @@ pub fn merged_modes(sw: &Sweep) -> Vec<Merged> {
     'outer: for i in 0..sw.curves.len() {
         for j in i + 1..sw.curves.len() {
             let (ci, cj) = (&sw.curves[i], &sw.curves[j]);
-            for (a, &ka) in ci.index.iter().enumerate() {
-                if let Ok(b) = cj.index.binary_search(&ka) {
-                    let (pa, pb) = (ci.p[a], cj.p[b]);
-                    // squared: |Δp|² ≤ 1e-12 |p|², no hypot per pair and speed
-                    // (123 036 of them on benchmark (b), 6.9 M serial instructions)
-                    if (pa - pb).norm_sqr() <= 1e-12 * pa.norm_sqr() {
-                        out.push(Merged {
-                            first: i,
-                            second: j,
-                            velocity: ci.velocity[a],
-                        });
-                        continue 'outer;
+            // the speeds both curves hold, in order: one walk over the two
+            // sorted index lists (a binary search per speed and pair was
+            // 4.5 M serial instructions on benchmark (b))
+            let (mut a, mut b) = (0, 0);
+            while a < ci.index.len() && b < cj.index.len() {
+                match ci.index[a].cmp(&cj.index[b]) {
+                    std::cmp::Ordering::Less => a += 1,
+                    std::cmp::Ordering::Greater => b += 1,
+                    std::cmp::Ordering::Equal => {
+                        let (pa, pb) = (ci.p[a], cj.p[b]);
+                        // squared: |Δp|² ≤ 1e-12 |p|², no hypot per pair and speed
+                        // (123 036 of them on benchmark (b), 6.9 M serial instructions)
+                        if (pa - pb).norm_sqr() <= 1e-12 * pa.norm_sqr() {
+                            out.push(Merged {
+                                first: i,
+                                second: j,
+                                velocity: ci.velocity[a],
+                            });
+                            continue 'outer;
+                        }
+                        (a, b) = (a + 1, b + 1);
                     }
                 }
             }

@@ -12,7 +12,7 @@ pub struct ModeCurve {
     pub velocity: Vec<f64>,
     /// Roots p = K(δ + i) at those speeds.
     pub p: Vec<Complex64>,
-    /// Index into the speed list of each converged point.
+    /// Index into the speed list of each converged point, ascending.
     pub index: Vec<usize>,
 }
 
