@@ -157,33 +157,49 @@ impl ShapeIntegrals {
         self.plan.take();
         self.blocks.take();
         self.diagonal.take();
-        // nz[a*m ..][..count[a]]: modes with a non-zero a-component here
+        // nz[a*m ..][..count[a]]: modes with a non-zero a-component here,
+        // in increasing order, and val[a*m ..] those components
         let mut nz = vec![0usize; 3 * m];
+        let mut val = vec![0.0f64; 3 * m];
         let mut count = [0usize; 3];
         for (a, c) in count.iter_mut().enumerate() {
+            // once every mode is in the support, no search is needed
+            let full = self.support[a].len() == m;
             for (i, s) in shape.iter().enumerate().take(m) {
                 if s[a] != 0.0 {
                     nz[a * m + *c] = i;
+                    val[a * m + *c] = s[a];
                     *c += 1;
-                    if let Err(pos) = self.support[a].binary_search(&i) {
-                        self.support[a].insert(pos, i);
+                    if !full {
+                        if let Err(pos) = self.support[a].binary_search(&i) {
+                            self.support[a].insert(pos, i);
+                        }
                     }
                 }
             }
         }
         for a in 0..3 {
             let rows = &nz[a * m..a * m + count[a]];
+            let row_vals = &val[a * m..a * m + count[a]];
             for b in 0..3 {
                 let cols = &nz[b * m..b * m + count[b]];
+                let col_vals = &val[b * m..b * m + count[b]];
                 let dst = &mut self.ab[a][b];
-                for &i in rows {
-                    let si = w * shape[i][a];
+                for (&i, &sa) in rows.iter().zip(row_vals) {
+                    let si = w * sa;
                     if si == 0.0 {
                         continue;
                     }
                     let row = &mut dst[i * m..(i + 1) * m];
-                    for &j in cols {
-                        row[j] += si * shape[j][b];
+                    if cols.len() == m {
+                        // every mode: the columns are 0..m, one contiguous pass
+                        for (r, &v) in row.iter_mut().zip(col_vals) {
+                            *r += si * v;
+                        }
+                    } else {
+                        for (&j, &v) in cols.iter().zip(col_vals) {
+                            row[j] += si * v;
+                        }
                     }
                 }
             }
