@@ -198,6 +198,73 @@ function className(v) {
     : "an object with a prototype other than Object.prototype";
 }
 
+// ---------------------------------------------------------------------------
+// Unpaired UTF-16 surrogates
+//
+// A JS string is UTF-16 and may hold half of a surrogate pair on its own;
+// UTF-8 (what the core reads) cannot. JSON.stringify writes such a half as
+// the escape \ud800, which the core's JSON reader refuses ("unexpected end
+// of hex escape"), as an invalid_json of a case that was no text at all. So
+// the walk refuses a string or key holding one, at its JSON pointer, rather
+// than replacing it by U+FFFD as TextEncoder does for JSON text: a value of
+// an object is the user's data (a mode's name comes back in the result), and
+// bad input never loses the user's data silently. Only texts (a string
+// argument: JSON text, a table's text) are encoded with the replacement, as
+// documented for the raw exports.
+
+/** A surrogate that is not half of a pair (no `u` flag: code units). */
+const LONE_SURROGATE = /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/;
+const LONE_SURROGATES = new RegExp(LONE_SURROGATE.source, "g");
+
+/** Whether `s` is well-formed UTF-16 (`isWellFormed` where the engine has
+ * it: Node 20, Chromium 111, Firefox 119, Safari 16.4; else the regex). */
+function wellFormed(s) {
+  return typeof s.isWellFormed === "function" ? s.isWellFormed() : !LONE_SURROGATE.test(s);
+}
+
+/** `s` with each lone surrogate replaced by U+FFFD, as TextEncoder does. */
+function toWellFormed(s) {
+  return typeof s.toWellFormed === "function" ? s.toWellFormed() : s.replace(LONE_SURROGATES, "\uFFFD");
+}
+
+function unitEscape(unit) {
+  return `\\u${unit.toString(16).toUpperCase().padStart(4, "0")}`;
+}
+
+function isHigh(unit) {
+  return unit >= 0xd800 && unit <= 0xdbff;
+}
+
+function isLow(unit) {
+  return unit >= 0xdc00 && unit <= 0xdfff;
+}
+
+/** At most about 40 code units of `s` around position `at`, quoted, each
+ * lone surrogate written as its escape (so that the message itself is
+ * well-formed), a pair never cut in two. */
+function quotedAround(s, at) {
+  let start = Math.max(0, at - 20);
+  let end = Math.min(s.length, start + 40);
+  start = Math.max(0, Math.min(start, end - 40));
+  if (start > 0 && isLow(s.charCodeAt(start)) && isHigh(s.charCodeAt(start - 1))) start--;
+  if (end < s.length && isHigh(s.charCodeAt(end - 1)) && isLow(s.charCodeAt(end))) end++;
+  const part = s.slice(start, end).replace(LONE_SURROGATES, (u) => unitEscape(u.charCodeAt(0)));
+  return `"${start > 0 ? "..." : ""}${part}${end < s.length ? "..." : ""}"`;
+}
+
+/** What is wrong with a string that is not well-formed, for messages:
+ * `"T\uD800x" holds an unpaired UTF-16 surrogate (\uD800) at position 1 ...`. */
+function surrogateText(s) {
+  const at = s.search(LONE_SURROGATE);
+  const count = s.match(LONE_SURROGATES)?.length ?? 1;
+  const which = count > 1 ? `; the first of ${count}` : "";
+  const unit = unitEscape(s.charCodeAt(at));
+  return (
+    `${quotedAround(s, at)} holds an unpaired UTF-16 surrogate, ${unit}, at position ${at} ` +
+    `(in UTF-16 code units from 0${which}), and cannot be written as UTF-8 text`
+  );
+}
+
 class Walk {
   constructor() {
     /** @type {Array<{code: string, path: string, message: string}>} */
@@ -221,12 +288,25 @@ class Walk {
     this.bad(path, `${subject(path)} is ${numberText(x)} (a number), which JSON cannot hold; give a finite number`);
   }
 
+  badString(path, s) {
+    this.bad(
+      path,
+      `${subject(path)} is a string: ${surrogateText(s)}; remove the surrogate or complete its pair (toWellFormed() would replace it by U+FFFD)`,
+    );
+  }
+
+  badKey(path, key) {
+    this.bad(path, `${subject(path)} has a key that is not well-formed: ${surrogateText(key)}; rename the key`);
+  }
+
   value(v, path, depth) {
     switch (typeof v) {
       case "number":
         if (v - v !== 0) this.badNumber(path, v);
         return;
       case "string":
+        if (!wellFormed(v)) this.badString(path, v);
+        return;
       case "boolean":
         return;
       case "undefined":
@@ -366,6 +446,12 @@ class Walk {
 
   fields(o, path, depth) {
     for (const k of Object.keys(o)) {
+      if (!wellFormed(k)) {
+        // its value is not walked: its pointer would hold the surrogate too
+        this.badKey(path, k);
+        if (this.full()) return;
+        continue;
+      }
       let item;
       try {
         item = o[k];
@@ -410,9 +496,10 @@ export function jsonProblems(value, root = "") {
  * ±Infinity, `undefined` (except as a property's value, which counts as
  * absent), empty slots, functions, symbols, BigInts, Maps, Sets, Dates,
  * RegExps, Promises, Errors, WeakMaps/WeakSets, binary data, class
- * instances, cycles and nesting deeper than 64 levels are refused: a
+ * instances, cycles, nesting deeper than 64 levels and strings or keys
+ * holding an unpaired UTF-16 surrogate (not UTF-8 text) are refused: a
  * PkflutterError with every problem found (up to 100), each located by the
- * JSON pointer of the value under `root`. Typed arrays (Float64Array, ...)
+ * JSON pointer of the value under `root` (for a key, of its object). Typed arrays (Float64Array, ...)
  * are read as arrays of numbers. One walk over the value, then one
  * JSON.stringify.
  */
@@ -525,7 +612,9 @@ function encodeArgument(kind, root, v) {
   if (v === undefined) return undefined;
   if (typeof v === "string") {
     if (kind === DOC) return v;
-    return JSON.stringify(typeof v.toWellFormed === "function" ? v.toWellFormed() : v);
+    // a text (a table's, a name): replaced as TextEncoder replaces it in JSON
+    // text, not refused (docs/api.md, "Raw exports")
+    return JSON.stringify(toWellFormed(v));
   }
   return toJsonText(v, root);
 }
