@@ -253,7 +253,7 @@ function quotedAround(s, at) {
 }
 
 /** What is wrong with a string that is not well-formed, for messages:
- * `"T\uD800x" holds an unpaired UTF-16 surrogate (\uD800) at position 1 ...`. */
+ * `"T\uD800x" holds an unpaired UTF-16 surrogate, \uD800, at position 1 ...`. */
 function surrogateText(s) {
   const at = s.search(LONE_SURROGATE);
   const count = s.match(LONE_SURROGATES)?.length ?? 1;
@@ -499,9 +499,9 @@ export function jsonProblems(value, root = "") {
  * instances, cycles, nesting deeper than 64 levels and strings or keys
  * holding an unpaired UTF-16 surrogate (not UTF-8 text) are refused: a
  * PkflutterError with every problem found (up to 100), each located by the
- * JSON pointer of the value under `root` (for a key, of its object). Typed arrays (Float64Array, ...)
- * are read as arrays of numbers. One walk over the value, then one
- * JSON.stringify.
+ * JSON pointer of the value under `root` (for a key, of its object). Typed
+ * arrays (Float64Array, ...) are read as arrays of numbers. One walk over
+ * the value, then one JSON.stringify.
  */
 export function toJsonText(value, root = "") {
   const w = new Walk();
