@@ -209,6 +209,12 @@ pub fn escape_token(token: &str) -> std::borrow::Cow<'_, str> {
     }
 }
 
+/// `path` with the array index `i` appended: [`join`] for an index (digits
+/// need no escaping) in one allocation, for the readers of long lists.
+pub fn join_index(path: &str, i: usize) -> String {
+    format!("{path}/{i}")
+}
+
 /// Append a reference token to a JSON pointer.
 pub fn join(path: &str, token: impl fmt::Display) -> String {
     let token = token.to_string();

@@ -334,45 +334,20 @@ impl FlutterSystem {
         }
     }
 
-    /// The diagonal entries (Qs_ii, Qd_ii) of [`Self::aero`] at K, equal bit
-    /// for bit to the full evaluation, in O(groups) instead of O(groups·m²)
-    /// and without allocating (Scanlan's criterion and the flutter kind need
-    /// only these).
-    pub fn aero_diagonal(&self, k: f64, i: usize) -> (f64, f64) {
-        let m = self.m();
-        let (mut qs, mut qd) = (0.0, 0.0);
-        for g in &self.groups {
-            let kg = k * g.width / self.b;
-            let ev = self.sets[g.set].eval(kg);
-            let (cs, cd) = per_length(&ev.values, kg, g.width);
-            for a in 0..3 {
-                for b in 0..3 {
-                    let (s, d) = (cs[a][b], cd[a][b]);
-                    if s == 0.0 && d == 0.0 {
-                        continue;
-                    }
-                    let x = g.integrals.ab[a][b][i * m + i];
-                    qs += s * x;
-                    qd += d * x;
-                }
-            }
-        }
-        (qs, qd)
-    }
-
     /// Qs_ii of [`Self::aero`] at K (Scanlan's frequency, eq. 28, needs only
-    /// this): [`Self::aero_diagonal`]'s first half, bit for bit.
+    /// this), bit for bit, in O(groups) instead of O(groups·m²) and without
+    /// allocating.
     pub fn aero_diagonal_stiffness(&self, k: f64, i: usize) -> f64 {
         self.diagonal_half(k, i, &STIFFNESS_DERIVATIVES, stiffness_scales)
     }
 
     /// Qd_ii of [`Self::aero`] at K (Scanlan's net damping and the flutter
-    /// kind need only this): [`Self::aero_diagonal`]'s second half, bit for bit.
+    /// kind need only this), bit for bit, as [`Self::aero_diagonal_stiffness`].
     pub fn aero_diagonal_damping(&self, k: f64, i: usize) -> f64 {
         self.diagonal_half(k, i, &DAMPING_DERIVATIVES, damping_scales)
     }
 
-    /// Σ over groups and pairs (a, b), in [`Self::aero_diagonal`]'s order, of
+    /// Σ over groups and pairs (a, b), in the order of [`Self::aero`]'s sums, of
     /// scale·derivative·∫φᵢᵃφᵢᵇ, evaluating only the nine derivatives of this
     /// half. Bit for bit the same sum: the terms keep their order; a term
     /// whose coefficient is exactly ±0.0 (skipped here, or an absent table
@@ -515,26 +490,16 @@ mod tests {
     const KS: [f64; 7] = [0.01, 0.08, 0.3, 0.61, 1.0, 2.5, 9.0];
 
     #[test]
-    fn halves_equal_the_pair_bit_for_bit() {
-        for sys in systems() {
-            for i in 0..sys.m() {
-                for k in KS {
-                    let (qs, qd) = sys.aero_diagonal(k, i);
-                    assert_eq!(sys.aero_diagonal_stiffness(k, i).to_bits(), qs.to_bits());
-                    assert_eq!(sys.aero_diagonal_damping(k, i).to_bits(), qd.to_bits());
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn diagonal_equals_the_full_matrices_bit_for_bit() {
+    fn diagonal_halves_equal_the_full_matrices_bit_for_bit() {
         for sys in systems() {
             let m = sys.m();
             for k in KS {
                 let full = sys.aero(k);
                 for i in 0..m {
-                    let (qs, qd) = sys.aero_diagonal(k, i);
+                    let (qs, qd) = (
+                        sys.aero_diagonal_stiffness(k, i),
+                        sys.aero_diagonal_damping(k, i),
+                    );
                     assert_eq!(qs.to_bits(), full.qs[i * m + i].to_bits());
                     assert_eq!(qd.to_bits(), full.qd[i * m + i].to_bits());
                 }

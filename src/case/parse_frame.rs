@@ -5,11 +5,11 @@
 use super::limits::{MAX_MEMBERS, MAX_NODES};
 use super::parse_modes::{mode_list, parse_header};
 use super::ranges::{DECK_WIDTH_M, MAX_MAG};
-use super::reader::{in_range, join_index, number_array, show, type_name, Obj, Problems, Range};
+use super::reader::{in_range, number_array, show, type_name, Obj, Problems, Range};
 use super::set_names::SetNames;
 use super::structure_checks::{check_member_geometry, check_portions, check_unique_names};
 use super::{Frame, FrameMode, Member};
-use crate::error::ErrorCode;
+use crate::error::{join_index, ErrorCode};
 use serde_json::Value;
 use std::collections::HashMap;
 

@@ -166,13 +166,6 @@ pub fn in_range(v: &Value, range: Range) -> Option<f64> {
     range.holds(x).then_some(x)
 }
 
-/// `path` with the array index `i` appended: [`crate::error::join`] for an
-/// index (digits need no escaping) in one allocation, for the readers of
-/// long lists.
-pub fn join_index(path: &str, i: usize) -> String {
-    format!("{path}/{i}")
-}
-
 /// A JSON object being read, with its pointer.
 pub struct Obj<'a> {
     pub map: &'a Map<String, Value>,
