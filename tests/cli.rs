@@ -108,3 +108,37 @@ fn prints_the_mechanism_csv_as_the_library_writes_it() {
         "{text}"
     );
 }
+
+/// A reader that stops early (`pkflutter case.json | head`) closes the pipe:
+/// the program stops writing quietly (status 0, nothing on standard error),
+/// not with a panic ("failed printing to stdout: Broken pipe", status 101
+/// before). The result JSON (104 KB) and the curves CSV (73 KB) of this
+/// case are larger than a pipe's buffer, so they are still being written
+/// when the pipe closes; the two small CSVs fit in it and are checked too.
+#[test]
+fn a_reader_that_stops_early_ends_the_output_quietly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let case = common::root().join("examples/luling-like-profile.json");
+    for option in [
+        None,
+        Some("--csv"),
+        Some("--summary-csv"),
+        Some("--mechanism-csv"),
+    ] {
+        let mut cmd = bin();
+        cmd.args(option).arg(&case);
+        let mut child = cmd
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = [0u8; 16];
+        child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+        // the read end is closed here, long before the output is written
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{option:?}: {:?} {err}", out.status);
+        assert!(err.is_empty(), "{option:?}: {err}");
+    }
+}
