@@ -75,10 +75,11 @@ pub fn to_finite_value<T: Serialize + ?Sized>(value: &T) -> Result<Value, NotFin
 }
 
 /// `value` as `serde_json::to_value` gives it: a non-finite number as
-/// `null`. For documents already checked by [`to_finite_value`] (so that
-/// the result types are serialized by one serializer only: a second one
-/// would double their serialization code in the .wasm, +11 KB gzip,
-/// measured); `null` for a value serde_json's value serializer refuses.
+/// `null`. For documents already checked by [`to_finite_value`], so that
+/// the result types are serialized by one serializer only (with
+/// `serde_json::to_value` beside this one the .wasm grew by 11.4 KB gzip,
+/// with this one alone by 6.4 KB: measured, BENCHMARKS.md 2026-12-22);
+/// `null` for a value serde_json's value serializer refuses.
 pub fn to_value_lenient<T: Serialize + ?Sized>(value: &T) -> Value {
     value
         .serialize(Finite { strict: false })
