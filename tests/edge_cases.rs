@@ -31,8 +31,6 @@ fn codes(a: &Analysis) -> Vec<&'static str> {
     a.warnings.iter().map(|w| w.code).collect()
 }
 
-/// Every number in the result is finite (serde_json would print NaN as null,
-/// so the raw curves are checked by `analyze_case` itself; here the JSON).
 /// Every number of the result is finite, checked on the typed result
 /// (`to_json` would have written a non-finite one as null).
 fn assert_finite(a: &Analysis) {
@@ -58,7 +56,7 @@ fn both_methods(v: &Value) -> [(&'static str, Value); 2] {
 /// A non-finite number anywhere in a result is an error at its JSON pointer,
 /// even where `serde_json::to_value` (and so any walk over `to_json`) sees
 /// only a `null`. The analysis checks every result this way
-/// (`assemble::check_finite` is `finite_document(result, "")`).
+/// (`analysis::analyze_checked` calls `finite_document(result, "")`).
 #[test]
 fn a_non_finite_number_in_a_result_is_reported_at_its_pointer() {
     use pkflutter::finite_value::finite_document;

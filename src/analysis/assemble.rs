@@ -6,11 +6,8 @@
 use super::solve::{Solved, StructureJob};
 use crate::case::{Case, Incidence};
 use crate::criterion::scanlan::Outcome;
-use crate::error::Error;
-use crate::finite_value::finite_document;
 use crate::result::*;
 use crate::solver::flutter::{self, Onset};
-use serde_json::Value;
 
 /// The result of one solved structure: its flutter point with the
 /// mechanism there, each mode's properties, onset and curves, and
@@ -140,12 +137,4 @@ pub fn analysis(
         warnings,
         version: env!("CARGO_PKG_VERSION"),
     }
-}
-
-/// Last line of defence: a result never carries NaN or infinity. Returns the
-/// result document, or an error at the JSON pointer of the first non-finite
-/// number ([`finite_document`]: checked on the typed result, since
-/// `serde_json::to_value` would have written it as `null`).
-pub fn check_finite(a: &Analysis) -> Result<Value, Error> {
-    finite_document(a, "")
 }

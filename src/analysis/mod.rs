@@ -173,6 +173,9 @@ fn analyze_checked(
             .collect::<Vec<_>>()
     });
     let analysis = assemble::analysis(case, main, profile, stages, warnings);
-    let json = assemble::check_finite(&analysis)?;
+    // last line of defence: a result never carries NaN or infinity; checked
+    // on the typed result (serde_json::to_value would write it as null), an
+    // error at the pointer of the first one
+    let json = crate::finite_value::finite_document(&analysis, "")?;
     Ok((analysis, json))
 }
