@@ -103,8 +103,8 @@ pub fn single_mode(sys: &FlutterSystem, mode: usize, speeds: &[f64]) -> Outcome 
     let mut prev: Option<(f64, f64, f64)> = None; // (u, w, net damping)
     let mut before: Option<(f64, f64)> = None; // the (u, w) before prev
     for &u in speeds {
-        // the secant starts from ω extrapolated along the line through the
-        // last two speeds' (fewer steps than from the last ω alone)
+        // the secant starts from ω extrapolated linearly from the last two
+        // speeds (fewer steps than from the last ω alone)
         let start = match (prev, before) {
             (Some((ua, wa, _)), Some((ub, wb))) if ua > ub => {
                 let guess = wa + (wa - wb) * (u - ua) / (ua - ub);
