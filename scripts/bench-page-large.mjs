@@ -2,8 +2,8 @@
 // 24-mode frame of tests/browser/large-case.mjs (the twin of
 // `cargo bench --bench flutter -- --large`, 17 MB of JSON) opened as a file
 // in headless chromium, each run in a fresh context. Measured in the page:
-// the time from the file's handler to the result shown (reading, checking,
-// the analysis with sensitivities, all in workers), and the main thread's
+// the time from the file's handler to the result shown, every chart drawn
+// (reading, checking, the analysis with sensitivities, all in workers), and the main thread's
 // long tasks (PerformanceObserver "longtask": every task over 50 ms) from
 // the file's arrival to the result: their count, the longest and their sum,
 // which is what the page spends frozen (the first example's flutter-mode
@@ -56,8 +56,11 @@ try {
       store.subscribe(() => {
         const s = store.state;
         if (w.__t0 !== null && w.__t1 === null && s.result && /^large frame/.test(s.result.name) && !s.running)
-          // after the result's render
-          globalThis.requestAnimationFrame(() => setTimeout(() => (w.__t1 = performance.now())));
+          // after the result's render and the last chart drawn (ui/chart.js draws them a few per frame)
+          globalThis.requestAnimationFrame(function done() {
+            if (w.pkflutterPage.chartsWaiting?.()) globalThis.requestAnimationFrame(done);
+            else setTimeout(() => (w.__t1 = performance.now()));
+          });
       });
     });
     await page.setInputFiles('[data-testid="import-file"]', {

@@ -7,6 +7,7 @@ import { html, render, useEffect, useLayoutEffect, useReducer, useState } from "
 import { StoreContext, useStore } from "./ui/fields.js";
 import { EMPTY, PlacementContext, place, resetAnchors, samePlacement } from "./ui/messages.js";
 import { resizeAll } from "./ui/charts.js";
+import { chartsWaiting } from "./ui/chart.js";
 import { Store } from "./state/store.js";
 import { caseFromHash, dropHash, loadSavedCase } from "./state/persist.js";
 import { importFrame } from "./state/edits.js";
@@ -332,7 +333,8 @@ async function main() {
   wireWindow(store);
   root.replaceChildren();
   render(html`<${App} store=${store} />`, root);
-  Object.defineProperty(window, "pkflutterPage", { value: { store }, configurable: true }); // for tests and the console
+  // for tests and the console
+  Object.defineProperty(window, "pkflutterPage", { value: { store, chartsWaiting }, configurable: true });
   noteForNextRun(note);
   run(store);
 }
