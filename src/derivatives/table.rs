@@ -63,6 +63,21 @@ impl Table {
         (i, t)
     }
 
+    /// The reduced velocities [lo, hi) of the linear piece [`Self::locate`]
+    /// puts `vr` on: the two knots around it, the end pieces extended to
+    /// −∞ and +∞ (the table is extrapolated linearly beyond its ends).
+    pub fn piece(&self, vr: f64) -> (f64, f64) {
+        let x = &self.reduced_velocity;
+        let i = x.partition_point(|&xi| xi <= vr).clamp(1, x.len() - 1) - 1;
+        let lo = if i == 0 { f64::NEG_INFINITY } else { x[i] };
+        let hi = if i + 2 == x.len() {
+            f64::INFINITY
+        } else {
+            x[i + 1]
+        };
+        (lo, hi)
+    }
+
     /// All derivatives at reduced frequency K (`simiu-scanlan`).
     pub fn eval(&self, k: f64) -> Evaluated {
         self.eval_reduced_velocity(2.0 * std::f64::consts::PI / k)

@@ -1,7 +1,9 @@
 //! The wind-speed sweep (Namini et al. 1992, steps 3-15).
 //!
 //! - `curves`: what a sweep gives ([`ModeCurve`], [`Failure`], [`Sweep`]);
-//! - `guesses`: the starting values (eqs. 20-23);
+//! - `guesses`: the starting values (eqs. 20-23), with `pieces` (where a
+//!   mode's curve crosses a knot of the derivative tables) and
+//!   `across_knot` (the starting values just past one);
 //! - `step`: every mode at one speed, the first roots shared out, and one
 //!   mode across the speeds;
 //! - `threads`: the modes and independent tasks on several threads (not on
@@ -10,10 +12,12 @@
 //! This file holds the entry points, which choose between one thread and
 //! several.
 
+mod across_knot;
 #[cfg(not(target_arch = "wasm32"))]
 mod cpu_time;
 mod curves;
 mod guesses;
+mod pieces;
 mod step;
 #[cfg(not(target_arch = "wasm32"))]
 mod threads;
