@@ -8,25 +8,25 @@
 //! U*, the curve past the knot is smooth again: L is the polynomial through
 //! (U*, 0) and the points past the knot, (Uᵢ, qᵢ − P(Uᵢ)).
 
-use super::guesses::{guess_pair, polynomial_at};
+use super::polynomial::polynomial_at;
 use num_complex::Complex64;
 
 /// Most points past the knot this model takes (more than the
 /// caller's `ACROSS_KNOT_POINTS` are never passed).
 const MAX_PAST: usize = 3;
 
-/// Starting values at `u_next` from `before` (two or more points on one
-/// piece, oldest first, the last just before the knot at reduced frequency
-/// `knot`) and `past` (one to three points after it): q = P(u_next) +
-/// L(u_next) as in the module's note, U* where the old piece's curve reaches
-/// K = `knot` (U as the polynomial in K through `before`). None when U* does
-/// not fall between the two sides, or when `past` is empty or too long.
-pub(super) fn across_knot_guesses(
+/// q = p·U at `u_next` from `before` (two or more points on one piece,
+/// oldest first, the last just before the knot at reduced frequency `knot`)
+/// and `past` (one to three points after it): P(u_next) + L(u_next) as in
+/// the module's note, U* where the old piece's curve reaches K = `knot` (U
+/// as the polynomial in K through `before`). None when U* does not fall
+/// between the two sides, or when `past` is empty or too long.
+pub(super) fn q_across_knot(
     before: &[(f64, Complex64)],
     past: &[(f64, Complex64)],
     knot: f64,
     u_next: f64,
-) -> Option<(Complex64, Complex64)> {
+) -> Option<Complex64> {
     if before.len() < 2 || past.is_empty() || past.len() > MAX_PAST {
         return None;
     }
@@ -52,8 +52,7 @@ pub(super) fn across_knot_guesses(
         *slot = (u, p * u - old(u));
     }
     let correction = polynomial_at(u_next, past.len() + 1, |i| nodes[i]);
-    let q = old(u_next) + correction;
-    Some(guess_pair(q, past[past.len() - 1], u_next))
+    Some(old(u_next) + correction)
 }
 
 #[cfg(test)]
@@ -69,16 +68,16 @@ mod tests {
     fn the_model_needs_the_knot_between_the_two_sides() {
         let before = [point(10.0), point(10.5)];
         let past = [point(11.5)];
-        assert!(across_knot_guesses(&before, &past, 1.9, 12.0).is_some());
+        assert!(q_across_knot(&before, &past, 1.9, 12.0).is_some());
         // a knot the old piece's curve reaches before its last point or
         // after the first point past it, or never (NaN): no model
         for knot in [2.0, 1.8, f64::NAN] {
-            assert_eq!(across_knot_guesses(&before, &past, knot, 12.0), None);
+            assert_eq!(q_across_knot(&before, &past, knot, 12.0), None);
         }
         // one point before, none or too many past: no model
-        assert_eq!(across_knot_guesses(&before[1..], &past, 1.9, 12.0), None);
-        assert_eq!(across_knot_guesses(&before, &[], 1.9, 12.0), None);
+        assert_eq!(q_across_knot(&before[1..], &past, 1.9, 12.0), None);
+        assert_eq!(q_across_knot(&before, &[], 1.9, 12.0), None);
         let four = [point(11.5), point(12.0), point(12.5), point(13.0)];
-        assert_eq!(across_knot_guesses(&before, &four, 1.9, 13.5), None);
+        assert_eq!(q_across_knot(&before, &four, 1.9, 13.5), None);
     }
 }

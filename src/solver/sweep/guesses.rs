@@ -2,9 +2,10 @@
 //! at the lowest speed from the mode's Strouhal number, at the next speeds
 //! from the mode's own curve (prorated, eqs. 20-21, or extrapolated).
 
-use super::across_knot::across_knot_guesses;
+use super::across_knot::q_across_knot;
 use super::curves::ModeCurve;
 use super::pieces::split_at_knot;
+use super::polynomial::polynomial_at;
 use crate::aero::FlutterSystem;
 use num_complex::Complex64;
 
@@ -65,29 +66,10 @@ pub fn extrapolated_guesses(points: &[(f64, Complex64)], u_next: f64) -> (Comple
     guess_pair(q, points[points.len() - 1], u_next)
 }
 
-/// The value at `x` of the polynomial through the n nodes (xᵢ, yᵢ) =
-/// `node(i)`, in Lagrange's form: Σ yᵢ Π_{j≠i} (x − xⱼ)/(xᵢ − xⱼ).
-pub(super) fn polynomial_at(
-    x: f64,
-    n: usize,
-    node: impl Fn(usize) -> (f64, Complex64),
-) -> Complex64 {
-    let mut y = Complex64::new(0.0, 0.0);
-    for i in 0..n {
-        let (xi, yi) = node(i);
-        let mut w = 1.0;
-        for j in (0..n).filter(|&j| j != i) {
-            w *= (x - node(j).0) / (xi - node(j).0);
-        }
-        y += yi * w;
-    }
-    y
-}
-
 /// The starting pair at `u_next` from q = p·U predicted there and the
 /// mode's last point (u_last, p_last): q/u_next first, the prorated value
 /// of eq. 20 second; the prorated pair when q gives no usable root.
-pub(super) fn guess_pair(
+fn guess_pair(
     q: Complex64,
     (u_last, p_last): (f64, Complex64),
     u_next: f64,
@@ -110,7 +92,7 @@ pub(super) fn guess_pair(
 const EXTRAPOLATION_POINTS: usize = 4;
 
 /// Up to how many points past a knot are extrapolated across it
-/// ([`across_knot_guesses`]); from the next on, the polynomial through the
+/// ([`q_across_knot`]); from the next on, the polynomial through the
 /// points past the knot alone. Determinant evaluations on benchmark (b)
 /// with 1, 2, 3: 11 448, 10 863, 10 834 (11 621 before); 2 is the one that
 /// raises none of (a)-(d) (BENCHMARKS.md, "starting values that respect the
@@ -153,7 +135,7 @@ pub(super) fn starting_values(
 /// knots and has a kink where K crosses one ([`super::pieces`]), so the
 /// polynomial is not laid through a knot: on one piece, the last
 /// [`EXTRAPOLATION_POINTS`]; one or two points past a knot, the old piece's
-/// curve and the kink ([`across_knot_guesses`]); more, those points alone.
+/// curve and the kink ([`q_across_knot`]); more, those points alone.
 /// Where the kink cannot be modelled, the last points as on one piece.
 fn from_points(sys: &FlutterSystem, points: &[(f64, Complex64)], u: f64) -> (Complex64, Complex64) {
     let n = points.len();
@@ -161,8 +143,8 @@ fn from_points(sys: &FlutterSystem, points: &[(f64, Complex64)], u: f64) -> (Com
     if let Some(knot) = split.knot.filter(|_| split.past <= ACROSS_KNOT_POINTS) {
         let (before, past) = points.split_at(n - split.past);
         let before = &before[before.len() - knot.before..];
-        if let Some(g) = across_knot_guesses(before, past, knot.k, u) {
-            return g;
+        if let Some(q) = q_across_knot(before, past, knot.k, u) {
+            return guess_pair(q, points[n - 1], u);
         }
     }
     let from = if split.past >= 2 { split.past } else { n };

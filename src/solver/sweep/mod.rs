@@ -3,7 +3,8 @@
 //! - `curves`: what a sweep gives ([`ModeCurve`], [`Failure`], [`Sweep`]);
 //! - `guesses`: the starting values (eqs. 20-23), with `pieces` (where a
 //!   mode's curve crosses a knot of the derivative tables) and
-//!   `across_knot` (the starting values just past one);
+//!   `across_knot` (the starting values just past one) and `polynomial`
+//!   (Lagrange's form, which both extrapolate with);
 //! - `step`: every mode at one speed, the first roots shared out, and one
 //!   mode across the speeds;
 //! - `threads`: the modes and independent tasks on several threads (not on
@@ -18,6 +19,7 @@ mod cpu_time;
 mod curves;
 mod guesses;
 mod pieces;
+mod polynomial;
 mod step;
 #[cfg(not(target_arch = "wasm32"))]
 mod threads;
