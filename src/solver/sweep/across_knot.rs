@@ -1,4 +1,4 @@
-//! Starting values just past a knot of the derivative tables.
+//! A mode's curve just past a knot of the derivative tables, extrapolated.
 //!
 //! Between knots q = p·U is a smooth function of U; where K = Im p crosses
 //! a knot at U*, q is continuous but its slope jumps (the tables' slopes in

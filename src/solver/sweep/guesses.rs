@@ -135,8 +135,9 @@ pub(super) fn starting_values(
 /// knots and has a kink where K crosses one ([`super::pieces`]), so the
 /// polynomial is not laid through a knot: on one piece, the last
 /// [`EXTRAPOLATION_POINTS`]; one or two points past a knot, the old piece's
-/// curve and the kink ([`q_across_knot`]); more, those points alone.
-/// Where the kink cannot be modelled, the last points as on one piece.
+/// curve and the kink ([`q_across_knot`]); more, those points alone. Where
+/// the kink cannot be modelled: two points past the knot, the line through
+/// them; one, the last points as on one piece.
 fn from_points(sys: &FlutterSystem, points: &[(f64, Complex64)], u: f64) -> (Complex64, Complex64) {
     let n = points.len();
     let split = split_at_knot(sys, points, EXTRAPOLATION_POINTS);
