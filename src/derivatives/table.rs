@@ -14,13 +14,38 @@ pub struct Table {
     /// The same values row by row, absent columns as 0.0: what [`Self::eval`]
     /// reads, two contiguous rows per call.
     rows: Vec<[f64; 18]>,
+    /// The interior knots at which the table bends ([`bends`]), increasing.
+    bends: Vec<f64>,
+}
+
+/// Relative change of a column's slope, against its steepest slope, below
+/// which a knot is not a bend: the slopes of a column tabulated on one
+/// straight line differ only by the rounding of its values (the tables of
+/// benchmark (a) are such lines; BENCHMARKS.md, "starting values that
+/// respect the table's knots").
+const BEND: f64 = 1e-9;
+
+/// The interior knots x_i (0 < i < n − 1) where some column's slope changes
+/// by more than [`BEND`] of that column's steepest slope: where a mode's
+/// root curve has a kink when K crosses it. The end knots are not bends
+/// (the end segments are extended beyond them).
+fn bends(x: &[f64], rows: &[[f64; 18]]) -> Vec<f64> {
+    let slope = |c: usize, i: usize| (rows[i + 1][c] - rows[i][c]) / (x[i + 1] - x[i]);
+    let n = x.len();
+    let steepest: Vec<f64> = (0..18)
+        .map(|c| (0..n - 1).map(|i| slope(c, i).abs()).fold(0.0, f64::max))
+        .collect();
+    (1..n - 1)
+        .filter(|&i| (0..18).any(|c| (slope(c, i) - slope(c, i - 1)).abs() > BEND * steepest[c]))
+        .map(|i| x[i])
+        .collect()
 }
 
 impl Table {
     /// A table from its reduced velocities and columns (each as long as
     /// `reduced_velocity`, as the case reader checks).
     pub fn new(reduced_velocity: Vec<f64>, columns: [Option<Vec<f64>>; 18]) -> Self {
-        let rows = (0..reduced_velocity.len())
+        let rows: Vec<[f64; 18]> = (0..reduced_velocity.len())
             .map(|r| {
                 let mut row = [0.0; 18];
                 for (x, col) in row.iter_mut().zip(&columns) {
@@ -31,10 +56,12 @@ impl Table {
                 row
             })
             .collect();
+        let bends = bends(&reduced_velocity, &rows);
         Table {
             reduced_velocity,
             columns,
             rows,
+            bends,
         }
     }
 
@@ -63,18 +90,22 @@ impl Table {
         (i, t)
     }
 
-    /// The reduced velocities [lo, hi) of the linear piece [`Self::locate`]
-    /// puts `vr` on: the two knots around it, the end pieces extended to
-    /// −∞ and +∞ (the table is extrapolated linearly beyond its ends).
+    /// Whether some column bends at an interior knot ([`bends`]).
+    pub fn bends_anywhere(&self) -> bool {
+        !self.bends.is_empty()
+    }
+
+    /// The reduced velocities [lo, hi) around `vr` on which every column
+    /// is one straight line: between the two bends ([`bends`]) around it,
+    /// −∞ and +∞ past the first and the last (the end segments are extended
+    /// beyond the table, and a knot where no column bends is no border).
+    /// A `vr` on a bend lies on the piece above it, as in [`Self::locate`].
     pub fn piece(&self, vr: f64) -> (f64, f64) {
-        let x = &self.reduced_velocity;
-        let i = x.partition_point(|&xi| xi <= vr).clamp(1, x.len() - 1) - 1;
-        let lo = if i == 0 { f64::NEG_INFINITY } else { x[i] };
-        let hi = if i + 2 == x.len() {
-            f64::INFINITY
-        } else {
-            x[i + 1]
-        };
+        let j = self.bends.partition_point(|&b| b <= vr);
+        let lo = j
+            .checked_sub(1)
+            .map_or(f64::NEG_INFINITY, |i| self.bends[i]);
+        let hi = self.bends.get(j).copied().unwrap_or(f64::INFINITY);
         (lo, hi)
     }
 
@@ -115,4 +146,53 @@ impl Table {
 #[inline(always)]
 fn lerp(t: f64, a: f64, b: f64) -> f64 {
     (1.0 - t) * a + t * b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(vr: &[f64], cols: &[(usize, &[f64])]) -> Table {
+        let mut columns: [Option<Vec<f64>>; 18] = Default::default();
+        for &(c, v) in cols {
+            columns[c] = Some(v.to_vec());
+        }
+        Table::new(vr.to_vec(), columns)
+    }
+
+    #[test]
+    fn a_table_bends_only_where_a_column_changes_slope() {
+        let vr = [2.0, 4.0, 6.0, 8.0, 10.0];
+        // straight lines with decimal values (slopes equal to rounding),
+        // and a constant column: no bends, one piece
+        let straight = table(
+            &vr,
+            &[
+                (0, &[-0.3, -0.6, -0.9, -1.2, -1.5]),
+                (5, &[0.055, 0.07, 0.085, 0.1, 0.115]),
+                (9, &[1.0; 5]),
+            ],
+        );
+        assert!(straight.bends.is_empty());
+        assert_eq!(straight.piece(5.0), (f64::NEG_INFINITY, f64::INFINITY));
+        // one column bent at vr = 6 only: the piece borders are 6 alone,
+        // a vr on the bend lies on the piece above it
+        let bent = table(
+            &vr,
+            &[
+                (0, &[-0.3, -0.6, -0.9, -1.2, -1.5]),
+                (3, &[0.0, 1.0, 2.0, 2.5, 3.0]),
+            ],
+        );
+        assert_eq!(bent.bends, vec![6.0]);
+        assert_eq!(bent.piece(3.0), (f64::NEG_INFINITY, 6.0));
+        assert_eq!(bent.piece(6.0), (6.0, f64::INFINITY));
+        assert_eq!(bent.piece(50.0), (6.0, f64::INFINITY));
+        // a kink at every interior knot; the end knots are never bends
+        let kinked = table(&vr, &[(2, &[4.0, 16.0, 36.0, 64.0, 100.0])]);
+        assert_eq!(kinked.bends, vec![4.0, 6.0, 8.0]);
+        assert_eq!(kinked.piece(1.0), (f64::NEG_INFINITY, 4.0));
+        assert_eq!(kinked.piece(7.0), (6.0, 8.0));
+        assert_eq!(kinked.piece(11.0), (8.0, f64::INFINITY));
+    }
 }

@@ -4,7 +4,7 @@
 
 use super::across_knot::q_across_knot;
 use super::curves::ModeCurve;
-use super::pieces::split_at_knot;
+use super::pieces::{split_at_knot, tables_bend};
 use super::polynomial::polynomial_at;
 use crate::aero::FlutterSystem;
 use num_complex::Complex64;
@@ -112,8 +112,12 @@ pub(super) fn starting_values(
     u: f64,
 ) -> (Complex64, Complex64) {
     let n = c.p.len();
+    // tables without bends: every point on one piece, and no more than the
+    // cubic's points are needed
+    let bend = tables_bend(sys);
+    let window = if bend { WINDOW } else { EXTRAPOLATION_POINTS };
     // converged points at the speeds just before this one
-    let run = (1..=n.min(WINDOW))
+    let run = (1..=n.min(window))
         .take_while(|&j| c.index[n - j] + j == k)
         .count();
     if run >= 2 {
@@ -122,7 +126,11 @@ pub(super) fn starting_values(
         for (slot, j) in points.iter_mut().zip(n - run..n) {
             *slot = (c.velocity[j], c.p[j]);
         }
-        from_points(sys, &points[..run], u)
+        if bend {
+            from_points(sys, &points[..run], u)
+        } else {
+            extrapolated_guesses(&points[..run], u)
+        }
     } else if n >= 1 {
         prorated_guesses(c.p[n - 1], c.velocity[n - 1], u)
     } else {

@@ -36,6 +36,17 @@ pub(super) fn piece_around(sys: &FlutterSystem, k: f64) -> (f64, f64) {
     (lo, hi)
 }
 
+/// Whether a table the system reads bends anywhere ([`Table::bends_anywhere`]):
+/// if not, its root curves have no kinks from the tables, and every point
+/// lies on one piece.
+///
+/// [`Table::bends_anywhere`]: crate::derivatives::Table::bends_anywhere
+pub(super) fn tables_bend(sys: &FlutterSystem) -> bool {
+    sys.groups
+        .iter()
+        .any(|g| matches!(&sys.sets[g.set], Source::Table(t) if t.bends_anywhere()))
+}
+
 /// Whether `k` lies in the piece (lo, hi] of [`piece_around`].
 fn within(piece: (f64, f64), k: f64) -> bool {
     piece.0 < k && k <= piece.1
