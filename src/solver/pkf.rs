@@ -179,7 +179,17 @@ impl PkfSolver {
             let (s2, p32) = (step.norm_sqr(), p3.norm_sqr());
             // (the estimate only on the Broyden iteration: the paper's secant
             // alone, the fallback, keeps the plain test)
-            if s2 <= step2 * p32 || (broyden && error_within(s2, last_step2, tol2 * p32)) {
+            // A small step bounds the error only while the steps shrink: where
+            // two roots nearly coincide Broyden's iteration can stall with
+            // steps below the test and the point still far off (benchmark (c),
+            // mode T2 beside V4: 6e-8·|p| off; tests/accepted_roots.rs), so
+            // there the step test also asks for a step at most half the one
+            // before. (A stalled iteration ends after BROYDEN_ITERATIONS and
+            // the point is solved by the paper's secant, which keeps its test.)
+            let shrinking = !broyden || last_step2 == 0.0 || s2 <= 0.25 * last_step2;
+            if (s2 <= step2 * p32 && shrinking)
+                || (broyden && error_within(s2, last_step2, tol2 * p32))
+            {
                 self.memory[mode].remember(u, p3, model);
                 return Ok(p3);
             }
