@@ -3,18 +3,22 @@
 //! A table is linear in reduced velocity between its knots
 //! ([`crate::derivatives::Table`]), so F(p) and a mode's root curve p(U)
 //! are smooth while K = Im p stays between two knots of every table and
-//! have a kink where K crosses one. Each group reads its set at
-//! Kg = K·Bg/B (as [`FlutterSystem::aero_into_rows`] does); Theodorsen's
-//! and quasi-steady derivatives have no knots.
+//! have a kink where K crosses one at which some column bends (changes
+//! slope: [`Table::piece`]; a knot where every column goes on straight is
+//! no kink, and "knot" below means one that bends). Each group reads its
+//! set at Kg = K·Bg/B (as [`FlutterSystem::aero_into_rows`] does);
+//! Theodorsen's and quasi-steady derivatives have no knots.
+//!
+//! [`Table::piece`]: crate::derivatives::Table::piece
 
 use crate::aero::FlutterSystem;
 use crate::derivatives::Source;
 use num_complex::Complex64;
 
 /// The reduced frequencies (lo, hi] around `k` on which every table the
-/// system reads is linear: the nearest knot of any group below and above,
+/// system reads is linear: the nearest bend of any group below and above,
 /// mapped to K. (−∞, +∞) when no table is read, or `k` is not a positive
-/// number. A K within a rounding error of a knot may be put on either side.
+/// number. A K within a rounding error of a bend may be put on either side.
 pub(super) fn piece_around(sys: &FlutterSystem, k: f64) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
     if !(k > 0.0 && k.is_finite()) {
