@@ -90,15 +90,17 @@ impl Table {
         (i, t)
     }
 
-    /// Whether some column bends at an interior knot ([`bends`]).
+    /// Whether some column bends (changes slope) at an interior knot.
     pub fn bends_anywhere(&self) -> bool {
         !self.bends.is_empty()
     }
 
     /// The reduced velocities [lo, hi) around `vr` on which every column
-    /// is one straight line: between the two bends ([`bends`]) around it,
-    /// −∞ and +∞ past the first and the last (the end segments are extended
-    /// beyond the table, and a knot where no column bends is no border).
+    /// is one straight line: between the two bends around it (the interior
+    /// knots where some column's slope changes by more than 1e-9 of its
+    /// steepest slope), −∞ and +∞ past the first and the last (the end
+    /// segments are extended beyond the table, and a knot where no column
+    /// bends is no border).
     /// A `vr` on a bend lies on the piece above it, as in [`Self::locate`].
     pub fn piece(&self, vr: f64) -> (f64, f64) {
         let j = self.bends.partition_point(|&b| b <= vr);
