@@ -245,6 +245,13 @@ export interface Case {
   wind: WindRange;
   /** Default "pkf" (the paper's determinant iteration). */
   method?: "pkf" | "eigen";
+  /**
+   * The velocity the self-excited damping acts on (docs/method.md §3).
+   * Default "harmonic" (the paper's eqs. 13-14); "complex": that of the
+   * decaying motion, the complex root (the IABSE TG3.1 in-wind values).
+   * The flutter point is the same in both.
+   */
+  aerodynamic_damping?: "harmonic" | "complex";
   /** A flutter profile: one analysis per angle of incidence. */
   incidence?: Incidence[];
   /** In the unit of wind.unit. */
@@ -419,6 +426,7 @@ export interface StageResult extends StructureResult {
 export interface AnalysisResult extends StructureResult {
   name?: string;
   method: "pkf" | "eigen";
+  aerodynamic_damping: "harmonic" | "complex";
   derivative_convention: Convention | null;
   air_density: number;
   deck_width: number;

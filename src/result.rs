@@ -120,6 +120,9 @@ pub struct Analysis {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     pub method: &'static str,
+    /// `"harmonic"` or `"complex"`: the velocity the aerodynamic damping
+    /// acts on (docs/method.md §3).
+    pub aerodynamic_damping: &'static str,
     /// `derivative_convention` as stated in the case (null when not stated).
     pub derivative_convention: Option<&'static str>,
     pub air_density: f64,

@@ -51,6 +51,16 @@ fn flat_plate_headline() {
     assert_eq!(f.kind, "stiffness-driven");
 }
 
+/// IABSE TG3.1 step 11a (its description; tests/iabse.rs holds it to the
+/// benchmark).
+#[test]
+fn iabse_11a_headline() {
+    let a = run(&case("examples/iabse-11a-flat-plate.json"));
+    let f = a.main.flutter.unwrap();
+    close("IABSE 11a", f.velocity_m_s, 77.242062);
+    close("IABSE 11a", f.frequency_hz, 0.1935805);
+}
+
 #[test]
 fn table3_headline() {
     close(

@@ -157,3 +157,53 @@ fn both_solvers_agree_with_the_independent_reference() {
         assert!(kinds.contains(kind), "no {kind} case in the reference");
     }
 }
+
+/// The complex-root in-wind frequencies and damping ratios (docs/method.md
+/// §3) against the independent reference's, which solves the in-wind
+/// eigenproblem μ²Mg + μ(Dg − C_ae) + Kg − K_ae = 0 by QZ with K = B·Im μ/U
+/// by fixed-point iteration, each branch followed from its still-air root
+/// in steps of 0.25 m/s (`in_wind_curves` in tests/reference/): every mode
+/// at every speed the IABSE benchmark quotes, both solvers, to 1e-7 in
+/// frequency (relative) and damping ratio (absolute).
+#[test]
+fn complex_in_wind_values_agree_with_the_independent_reference() {
+    let doc = load("tests/reference/flutter_reference.json");
+    let rows = doc["results"].as_array().unwrap();
+    let mut compared = 0;
+    for row in rows.iter().filter(|r| r.get("in_wind").is_some()) {
+        let rel = row["case"].as_str().unwrap();
+        let v = load(rel);
+        assert_eq!(v["aerodynamic_damping"], "complex", "{rel}");
+        for method in ["pkf", "eigen"] {
+            let a = run(&case_with_method(&v, method));
+            for (mode, points) in a.main.modes.iter().zip(row["in_wind"].as_array().unwrap()) {
+                for pt in points.as_array().unwrap() {
+                    let u = pt["velocity_m_s"].as_f64().unwrap();
+                    let c = &mode.curve;
+                    let i = c
+                        .velocity_m_s
+                        .iter()
+                        .position(|&x| x == u)
+                        .unwrap_or_else(|| panic!("{rel} {}: no point at {u}", mode.name));
+                    let (f_ref, z_ref) = (
+                        pt["frequency_hz"].as_f64().unwrap(),
+                        pt["damping_ratio"].as_f64().unwrap(),
+                    );
+                    let (ef, ez) = (
+                        rel_err(c.frequency_hz[i], f_ref),
+                        (c.damping_ratio[i] - z_ref).abs(),
+                    );
+                    assert!(
+                        ef < 1e-7 && ez < 1e-7,
+                        "{rel} {method} {} at {u} m/s: f {} vs {f_ref}, zeta {} vs {z_ref}",
+                        mode.name,
+                        c.frequency_hz[i],
+                        c.damping_ratio[i]
+                    );
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert!(compared >= 2 * 2 * 5, "{compared} points");
+}

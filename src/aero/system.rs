@@ -228,6 +228,8 @@ pub struct FlutterSystem {
     pub sets: Vec<Source>,
     pub set_names: Vec<String>,
     pub groups: Vec<AeroGroup>,
+    /// The velocity the aerodynamic damping acts on (docs/method.md §3).
+    pub damping: super::damping::AeroDamping,
 }
 
 /// Generalized aerodynamic matrices at one K, row-major m×m:
@@ -462,6 +464,7 @@ mod tests {
         FlutterSystem {
             b: 31.0,
             rho: 1.225,
+            damping: Default::default(),
             modes: (0..m).map(mode).collect(),
             set_names: (0..sets.len()).map(|s| format!("s{s}")).collect(),
             sets,

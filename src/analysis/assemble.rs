@@ -123,6 +123,7 @@ pub fn analysis(
     Analysis {
         name: case.name.clone(),
         method: case.method.as_str(),
+        aerodynamic_damping: case.aerodynamic_damping.as_str(),
         derivative_convention: case.convention.map(|c| c.as_str()),
         air_density: case.air_density,
         deck_width: case.deck_width,

@@ -5,7 +5,7 @@
 
 use super::findings::{self, CurveExtrapolation, Divergence, Merged};
 use super::solve::{Solved, StructureJob};
-use crate::aero::FlutterSystem;
+use crate::aero::{AeroDamping, FlutterSystem};
 use crate::criterion::scanlan::Outcome;
 use crate::error::join;
 use crate::result::{km_h, Warning};
@@ -29,7 +29,14 @@ fn warn(code: &'static str, message: String) -> Warning {
 pub fn for_structure(job: &StructureJob, solved: &Solved) -> Vec<Warning> {
     let (label, sys, sw) = (job.label.as_str(), &solved.sys, &solved.sweep);
     let mut out = Vec::new();
-    let divergence = findings::first_divergence(sw, job.case.wind.u_min);
+    // with the complex definition a collapsed frequency is as often a mode
+    // made overdamped by the aerodynamic damping (two real roots) as a
+    // static divergence, and the sweep cannot tell which: no divergence is
+    // claimed then (the point failures say both; docs/results.md)
+    let divergence = match sys.damping {
+        AeroDamping::Harmonic => findings::first_divergence(sw, job.case.wind.u_min),
+        AeroDamping::Complex => None,
+    };
     let flutter_speed = match &solved.onset {
         Onset::Flutter(fp) => {
             let k = fp.p.im;
@@ -232,6 +239,10 @@ fn point_failures(label: &str, sys: &FlutterSystem, failures: &[Failure]) -> Vec
             PointFailure::NoConvergence { iterations } => (
                 "no_convergence",
                 format!("{label}mode \"{name}\" did not converge at {:.3} m/s ({iterations} iterations); the point is left out of its curve and the sweep goes on", f.velocity),
+            ),
+            PointFailure::FrequencyCollapsed if sys.damping == AeroDamping::Complex => (
+                "frequency_collapsed",
+                format!("{label}the frequency of mode \"{name}\" fell to zero at {:.3} m/s: with \"aerodynamic_damping\": \"complex\" the mode is overdamped there (its root is real, damping ratio 1) or diverges statically (run \"harmonic\" to tell: a divergence speed is the same in both); the point is left out", f.velocity),
             ),
             PointFailure::FrequencyCollapsed => (
                 "frequency_collapsed",

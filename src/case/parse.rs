@@ -10,6 +10,7 @@ use super::parse_wind::parse_wind;
 use super::ranges::DECK_WIDTH_M;
 use super::reader::{number, show, type_name, Obj, Problems, Range};
 use super::types::{Case, Incidence, Stage};
+use crate::aero::AeroDamping;
 use crate::error::{join, Error, ErrorCode};
 use crate::solver::Method;
 use serde_json::Value;
@@ -29,6 +30,7 @@ const TOP_KEYS: &[&str] = &[
     "structure",
     "wind",
     "method",
+    "aerodynamic_damping",
     "incidence",
     "design_speed",
     "stages",
@@ -165,6 +167,17 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
             None
         }
     };
+    let aerodynamic_damping = match top.opt_str(p, "aerodynamic_damping", "aerodynamic damping").flatten() {
+        None => Some(AeroDamping::Harmonic),
+        Some(name) => AeroDamping::parse(name).or_else(|| {
+            p.push(
+                ErrorCode::InvalidInput,
+                "/aerodynamic_damping",
+                format!("aerodynamic damping \"{name}\" is unknown; expected \"harmonic\" (the damping forces of harmonic motion, the paper's eqs. 13-14) or \"complex\" (on the velocity of the decaying motion, the complex root)"),
+            );
+            None
+        }),
+    };
     let incidence = match top.get("incidence") {
         None => Some(Vec::new()),
         Some(list) => parse_incidence(p, list, &names),
@@ -208,6 +221,7 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
         structure_modes,
         wind: wind?,
         method: method?,
+        aerodynamic_damping: aerodynamic_damping?,
         incidence: incidence?,
         design_speed,
         stages: stages?,

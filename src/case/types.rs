@@ -70,6 +70,9 @@ pub struct Case {
     pub structure: Structure,
     pub wind: Wind,
     pub method: Method,
+    /// The velocity the aerodynamic damping acts on (`aerodynamic_damping`;
+    /// docs/method.md §3).
+    pub aerodynamic_damping: crate::aero::AeroDamping,
     pub incidence: Vec<Incidence>,
     /// Design wind speed in m/s.
     pub design_speed: Option<f64>,
@@ -95,6 +98,7 @@ impl Case {
             air_density: self.air_density,
             sets: &self.sets,
             set_names: &self.set_names,
+            damping: self.aerodynamic_damping,
         }
     }
 

@@ -48,7 +48,8 @@ impl Workspace {
 ///
 /// F = Mg (U/B)² p² + Dg (U/B) p + Kg − ½ρU² (Ags(K) + (iK/B) Agd(K)),
 ///
-/// each row i divided by Kg_i so that F = I at U = 0, p = 0 and |det F| is
+/// with (p/B) Agd(K) in place of (iK/B) Agd(K) when the system's
+/// aerodynamic damping is `Complex` (docs/method.md §3); each row i divided by Kg_i so that F = I at U = 0, p = 0 and |det F| is
 /// scale-free (the paper's tolerance on |F| depended on units). Ags and Agd
 /// are summed in place, then scaled: no intermediate matrices. This is the
 /// general form; [`flutter_determinant`] uses [`fill_by_families`] when the
@@ -63,15 +64,26 @@ pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut W
     // F_ij = (−q·Qs_ij, −q·(K/B)·Qd_ij) / Kg_i, plus the structural terms on
     // the diagonal, row by row without a branch per entry
     let (nq, nqkb) = (-q, -q * kb);
+    // Complex: the real part −q·(Re p/B)·Qd_ij as well
+    let nqpb = -q * sys.damping.real_part(p) / sys.b;
+    let complex = nqpb != 0.0;
     let rows = ws.re.chunks_exact_mut(n).zip(ws.im.chunks_exact_mut(n));
     for (i, (re, im)) in rows.take(m).enumerate() {
         let (re, im) = (&mut re[..m], &mut im[..m]);
         let mode = &sys.modes[i];
         let inv = 1.0 / mode.kg();
         let mut v = Complex64::new(nq * re[i], nqkb * im[i]);
-        for (x, y) in re.iter_mut().zip(im.iter_mut()) {
-            *x = nq * *x * inv;
-            *y = nqkb * *y * inv;
+        if complex {
+            v.re += nqpb * im[i];
+            for (x, y) in re.iter_mut().zip(im.iter_mut()) {
+                *x = (nq * *x + nqpb * *y) * inv;
+                *y = nqkb * *y * inv;
+            }
+        } else {
+            for (x, y) in re.iter_mut().zip(im.iter_mut()) {
+                *x = nq * *x * inv;
+                *y = nqkb * *y * inv;
+            }
         }
         v += mode.generalized_mass * s * s * p * p + mode.dg() * s * p + mode.kg();
         let d = v * inv;
@@ -118,6 +130,8 @@ pub fn fill_families(
     let family = &first.family;
     let q = 0.5 * sys.rho * u * u;
     let kb = k / sys.b;
+    // Complex: the real coefficient −q·(Re p/B)·Cd as well
+    let pb = sys.damping.real_part(p) / sys.b;
     let Workspace {
         re, im, coef, inv, ..
     } = ws;
@@ -131,7 +145,11 @@ pub fn fill_families(
         let mut by_family = [[0.0; 4]; 6];
         for a in 0..3 {
             for b in 0..3 {
-                by_family[a][b] = -q * cs[a][b];
+                by_family[a][b] = if pb == 0.0 {
+                    -q * cs[a][b]
+                } else {
+                    -q * (cs[a][b] + pb * cd[a][b])
+                };
                 by_family[3 + a][b] = -q * kb * cd[a][b];
             }
         }

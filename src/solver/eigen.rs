@@ -38,6 +38,7 @@
 use super::qep::{mac, quadratic_eigenvalues, quadratic_eigenvector, refine_quadratic_eigenpair};
 use super::{PointFailure, PointSolver};
 use crate::aero::system::{AeroMatrices, FlutterSystem};
+use crate::aero::AeroDamping;
 use num_complex::Complex64;
 
 /// Eigenvalue solver for one mode at one wind speed (see the module notes).
@@ -126,23 +127,32 @@ impl EigenSolver {
     /// Coefficients of the quadratic in p at speed `u` and reduced frequency
     /// `k` (eq. 15 with K fixed), each row i divided by Kg_i as in
     /// [`super::determinant::fill_matrix`]:
-    /// A2 = Mg (U/B)², A1 = Dg (U/B), A0 = Kg − ½ρU² (Ags(K) + (iK/B) Agd(K)).
+    /// A2 = Mg (U/B)², A1 = Dg (U/B), A0 = Kg − ½ρU² (Ags(K) + (iK/B) Agd(K));
+    /// with the `Complex` aerodynamic damping (docs/method.md §3) the
+    /// damping term moves to A1 = Dg (U/B) − ½ρU² Agd(K)/B, and
+    /// A0 = Kg − ½ρU² Ags(K).
     fn fill(&mut self, sys: &FlutterSystem, u: f64, k: f64) {
         let m = sys.m();
         sys.aero_into(k, &mut self.aero);
         let s = u / sys.b;
         let q = 0.5 * sys.rho * u * u;
         let kb = k / sys.b;
+        let complex = sys.damping == AeroDamping::Complex;
         for i in 0..m {
             let mode = &sys.modes[i];
             let inv = 1.0 / mode.kg();
             for j in 0..m {
                 let idx = i * m + j;
-                let mut a0 = Complex64::new(-q * self.aero.qs[idx], -q * kb * self.aero.qd[idx]);
-                let (mut a1, mut a2) = (0.0, 0.0);
+                let (mut a0, mut a1, mut a2) = if complex {
+                    let d = -q * self.aero.qd[idx] / sys.b;
+                    (Complex64::new(-q * self.aero.qs[idx], 0.0), d, 0.0)
+                } else {
+                    let a0 = Complex64::new(-q * self.aero.qs[idx], -q * kb * self.aero.qd[idx]);
+                    (a0, 0.0, 0.0)
+                };
                 if i == j {
                     a0 += mode.kg();
-                    a1 = mode.dg() * s;
+                    a1 += mode.dg() * s;
                     a2 = mode.generalized_mass * s * s;
                 }
                 self.a0[idx] = a0 * inv;
@@ -360,6 +370,7 @@ mod tests {
         FlutterSystem {
             b,
             rho: 1.225,
+            damping: Default::default(),
             modes: vec![mode("heave", fh, mass), mode("torsion", fa, inertia)],
             sets: vec![Source::Theodorsen],
             set_names: vec!["plate".into()],

@@ -390,6 +390,7 @@ mod tests {
         FlutterSystem {
             b,
             rho: 1.225,
+            damping: Default::default(),
             modes: vec![mode("torsion", 1.0, 0.005, 1.0e6)],
             sets: vec![Source::QuasiSteady(QuasiSteady {
                 cl: 0.0,
@@ -462,6 +463,7 @@ mod tests {
         FlutterSystem {
             b,
             rho: 1.225,
+            damping: Default::default(),
             modes: vec![
                 mode("heave", fh, zeta, mass),
                 mode("torsion", fa, zeta, inertia),
@@ -592,6 +594,7 @@ mod tests {
         let sys = FlutterSystem {
             b,
             rho: 1.225,
+            damping: Default::default(),
             modes: vec![
                 mode("bending", 0.4282, 0.01, 20_000.0),
                 mode("sway", 0.7092, 0.01, 20_000.0),

@@ -23,6 +23,8 @@ pub struct Airflow<'a> {
     pub air_density: f64,
     pub sets: &'a [Source],
     pub set_names: &'a [String],
+    /// The velocity the aerodynamic damping acts on (docs/method.md §3).
+    pub damping: crate::aero::AeroDamping,
 }
 
 /// Build the generalized system of `structure` in the given air with the
@@ -37,6 +39,7 @@ pub fn build(air: &Airflow, structure: &Structure, set_override: Option<usize>) 
     FlutterSystem {
         b: air.deck_width,
         rho: air.air_density,
+        damping: air.damping,
         modes,
         sets: air.sets.to_vec(),
         set_names: air.set_names.to_vec(),

@@ -63,7 +63,16 @@ CASES = [
     "examples/quasi-steady-box.json",
     "examples/luling-like-profile.json",
     "examples/frame-deck-stages.json",
+    "examples/iabse-11a-flat-plate.json",
 ]
+
+# The in-wind frequencies and damping of the complex-root definition at the
+# speeds the IABSE TG3.1 benchmark quotes them, per mode.
+IN_WIND = {
+    "examples/iabse-11a-flat-plate.json": [15, 30, 45, 60, 75],
+    "examples/iabse-11c-storebaelt.json": [45, 60, 72],
+    "examples/iabse-2a-bb3.json": [15, 30, 45, 60, 68],
+}
 
 NAMES = [f"{g}{n}" for g in "HPA" for n in range(1, 7)]
 NAMINI_NAMES = {f"{g}{n}" for g in "HPA" for n in range(1, 4)}
@@ -115,34 +124,111 @@ def quasi_steady(q, K):
     }
 
 
+POLIMI_NAMES = [f"{g}{n}" for g in "hap" for n in range(1, 7)]
+
+
+def form_of(convention):
+    """(form, signs) of a derivative_convention: the name or the object
+    {"form", "heave", "sway", "twist"}; signs (s_h, s_p, s_a) are -1 where the
+    lab's direction is opposite to pkflutter's (heave down, sway downwind,
+    twist nose-up)."""
+    if convention is None or isinstance(convention, str):
+        form = {"simiu-scanlan": "scanlan", None: "scanlan"}.get(convention, convention)
+        return form, (1.0, 1.0, 1.0)
+    signs = (
+        -1.0 if convention.get("heave", "down") == "up" else 1.0,
+        -1.0 if convention.get("sway", "downwind") == "upwind" else 1.0,
+        -1.0 if convention.get("twist", "nose-up") == "nose-down" else 1.0,
+    )
+    return convention.get("form", "scanlan"), signs
+
+
+def abscissa(table):
+    """U/(NB) of every row, from whichever of the three keys the table has."""
+    keys = [k for k in ("reduced_velocity", "reduced_velocity_omega", "reduced_frequency") if k in table]
+    assert len(keys) == 1, keys
+    x = np.asarray(table[keys[0]], dtype=float)
+    if keys[0] == "reduced_velocity_omega":
+        return 2 * math.pi * x
+    if keys[0] == "reduced_frequency":
+        return 2 * math.pi / x
+    return x
+
+
+def polimi_to_scanlan(c, v):
+    """The Polimi coefficients (Zasso 1996) as Scanlan's 18 derivatives
+    (forces on 1/2 rho U^2 B, K = B w / U) at v = U/(w B), in the lab's own
+    directions."""
+    out = {}
+    for g, G in (("h", "H"), ("a", "A")):
+        out[G + "1"] = -v * c[g + "1"]
+        out[G + "2"] = -v * c[g + "2"]
+        out[G + "3"] = v * v * c[g + "3"]
+        out[G + "4"] = (math.pi / 2) * c[g + "4"]
+        out[G + "5"] = -v * c[g + "5"]
+        out[G + "6"] = (math.pi / 2) * c[g + "6"]
+    out["P1"] = -v * c["p5"]
+    out["P2"] = -v * c["p2"]
+    out["P3"] = v * v * c["p3"]
+    out["P4"] = (math.pi / 2) * c["p6"]
+    out["P5"] = -v * c["p1"]
+    out["P6"] = (math.pi / 2) * c["p4"]
+    return out
+
+
 class TableSet:
-    """Linear inter- and extrapolation in U/(NB) = 2 pi / K."""
+    """A derivative table. Scanlan and namini1992 forms: linear inter- and
+    extrapolation of the derivatives in U/(NB) = 2 pi / K. Polimi form: the
+    coefficients linear in U/(NB) and held constant beyond the ends, then
+    turned into Scanlan's derivatives at that K. Rows in any order; the
+    abscissa U/(NB), U/(w B) or K. Returns simiu-scanlan values in the lab's
+    directions (System.q turns them into pkflutter's)."""
 
     def __init__(self, table, convention):
-        self.vr = np.asarray(table["reduced_velocity"], dtype=float)
-        scale = 2.0 if convention == "namini1992" else 1.0
-        if convention == "namini1992":
+        self.form, self.signs = form_of(convention)
+        x = abscissa(table)
+        order = np.argsort(x)
+        self.vr = x[order]
+        names = POLIMI_NAMES if self.form == "polimi" else NAMES
+        scale = 2.0 if self.form == "namini1992" else 1.0
+        if self.form == "namini1992":
             bad = [n for n in NAMES if n in table and n not in NAMINI_NAMES]
             assert not bad, bad
         self.cols = {
-            n: scale * np.asarray(table[n], dtype=float) for n in NAMES if n in table
+            n: scale * np.asarray(table[n], dtype=float)[order] for n in names if n in table
         }
 
     def __call__(self, K):
         vr = 2 * math.pi / K
         x = self.vr
+        if self.form == "polimi":
+            vr_held = min(max(vr, x[0]), x[-1])
+            c = {n: float(np.interp(vr_held, x, self.cols.get(n, np.zeros(len(x))))) for n in POLIMI_NAMES}
+            return polimi_to_scanlan(c, 1.0 / K)
         i = int(np.searchsorted(x, vr)) - 1
         i = min(max(i, 0), len(x) - 2)
         t = (vr - x[i]) / (x[i + 1] - x[i])
         return {n: c[i] + t * (c[i + 1] - c[i]) for n, c in self.cols.items()}
 
 
+class Plain:
+    """A computed set (Theodorsen, quasi-steady): pkflutter's directions."""
+
+    signs = (1.0, 1.0, 1.0)
+
+    def __init__(self, f):
+        self.f = f
+
+    def __call__(self, K):
+        return self.f(K)
+
+
 def derivative_set(spec, convention):
     if "theodorsen" in spec:
-        return theodorsen
+        return Plain(theodorsen)
     if "quasi_steady" in spec:
         q = spec["quasi_steady"]
-        return lambda K: quasi_steady(q, K)
+        return Plain(lambda K: quasi_steady(q, K))
     return TableSet(spec["table"], convention)
 
 
@@ -293,7 +379,8 @@ class System:
         out = np.zeros((m, m), dtype=complex)
         for p in self.portions:
             bg = p.width
-            v = self.sets[p.set_name](K * bg / self.b)
+            derivatives = self.sets[p.set_name]
+            v = derivatives(K * bg / self.b)
             d = lambda n: v.get(n, 0.0)
             # rows: force (L, D, M); columns: motion (h, p, a)
             c = np.array(
@@ -307,6 +394,9 @@ class System:
                     ],
                 ]
             )
+            # the lab's forces f' = S f on its motions u' = S u: f = S c S u
+            sign = np.diag(derivatives.signs)
+            c = sign @ c @ sign
             for w, phi in zip(p.weights, p.shapes):
                 out += (w * bg**2) * (phi @ c @ phi.T)
         return out
@@ -401,6 +491,80 @@ def refine(sys_, ka, wa, kb, wb):
     }
 
 
+def in_wind_roots(sys_, u, K):
+    """The 2m roots mu of the in-wind eigenproblem at speed u with the
+    aerodynamic matrices at K (the complex-root definition, docs/method.md
+    section 3): mu^2 Mg + mu (Dg - C_ae) + (Kg - K_ae) = 0, the harmonic
+    forces 1/2 rho w^2 Q(K) x at w = u K / B split into a stiffness
+    K_ae = 1/2 rho w^2 Re Q and a damping C_ae = 1/2 rho w Im Q acting on the
+    velocity mu x. Eigenvalues of the companion pencil by QZ."""
+    m = sys_.m
+    w = u * K / sys_.b
+    q = sys_.q(K)
+    c_ae = 0.5 * sys_.rho * w * q.imag
+    k_ae = 0.5 * sys_.rho * w * w * q.real
+    s = float(np.max(sys_.omega))
+    a2 = sys_.mg * s**2
+    a1 = (sys_.dg - c_ae) * s
+    a0 = sys_.kg - k_ae
+    eye, zero = np.eye(m), np.zeros((m, m))
+    lhs = np.block([[zero, eye], [-a0, -a1]])
+    rhs = np.block([[eye, zero], [zero, a2]])
+    return scipy.linalg.eig(lhs, rhs, right=False) * s
+
+
+def in_wind_branch(sys_, u, mu0):
+    """The root mu with Im mu > 0 that continues mu0, K = B Im mu / u solved by
+    fixed-point iteration (as multimode codes do), then by Brent's method on
+    g(K) = B Im mu(K) / u - K if the iteration does not settle."""
+
+    def root(K, near):
+        r = in_wind_roots(sys_, u, K)
+        r = r[r.imag > 0]
+        return r[np.argmin(np.abs(r - near))]
+
+    mu = mu0
+    for _ in range(200):
+        K = sys_.b * mu.imag / u
+        new = root(K, mu)
+        if abs(new - mu) <= 1e-13 * abs(new):
+            return new
+        mu = new
+
+    def g(K):
+        return sys_.b * root(K, mu).imag / u - K
+
+    K = sys_.b * mu.imag / u
+    lo, hi = 0.98 * K, 1.02 * K
+    K = scipy.optimize.brentq(g, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=500)
+    return root(K, mu)
+
+
+def in_wind_curves(sys_, speeds, step=0.25):
+    """Per mode, the in-wind frequency |Im mu|/2 pi and damping ratio
+    -Re mu/|mu| at each speed in `speeds`, each branch followed from its
+    still-air root at 0.5 m/s upward in steps of `step` m/s."""
+    out = []
+    for i in range(sys_.m):
+        wi = sys_.omega[i]
+        zeta = sys_.dg[i, i] / (2 * sys_.mg[i, i] * wi)
+        mu = complex(-zeta * wi, wi * math.sqrt(1 - zeta**2))
+        u, rows = 0.5, []
+        for target in sorted(speeds):
+            while u < target:
+                u = min(u + step, target)
+                mu = in_wind_branch(sys_, u, mu)
+            rows.append(
+                {
+                    "velocity_m_s": float(target),
+                    "frequency_hz": float(mu.imag / (2 * math.pi)),
+                    "damping_ratio": float(-mu.real / abs(mu)),
+                }
+            )
+        out.append(rows)
+    return out
+
+
 def lowest_onset(sys_, wind):
     factor = 1 / 3.6 if wind.get("unit", "m/s") == "km/h" else 1.0
     u_min, u_max = wind["u_min"] * factor, wind["u_max"] * factor
@@ -433,6 +597,8 @@ def main():
                 row["flutter"] = None
             else:
                 row.update(pt)
+            if label == "main" and rel in IN_WIND:
+                row["in_wind"] = in_wind_curves(sys_, IN_WIND[rel])
             rows.append(row)
             print(f"{rel} {label}: {pt}", file=sys.stderr)
     doc = {

@@ -37,7 +37,10 @@ export function PrintFacts() {
         .map((/** @type {any} */ m) => `${m && m.name}: ${m && m.frequency_hz} Hz, ζ = ${m && m.damping_ratio}`)
         .join("; "),
     ],
-    ["Wind range", `${w.u_min} to ${w.u_max} ${w.unit || "m/s"}, step ${w.u_step}; method ${c.method || "pkf"}`],
+    [
+      "Wind range",
+      `${w.u_min} to ${w.u_max} ${w.unit || "m/s"}, step ${w.u_step}; method ${c.method || "pkf"}; in-wind damping ${c.aerodynamic_damping || "harmonic"}`,
+    ],
     ...(c.design_speed !== undefined ? [["Design wind speed", `${c.design_speed} ${w.unit || "m/s"}`]] : []),
     ...(c.uncertainty && typeof c.uncertainty === "object"
       ? [

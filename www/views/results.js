@@ -38,6 +38,12 @@ export function Summary() {
     facts.push(["Margin (lowest flutter speed / design speed)", fmt(r.margin, 2), "margin"]);
   if (r) {
     facts.push(["Method", r.method === "eigen" ? "eigen (eigenvalue form)" : "pK-F (determinant iteration)"]);
+    facts.push([
+      "In-wind damping",
+      r.aerodynamic_damping === "complex"
+        ? "complex: on the velocity of the decaying motion"
+        : "harmonic: at the response frequency (the paper's eqs. 13-14)",
+    ]);
     facts.push(["Wind range", `${sig(sp(w[0]))} to ${sig(sp(w[1]))} ${unit}, step ${sig(sp(w[2]))}`]);
     facts.push(["Derivative convention", r.derivative_convention || "no tables"]);
   }

@@ -12,6 +12,12 @@ const METHODS = [
   { value: "eigen", label: "eigen: eigenvalue form (cross-check)" },
 ];
 
+const DAMPINGS = [
+  { value: "", label: "harmonic (default)" },
+  { value: "harmonic", label: "harmonic: at the response frequency (the paper)" },
+  { value: "complex", label: "complex: on the decaying motion (IABSE)" },
+];
+
 export function WindCard() {
   const store = useStore();
   const c = store.state.case;
@@ -50,6 +56,17 @@ export function WindCard() {
         <label for="f-method">Method</label>
         <${Select} path="/method" name="Method" id="f-method" optional options=${METHODS} />
         <${Messages} host="/method" />
+      </div>
+      <div class="field">
+        <label for="f-aerodynamic_damping">In-wind damping (curves below flutter; the flutter point is the same)</label>
+        <${Select}
+          path="/aerodynamic_damping"
+          name="In-wind damping"
+          id="f-aerodynamic_damping"
+          optional
+          options=${DAMPINGS}
+        />
+        <${Messages} host="/aerodynamic_damping" />
       </div>
       <${NumberField}
         path="/design_speed"

@@ -131,6 +131,7 @@ pub(super) mod tests {
         FlutterSystem {
             b: 30.0,
             rho: 1.225,
+            damping: Default::default(),
             modes: vec![ModeProps {
                 name: "m".into(),
                 frequency_hz: 0.2,
