@@ -120,8 +120,9 @@ pub struct Analysis {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     pub method: &'static str,
-    /// `derivative_convention` as stated in the case (null when not stated).
-    pub derivative_convention: Option<&'static str>,
+    /// `derivative_convention` as stated in the case (null when not
+    /// stated): the name, or the object with every field spelt out.
+    pub derivative_convention: Option<serde_json::Value>,
     pub air_density: f64,
     pub deck_width: f64,
     /// The swept range in m/s.

@@ -651,7 +651,7 @@ fn random_text_into_parse_table_never_panics() {
                     &mut p,
                     &j,
                     "",
-                    pkflutter::derivatives::Convention::SimiuScanlan,
+                    &pkflutter::derivatives::Convention::SimiuScanlan.into(),
                 );
             }
             Err(e) => check_error(&e, true)?,
@@ -686,7 +686,7 @@ fn table_set(convention: &str) -> Value {
         "P1": [-0.1, -0.2, -0.3, -0.4, -0.5, -0.6]
     });
     if convention == "simiu-scanlan" {
-        t = api::convert_table(&t, "namini1992", "simiu-scanlan").unwrap();
+        t = api::convert_table(&t, &json!("namini1992"), &json!("simiu-scanlan")).unwrap();
     }
     t
 }
@@ -943,7 +943,7 @@ fn results_do_not_depend_on_the_derivative_convention() {
         let mut w = v.clone();
         let t = &v["derivatives"]["deck"]["table"];
         w["derivatives"]["deck"]["table"] = if via_api {
-            api::convert_table(t, "namini1992", "simiu-scanlan").unwrap()
+            api::convert_table(t, &json!("namini1992"), &json!("simiu-scanlan")).unwrap()
         } else {
             // by hand: every simiu-scanlan derivative is twice the namini1992 one
             let mut o = t.as_object().unwrap().clone();
@@ -968,8 +968,8 @@ fn results_do_not_depend_on_the_derivative_convention() {
         // and back
         let back = api::convert_table(
             &w["derivatives"]["deck"]["table"],
-            "simiu-scanlan",
-            "namini1992",
+            &json!("simiu-scanlan"),
+            &json!("namini1992"),
         )
         .unwrap();
         let orig = &v["derivatives"]["deck"]["table"];

@@ -66,7 +66,8 @@ pub fn wind(n: usize) -> Value {
 /// scaled by `scale`, plus illustrative drag and cross terms.
 pub fn table(scale: f64) -> Value {
     let vr: Vec<f64> = (0..24).map(|i| 0.5 + i as f64 * 1.0).collect();
-    let t = pkflutter::api::theodorsen_table(&json!(vr), "simiu-scanlan").expect("theodorsen");
+    let t =
+        pkflutter::api::theodorsen_table(&json!(vr), &json!("simiu-scanlan")).expect("theodorsen");
     let mut out = Map::new();
     out.insert("reduced_velocity".into(), json!(vr));
     for name in ["H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4"] {

@@ -123,7 +123,7 @@ pub fn analysis(
     Analysis {
         name: case.name.clone(),
         method: case.method.as_str(),
-        derivative_convention: case.convention.map(|c| c.as_str()),
+        derivative_convention: case.convention.map(|c| c.to_json()),
         air_density: case.air_density,
         deck_width: case.deck_width,
         wind_m_s: [case.wind.u_min, case.wind.u_max, case.wind.u_step],

@@ -14,7 +14,7 @@ use crate::case::parse_sets::{parse_convention, parse_set};
 use crate::case::parse_wind::parse_wind;
 use crate::case::ranges::{DECK_WIDTH_M, FREQUENCY_HZ};
 use crate::case::reader::{number, number_array, show, type_name, Problems, Range};
-use crate::derivatives::{Convention, Source, NAMES};
+use crate::derivatives::{Convention, Interpolation, Source, TableConvention, NAMES};
 use crate::error::{join, Error, ErrorCode};
 use serde_json::{json, Map, Value};
 
@@ -126,9 +126,18 @@ impl CurveOptions {
 
 /// The curves of the case's derivative sets (docs/api.md):
 ///
-/// `{"convention": the case's convention or null, "reached": [lo, hi] | null,
-/// "sets": [{"set", "kind", "convention", "reduced_velocity", "table_range",
-/// "derivatives": [{"name", "values", "extrapolated"}], "tabulated"}]}`.
+/// `{"convention": the case's convention (its name, or the object with
+/// every field) or null, "reached": [lo, hi] | null, "sets": [{"set",
+/// "kind", "form", "convention", "directions", "reduced_velocity",
+/// "table_range", "derivatives": [{"name", "values", "extrapolated"}],
+/// "tabulated"}]}`.
+///
+/// The values are Scanlan derivatives in the convention (`namini1992` or
+/// `simiu-scanlan`) and the directions (`{heave, sway, twist}`) the case's
+/// tables are given in, so a table's own cells come back as given (a
+/// `polimi` table's as the Scanlan derivatives of the Polimi relation, in
+/// `simiu-scanlan`, at its rows; docs/method.md §1); `form` is the table's
+/// (`scanlan`, `namini1992`, `polimi`), null for a computed set.
 ///
 /// `reached` is the span of U/(NB) the wind range reaches, lo = u_min/(f_max·B),
 /// hi = u_max/(f_min·B) over the main structure's modes (null unless the
@@ -185,7 +194,7 @@ pub fn derivative_curves(case: &Value, options: &CurveOptions) -> Result<Value, 
         out_sets.push(curves_of(name, source, convention, reached, options)?);
     }
     Ok(json!({
-        "convention": convention.map(Convention::as_str),
+        "convention": convention.map(|c| c.to_json()),
         "reached": reached.map(|(lo, hi)| vec![lo, hi]),
         "sets": out_sets,
     }))
@@ -315,24 +324,18 @@ fn union(a: (f64, f64), b: Option<(f64, f64)>) -> (f64, f64) {
 fn curves_of(
     name: &str,
     source: &Source,
-    case_convention: Option<Convention>,
+    case_convention: Option<TableConvention>,
     reached: Option<(f64, f64)>,
     options: &CurveOptions,
 ) -> Result<Value, Error> {
+    let shown = case_convention.unwrap_or(TableConvention::from(Convention::SimiuScanlan));
     let (kind, convention, table) = match source {
-        Source::Table(t) => (
-            "table",
-            case_convention.unwrap_or(Convention::SimiuScanlan),
-            Some(t),
-        ),
-        Source::Theodorsen => (
-            "theodorsen",
-            case_convention.unwrap_or(Convention::SimiuScanlan),
-            None,
-        ),
+        Source::Table(t) => ("table", shown.form.reference(), Some(t)),
+        Source::Theodorsen => ("theodorsen", shown.form.reference(), None),
         // quasi-steady theory gives H5*, P5*, A5*, which namini1992 lacks
         Source::QuasiSteady(_) => ("quasi_steady", Convention::SimiuScanlan, None),
     };
+    let directions = shown.directions;
     let rv = match (&options.reduced_velocities, table) {
         (Some(rv), _) => rv.clone(),
         (None, Some(t)) => grid(
@@ -347,10 +350,12 @@ fn curves_of(
         .map(|&x| source.eval_reduced_velocity(x))
         .collect();
     let extrapolated: Vec<bool> = evaluated.iter().map(|e| e.extrapolated).collect();
-    let to = |x: f64| Convention::SimiuScanlan.convert(convention, x);
+    // from `simiu-scanlan` in pkflutter's directions to the shown values
+    let to =
+        |d: usize, x: f64| directions.sign(d) * Convention::SimiuScanlan.convert(convention, x);
     let mut derivatives = Vec::new();
     for (idx, d) in NAMES.iter().enumerate() {
-        let values: Vec<f64> = evaluated.iter().map(|e| to(e.values.0[idx])).collect();
+        let values: Vec<f64> = evaluated.iter().map(|e| to(idx, e.values.0[idx])).collect();
         let present = match table {
             Some(t) => t.columns[idx].is_some(),
             None => convention.defines(d) && values.iter().any(|x| *x != 0.0),
@@ -372,18 +377,33 @@ fn curves_of(
     }
     let tabulated = table.map(|t| {
         let mut values = Map::new();
+        let rows: Vec<_> = t
+            .reduced_velocity
+            .iter()
+            .map(|&x| t.eval_reduced_velocity(x).values)
+            .collect();
         for (idx, d) in NAMES.iter().enumerate() {
             if let Some(col) = &t.columns[idx] {
-                let col: Vec<f64> = col.iter().map(|x| to(*x)).collect();
+                let col: Vec<f64> = match t.interpolation {
+                    Interpolation::Linear => col.iter().map(|x| to(idx, *x)).collect(),
+                    Interpolation::Polimi => rows.iter().map(|r| to(idx, r.0[idx])).collect(),
+                };
                 values.insert((*d).into(), json!(col));
             }
         }
         json!({"reduced_velocity": t.reduced_velocity, "values": values})
     });
+    let direction_json = json!({
+        "heave": if directions.heave_up { "up" } else { "down" },
+        "sway": if directions.sway_upwind { "upwind" } else { "downwind" },
+        "twist": if directions.twist_nose_down { "nose-down" } else { "nose-up" },
+    });
     Ok(json!({
         "set": name,
         "kind": kind,
+        "form": table.map(|_| shown.form.as_str()),
         "convention": convention.as_str(),
+        "directions": direction_json,
         "reduced_velocity": rv,
         "table_range": table.map(|t| { let (a, b) = t.range(); vec![a, b] }),
         "derivatives": derivatives,

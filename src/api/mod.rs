@@ -10,10 +10,13 @@ pub mod text;
 pub mod uncertainty;
 
 use crate::case::parse_case;
-use crate::case::parse_table::parse_table;
+use crate::case::parse_sets::read_convention;
+use crate::case::parse_table::{abscissa_of, parse_table};
 use crate::case::reader::{number_array, Problems, Range};
 use crate::criterion::scanlan::{self, Outcome};
-use crate::derivatives::{theodorsen, Convention, NAMES};
+use crate::derivatives::table::polimi_v;
+use crate::derivatives::table_convention::polimi_factor;
+use crate::derivatives::{theodorsen, Form, Interpolation, TableConvention, NAMES};
 use crate::error::{Error, ErrorCode, Problem};
 use crate::result::km_h;
 use crate::solver::sweep;
@@ -33,21 +36,31 @@ pub fn validate(v: &Value) -> Vec<Problem> {
     }
 }
 
-fn convention_arg(s: &str, path: &str) -> Result<Convention, Error> {
-    Convention::parse(s).ok_or_else(|| {
-        Error::one(
-            ErrorCode::InvalidInput,
-            path,
-            format!("convention \"{s}\" is unknown; expected \"namini1992\" or \"simiu-scanlan\""),
-        )
-    })
+fn convention_arg(v: &Value, path: &str) -> Result<TableConvention, Error> {
+    let mut p = Problems::default();
+    read_convention(&mut p, v, path, "convention")
+        .filter(|_| p.is_empty())
+        .ok_or(Error { problems: p.list })
+}
+
+/// Derivative `d`'s cell in convention `to` from its value `x` held
+/// internally (`simiu-scanlan`, pkflutter's directions) at reduced velocity
+/// `vr`: the inverse of reading the cell ([`TableConvention::cell_factor`],
+/// and for `polimi` the relation's q(v), docs/method.md §1). Exact for the
+/// signs and the factor 2; one rounding for q.
+fn cell_in(to: &TableConvention, d: usize, vr: f64, x: f64) -> f64 {
+    let f = to.cell_factor(d);
+    match to.form {
+        Form::Polimi => (x * f) / polimi_factor(d, polimi_v(vr)).0,
+        _ => x / f,
+    }
 }
 
 /// Theodorsen flat-plate derivatives tabulated at the given reduced
-/// velocities U/(NB), as a case-format table in `convention`. In
-/// `namini1992` only the paper's nine derivatives exist, so H4* and A4* are
-/// left out there.
-pub fn theodorsen_table(reduced_velocities: &Value, convention: &str) -> Result<Value, Error> {
+/// velocities U/(NB), as a case-format table in `convention` (a name or a
+/// convention object). In `namini1992` only the paper's nine derivatives
+/// exist, so H4* and A4* are left out there.
+pub fn theodorsen_table(reduced_velocities: &Value, convention: &Value) -> Result<Value, Error> {
     let conv = convention_arg(convention, "/convention")?;
     let mut p = Problems::default();
     let rv = number_array(
@@ -62,49 +75,78 @@ pub fn theodorsen_table(reduced_velocities: &Value, convention: &str) -> Result<
     };
     let mut out = Map::new();
     out.insert("reduced_velocity".into(), json!(rv));
-    for (idx, name) in NAMES.iter().enumerate() {
+    for d in 0..NAMES.len() {
+        let Some(name) = conv.form.column(d) else {
+            continue;
+        };
         let col: Vec<f64> = rv
             .iter()
-            .map(|vr| theodorsen::derivatives(2.0 * std::f64::consts::PI / vr).0[idx])
-            .map(|x| Convention::SimiuScanlan.convert(conv, x))
+            .map(|&vr| {
+                cell_in(
+                    &conv,
+                    d,
+                    vr,
+                    theodorsen::derivatives(2.0 * std::f64::consts::PI / vr).0[d],
+                )
+            })
             .collect();
-        if conv.defines(name) && col.iter().any(|x| *x != 0.0) {
-            out.insert((*name).into(), json!(col));
+        if col.iter().any(|x| *x != 0.0) {
+            out.insert(name.into(), json!(col));
         }
     }
     Ok(Value::Object(out))
 }
 
-/// Convert a case-format table between conventions. A derivative that the
-/// target convention lacks (H4*-H6*, P4*-P6*, A4*-A6* in `namini1992`) is an
+/// Convert a case-format table between any two conventions (names or
+/// convention objects: form and directions, docs/case-format.md). The
+/// abscissa is kept as given (its key, values and row order); each cell is
+/// converted row by row through the derivative it stands for at that row,
+/// so the conversion is exact at the rows (for `polimi`, whose
+/// interpolation and ends differ, only at the rows). A derivative that the
+/// target form lacks (H4*-H6*, P4*-P6*, A4*-A6* in `namini1992`) is an
 /// error when it is non-zero, never silently dropped.
-pub fn convert_table(table: &Value, from: &str, to: &str) -> Result<Value, Error> {
+pub fn convert_table(table: &Value, from: &Value, to: &Value) -> Result<Value, Error> {
     let from_c = convention_arg(from, "/from")?;
     let to_c = convention_arg(to, "/to")?;
     let mut p = Problems::default();
-    let t = parse_table(&mut p, table, "", from_c);
+    let t = parse_table(&mut p, table, "", &from_c);
     let Some(t) = t.filter(|_| p.is_empty()) else {
         return Err(Error { problems: p.list });
     };
+    let map = table.as_object().expect("a table that parsed is an object");
+    let abscissa = abscissa_of(map).expect("a table that parsed has one abscissa");
     let mut out = Map::new();
-    out.insert("reduced_velocity".into(), json!(t.reduced_velocity));
-    for (idx, name) in NAMES.iter().enumerate() {
-        let Some(col) = &t.columns[idx] else { continue };
-        if !to_c.defines(name) {
-            if col.iter().any(|x| *x != 0.0) {
+    out.insert(abscissa.key.into(), map[abscissa.key].clone());
+    let n = t.reduced_velocity.len();
+    for (d, col) in t.columns.iter().enumerate() {
+        let Some(col) = col else { continue };
+        // the values held, stored rows rising in U/(NB)
+        let held: Vec<f64> = match t.interpolation {
+            Interpolation::Linear => col.clone(),
+            Interpolation::Polimi => t
+                .reduced_velocity
+                .iter()
+                .map(|&vr| t.eval_reduced_velocity(vr).values.0[d])
+                .collect(),
+        };
+        let Some(name) = to_c.form.column(d) else {
+            if held.iter().any(|x| *x != 0.0) {
+                let given = t.origin.names[d];
                 return Err(Error::one(
                     ErrorCode::InvalidInput,
-                    format!("/{name}"),
-                    format!("derivative {name} is non-zero but the {} convention has no {name}; keep the table in simiu-scanlan", to_c.as_str()),
+                    format!("/{given}"),
+                    format!("column {given} (derivative {}) is non-zero but the {} form has no {}; keep the table in simiu-scanlan", NAMES[d], to_c.form.as_str(), NAMES[d]),
                 ));
             }
             continue;
-        }
-        let v: Vec<f64> = col
-            .iter()
-            .map(|x| Convention::SimiuScanlan.convert(to_c, *x))
+        };
+        let v: Vec<f64> = (0..n)
+            .map(|row| {
+                let r = t.origin.case_row(row, n);
+                cell_in(&to_c, d, t.reduced_velocity[r], held[r])
+            })
             .collect();
-        out.insert((*name).into(), json!(v));
+        out.insert(name.into(), json!(v));
     }
     Ok(Value::Object(out))
 }

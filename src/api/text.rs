@@ -13,8 +13,20 @@ use serde_json::{json, Value};
 /// What a case argument must be, for messages.
 const CASE: &str = "an object or its JSON text";
 
-/// Accepted convention names, for messages.
-const CONVENTIONS: &str = "\"namini1992\" or \"simiu-scanlan\"";
+/// What a convention argument must be, for messages.
+const CONVENTIONS: &str =
+    "\"namini1992\", \"simiu-scanlan\" or a convention object {form, heave, sway, twist}";
+
+/// A convention argument (JSON-encoded: a name or a convention object).
+fn convention(arg: Option<&str>, name: &str, path: &str) -> Result<Value, Error> {
+    args::encoded(arg, name, path)?.ok_or_else(|| {
+        Error::one(
+            ErrorCode::InvalidInput,
+            path,
+            format!("{name} is undefined; expected {CONVENTIONS}"),
+        )
+    })
+}
 
 /// What a table text argument must be, for messages.
 const TABLE_TEXT: &str =
@@ -84,7 +96,7 @@ pub fn theodorsen_table(
         "/reduced_velocities",
         "an array of numbers or its JSON text",
     )?;
-    let conv = args::string(convention, "convention", "/convention", CONVENTIONS)?;
+    let conv = self::convention(convention, "convention", "/convention")?;
     super::theodorsen_table(&rv, &conv).map(|v| to_text(&v))
 }
 
@@ -95,8 +107,8 @@ pub fn convert_table(
     to: Option<&str>,
 ) -> Result<String, Error> {
     let t = document(table, "the table", "", CASE)?;
-    let from = args::string(from, "from", "/from", CONVENTIONS)?;
-    let to = args::string(to, "to", "/to", CONVENTIONS)?;
+    let from = self::convention(from, "from", "/from")?;
+    let to = self::convention(to, "to", "/to")?;
     super::convert_table(&t, &from, &to).map(|v| to_text(&v))
 }
 

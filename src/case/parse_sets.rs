@@ -5,31 +5,107 @@
 use super::limits::MAX_SETS;
 use super::parse_table::parse_table;
 use super::reader::{show, type_name, Obj, Problems, Range};
-use crate::derivatives::{Convention, QuasiSteady, Source};
+use crate::derivatives::{Directions, Form, QuasiSteady, Source, TableConvention};
 use crate::error::{join, ErrorCode};
 use serde_json::Value;
 
+/// What `derivative_convention` must be, for messages.
+const CONVENTION_TEXT: &str = "\"namini1992\" (½ρU²(2B), the paper's 9 derivatives), \"simiu-scanlan\" (½ρU²B, 18 derivatives) or an object {\"form\": \"scanlan\" | \"namini1992\" | \"polimi\", \"heave\": \"down\" | \"up\", \"sway\": \"downwind\" | \"upwind\", \"twist\": \"nose-up\" | \"nose-down\"}";
+
 /// `derivative_convention` (`None` when absent or invalid; an invalid one is
-/// a problem at `/derivative_convention`).
-pub(crate) fn parse_convention(p: &mut Problems, v: Option<&Value>) -> Option<Convention> {
+/// a problem at `/derivative_convention` or a field of it).
+pub(crate) fn parse_convention(p: &mut Problems, v: Option<&Value>) -> Option<TableConvention> {
+    read_convention(p, v?, "/derivative_convention", "derivative convention")
+}
+
+/// A convention at `path`: one of the two names, or the object of a
+/// form and directions (docs/case-format.md, "The conventions"); an absent
+/// direction is pkflutter's (heave down, sway downwind, twist nose-up).
+pub(crate) fn read_convention(
+    p: &mut Problems,
+    v: &Value,
+    path: &str,
+    what: &str,
+) -> Option<TableConvention> {
     match v {
-        None => None,
-        Some(Value::String(s)) => match Convention::parse(s) {
-            Some(c) => Some(c),
-            None => {
+        Value::String(s) => {
+            let c = TableConvention::named(s);
+            if c.is_none() {
                 p.push(
                     ErrorCode::InvalidInput,
-                    "/derivative_convention",
-                    format!("derivative convention \"{s}\" is unknown; expected \"namini1992\" (½ρU²(2B), the paper's 9 derivatives) or \"simiu-scanlan\" (½ρU²B, 18 derivatives)"),
+                    path,
+                    format!("{what} \"{s}\" is unknown; expected {CONVENTION_TEXT}"),
                 );
-                None
             }
-        },
-        Some(other) => {
+            c
+        }
+        Value::Object(_) => {
+            let o = Obj::new(
+                p,
+                v,
+                path,
+                "a convention",
+                &["form", "heave", "sway", "twist"],
+            )?;
+            let form = match o.get("form") {
+                None => {
+                    p.push(
+                        ErrorCode::MissingField,
+                        join(path, "form"),
+                        "a convention object needs \"form\": \"scanlan\" (½ρU²B, 18 derivatives H1-A6), \"namini1992\" (½ρU²(2B), the paper's nine) or \"polimi\" (Zasso's h1-h6, a1-a6, p1-p6)",
+                    );
+                    None
+                }
+                Some(f) => {
+                    let form = f.as_str().and_then(Form::parse);
+                    if form.is_none() {
+                        p.push(
+                            ErrorCode::InvalidInput,
+                            join(path, "form"),
+                            format!("form is {} ({}), expected \"scanlan\", \"namini1992\" or \"polimi\"", show(f), type_name(f)),
+                        );
+                    }
+                    form
+                }
+            };
+            let mut direction = |key: &str, pkflutter: &str, reversed: &str| -> Option<bool> {
+                let Some(d) = o.get(key) else {
+                    return Some(false);
+                };
+                match d.as_str() {
+                    Some(s) if s == pkflutter => Some(false),
+                    Some(s) if s == reversed => Some(true),
+                    _ => {
+                        p.push(
+                            ErrorCode::InvalidInput,
+                            join(path, key),
+                            format!("{key} direction is {} ({}), expected \"{pkflutter}\" (pkflutter's, the default) or \"{reversed}\"", show(d), type_name(d)),
+                        );
+                        None
+                    }
+                }
+            };
+            let heave = direction("heave", "down", "up");
+            let sway = direction("sway", "downwind", "upwind");
+            let twist = direction("twist", "nose-up", "nose-down");
+            Some(TableConvention {
+                form: form?,
+                directions: Directions {
+                    heave_up: heave?,
+                    sway_upwind: sway?,
+                    twist_nose_down: twist?,
+                },
+            })
+        }
+        other => {
             p.push(
                 ErrorCode::InvalidInput,
-                "/derivative_convention",
-                format!("derivative convention is {} ({}), expected \"namini1992\" or \"simiu-scanlan\"", show(other), type_name(other)),
+                path,
+                format!(
+                    "{what} is {} ({}), expected {CONVENTION_TEXT}",
+                    show(other),
+                    type_name(other)
+                ),
             );
             None
         }
@@ -39,7 +115,7 @@ pub(crate) fn parse_convention(p: &mut Problems, v: Option<&Value>) -> Option<Co
 pub(crate) fn parse_sets(
     p: &mut Problems,
     top: &Obj,
-    convention: Option<Convention>,
+    convention: Option<TableConvention>,
     convention_given: bool,
 ) -> (Vec<String>, Option<Vec<Source>>) {
     let Some(v) = top.req(p, "derivatives", "derivative sets") else {
@@ -95,7 +171,7 @@ pub(crate) fn parse_set(
     p: &mut Problems,
     v: &Value,
     path: &str,
-    convention: Option<Convention>,
+    convention: Option<TableConvention>,
     convention_given: bool,
 ) -> Option<Source> {
     let obj = Obj::new(
@@ -117,12 +193,12 @@ pub(crate) fn parse_set(
                     p.push(
                         ErrorCode::MissingField,
                         "/derivative_convention",
-                        format!("a derivative table is given ({path}/table) but \"derivative_convention\" is missing; it is never guessed: state \"namini1992\" (½ρU²(2B)) or \"simiu-scanlan\" (½ρU²B)"),
+                        format!("a derivative table is given ({path}/table) but \"derivative_convention\" is missing; it is never guessed: state \"namini1992\" (½ρU²(2B)), \"simiu-scanlan\" (½ρU²B) or an object {{\"form\", \"heave\", \"sway\", \"twist\"}} for the table's form and directions"),
                     );
                 }
                 return None;
             };
-            parse_table(p, obj.get("table")?, &join(path, "table"), conv)
+            parse_table(p, obj.get("table")?, &join(path, "table"), &conv)
                 .map(|t| Source::Table(Box::new(t)))
         }
         "theodorsen" => {

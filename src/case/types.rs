@@ -4,7 +4,7 @@
 
 use super::uncertainty::UncertaintySpec;
 use crate::aero::FlutterSystem;
-use crate::derivatives::{Convention, Source};
+use crate::derivatives::{Source, TableConvention};
 use crate::solver::Method;
 use crate::structure::model::Structure;
 use crate::structure::Airflow;
@@ -64,7 +64,7 @@ pub struct Case {
     pub air_density: f64,
     /// B in m: the reference width of K = Bω/U and of the derivatives.
     pub deck_width: f64,
-    pub convention: Option<Convention>,
+    pub convention: Option<TableConvention>,
     pub set_names: Vec<String>,
     pub sets: Vec<Source>,
     pub structure: Structure,

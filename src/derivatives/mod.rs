@@ -9,20 +9,23 @@
 pub mod convention;
 pub mod quasi_steady;
 pub mod table;
+pub mod table_convention;
 pub mod table_rules;
 pub mod theodorsen;
 pub mod values;
 
 pub use convention::Convention;
 pub use quasi_steady::QuasiSteady;
-pub use table::Table;
+pub use table::{Interpolation, Origin, Table};
+pub use table_convention::{Directions, Form, TableConvention};
 pub use values::{index_of, Evaluated, Values, NAMES};
 
 /// Where a derivative set comes from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Source {
     /// Tabulated against reduced velocity U/(NB), linear inter- and
-    /// extrapolation as in the paper's program LEAF.
+    /// extrapolation as in the paper's program LEAF, or Polimi
+    /// coefficients held constant beyond the table ([`Interpolation`]).
     Table(Box<Table>),
     /// Theodorsen's thin flat plate, computed exactly at any K.
     Theodorsen,

@@ -1,16 +1,71 @@
 //! Tabulated flutter derivatives with linear inter- and extrapolation in
 //! reduced velocity U/(NB) = 2π/K, as the paper's program LEAF did
-//! (Namini et al. 1992, "pK-F method", step 7).
+//! (Namini et al. 1992, "pK-F method", step 7), or, for a table in the
+//! Polimi form, Zasso's coefficients interpolated linearly and held
+//! constant outside the table (docs/method.md §1, "How a table is read").
 
-use super::values::{Evaluated, Values};
+use super::table_convention::polimi_factor;
+use super::values::{Evaluated, Values, NAMES};
 
-/// A derivative table, stored in `simiu-scanlan` convention.
+/// How a table's columns become derivative values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interpolation {
+    /// The columns are `simiu-scanlan` values, linear in U/(NB) between
+    /// rows and extrapolated linearly beyond the ends.
+    Linear,
+    /// The columns are Polimi coefficients (with the signs of the Polimi
+    /// relation and of the table's directions, so ± the case's cells),
+    /// linear in U/(NB) between rows and held constant beyond the ends;
+    /// derivative d is q_d(v) times that ([`polimi_factor`], v =
+    /// U/(ωB) = (U/(NB))/(2π)).
+    Polimi,
+}
+
+/// Where a table's cells are in the case: the column name of each
+/// derivative, the factor from a cell to the stored value, and whether
+/// the stored rows are the case's in reverse (a table given falling in
+/// U/(NB)). The default is a `simiu-scanlan` table in pkflutter's
+/// directions, rows as stored.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Origin {
+    pub names: [&'static str; 18],
+    pub factors: [f64; 18],
+    pub reversed: bool,
+}
+
+impl Default for Origin {
+    fn default() -> Self {
+        Origin {
+            names: NAMES,
+            factors: [1.0; 18],
+            reversed: false,
+        }
+    }
+}
+
+impl Origin {
+    /// The case's row index of stored row `r` of a table of `n` rows.
+    pub fn case_row(&self, r: usize, n: usize) -> usize {
+        if self.reversed {
+            n - 1 - r
+        } else {
+            r
+        }
+    }
+}
+
+/// A derivative table, stored in `simiu-scanlan` convention and
+/// pkflutter's directions (for [`Interpolation::Polimi`], as coefficients).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     /// Strictly increasing reduced velocities U/(NB), at least two.
     pub reduced_velocity: Vec<f64>,
     /// One column per derivative (storage order of `NAMES`); `None` = zero.
     pub columns: [Option<Vec<f64>>; 18],
+    /// How the columns are read.
+    pub interpolation: Interpolation,
+    /// Where the cells are in the case.
+    pub origin: Origin,
     /// The same values row by row, absent columns as 0.0: what [`Self::eval`]
     /// reads, two contiguous rows per call.
     rows: Vec<[f64; 18]>,
@@ -28,23 +83,61 @@ const BEND: f64 = 1e-9;
 /// The interior knots x_i (0 < i < n − 1) where some column's slope changes
 /// by more than [`BEND`] of that column's steepest slope: where a mode's
 /// root curve has a kink when K crosses it. The end knots are not bends
-/// (the end segments are extended beyond them).
-fn bends(x: &[f64], rows: &[[f64; 18]]) -> Vec<f64> {
+/// when the end segments are extended beyond them (`held` false); when the
+/// values are held constant beyond the ends (`held`, the Polimi form) an
+/// end knot is a bend where some column's end segment is not flat.
+fn bends(x: &[f64], rows: &[[f64; 18]], held: bool) -> Vec<f64> {
     let slope = |c: usize, i: usize| (rows[i + 1][c] - rows[i][c]) / (x[i + 1] - x[i]);
     let n = x.len();
     let steepest: Vec<f64> = (0..18)
         .map(|c| (0..n - 1).map(|i| slope(c, i).abs()).fold(0.0, f64::max))
         .collect();
-    (1..n - 1)
-        .filter(|&i| (0..18).any(|c| (slope(c, i) - slope(c, i - 1)).abs() > BEND * steepest[c]))
-        .map(|i| x[i])
+    let end_bends = |i: usize| (0..18).any(|c| slope(c, i).abs() > BEND * steepest[c]);
+    let first = (held && end_bends(0)).then_some(x[0]);
+    let last = (held && end_bends(n - 2)).then_some(x[n - 1]);
+    first
+        .into_iter()
+        .chain(
+            (1..n - 1)
+                .filter(|&i| {
+                    (0..18).any(|c| (slope(c, i) - slope(c, i - 1)).abs() > BEND * steepest[c])
+                })
+                .map(|i| x[i]),
+        )
+        .chain(last)
         .collect()
 }
 
 impl Table {
     /// A table from its reduced velocities and columns (each as long as
-    /// `reduced_velocity`, as the case reader checks).
+    /// `reduced_velocity`, as the case reader checks), `simiu-scanlan`
+    /// values read linearly ([`Interpolation::Linear`]).
     pub fn new(reduced_velocity: Vec<f64>, columns: [Option<Vec<f64>>; 18]) -> Self {
+        Self::read(
+            reduced_velocity,
+            columns,
+            Interpolation::Linear,
+            Origin::default(),
+        )
+    }
+
+    /// The same table with other columns (e.g. scaled), read alike.
+    pub fn with_columns(&self, columns: [Option<Vec<f64>>; 18]) -> Self {
+        Self::read(
+            self.reduced_velocity.clone(),
+            columns,
+            self.interpolation,
+            self.origin,
+        )
+    }
+
+    /// A table read by `interpolation`, its cells at `origin` in the case.
+    pub fn read(
+        reduced_velocity: Vec<f64>,
+        columns: [Option<Vec<f64>>; 18],
+        interpolation: Interpolation,
+        origin: Origin,
+    ) -> Self {
         let rows: Vec<[f64; 18]> = (0..reduced_velocity.len())
             .map(|r| {
                 let mut row = [0.0; 18];
@@ -56,10 +149,13 @@ impl Table {
                 row
             })
             .collect();
-        let bends = bends(&reduced_velocity, &rows);
+        let held = interpolation == Interpolation::Polimi;
+        let bends = bends(&reduced_velocity, &rows, held);
         Table {
             reduced_velocity,
             columns,
+            interpolation,
+            origin,
             rows,
             bends,
         }
@@ -98,9 +194,12 @@ impl Table {
     /// The reduced velocities [lo, hi) around `vr` on which every column
     /// is one straight line: between the two bends around it (the interior
     /// knots where some column's slope changes by more than 1e-9 of its
-    /// steepest slope), −∞ and +∞ past the first and the last (the end
-    /// segments are extended beyond the table, and a knot where no column
-    /// bends is no border).
+    /// steepest slope, and for [`Interpolation::Polimi`] the end knots
+    /// where some column is not flat, as the values are held beyond them),
+    /// −∞ and +∞ past the first and the last (the end segments of a
+    /// linear table are extended beyond it, and a knot where no column
+    /// bends is no border). On a piece every derivative is smooth (a
+    /// Polimi derivative is a straight line times its factor q(v)).
     /// A `vr` on a bend lies on the piece above it, as in [`Self::locate`].
     pub fn piece(&self, vr: f64) -> (f64, f64) {
         let j = self.bends.partition_point(|&b| b <= vr);
@@ -118,13 +217,25 @@ impl Table {
 
     /// All derivatives at reduced velocity U/(NB) = 2π/K (`simiu-scanlan`):
     /// linear in U/(NB) between rows, the end segments extended beyond them.
+    /// A Polimi table: the coefficients linear between rows, held beyond
+    /// the ends, each times its q(v).
     #[inline]
     pub fn eval_reduced_velocity(&self, vr: f64) -> Evaluated {
         let (i, t) = self.locate(vr);
         let (y0, y1) = (&self.rows[i], &self.rows[i + 1]);
         let mut values = [0.0; 18];
-        for ((out, &a), &b) in values.iter_mut().zip(y0).zip(y1) {
-            *out = lerp(t, a, b);
+        match self.interpolation {
+            Interpolation::Linear => {
+                for ((out, &a), &b) in values.iter_mut().zip(y0).zip(y1) {
+                    *out = lerp(t, a, b);
+                }
+            }
+            Interpolation::Polimi => {
+                let (t, v) = (t.clamp(0.0, 1.0), polimi_v(vr));
+                for (d, ((out, &a), &b)) in values.iter_mut().zip(y0).zip(y1).enumerate() {
+                    *out = polimi_factor(d, v).0 * lerp(t, a, b);
+                }
+            }
         }
         let (lo, hi) = self.range();
         Evaluated {
@@ -139,8 +250,44 @@ impl Table {
     pub fn eval_columns<const N: usize>(&self, vr: f64, which: &[usize; N]) -> [f64; N] {
         let (i, t) = self.locate(vr);
         let (y0, y1) = (&self.rows[i], &self.rows[i + 1]);
-        which.map(|c| lerp(t, y0[c], y1[c]))
+        match self.interpolation {
+            Interpolation::Linear => which.map(|c| lerp(t, y0[c], y1[c])),
+            Interpolation::Polimi => {
+                let (t, v) = (t.clamp(0.0, 1.0), polimi_v(vr));
+                which.map(|c| polimi_factor(c, v).0 * lerp(t, y0[c], y1[c]))
+            }
+        }
     }
+
+    /// ∂(derivative `d` at `vr`)/∂(stored cell `r` of column `d`): the
+    /// interpolation weight of that row (1 − t, t or 0; clamped to the
+    /// ends for a Polimi table), times q_d(v) for a Polimi table; `None`
+    /// for a row off the segment read. Every value is linear in its
+    /// column's cells.
+    pub fn cell_weight(&self, vr: f64, r: usize, d: usize) -> Option<f64> {
+        let (i, t) = self.locate(vr);
+        let t = match self.interpolation {
+            Interpolation::Linear => t,
+            Interpolation::Polimi => t.clamp(0.0, 1.0),
+        };
+        let w = if r == i {
+            1.0 - t
+        } else if r == i + 1 {
+            t
+        } else {
+            return None;
+        };
+        Some(match self.interpolation {
+            Interpolation::Linear => w,
+            Interpolation::Polimi => w * polimi_factor(d, polimi_v(vr)).0,
+        })
+    }
+}
+
+/// v = U/(ωB) of the Polimi relation at reduced velocity U/(NB).
+#[inline(always)]
+pub fn polimi_v(vr: f64) -> f64 {
+    vr / (2.0 * std::f64::consts::PI)
 }
 
 /// (1 − t)·a + t·b, the linear inter- and extrapolation of every table

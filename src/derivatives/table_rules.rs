@@ -66,6 +66,55 @@ pub fn reduced_velocity_faults(values: &[f64]) -> Vec<(usize, Order)> {
     faults
 }
 
+/// Which way the rows of a table run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Direction {
+    Rising,
+    Falling,
+}
+
+/// What is wrong with one abscissa value of a table whose rows may rise
+/// or fall (the case format's `reduced_velocity`, `reduced_velocity_omega`
+/// or `reduced_frequency`): the first two distinct rows set the direction,
+/// every row must go on that way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Step {
+    /// Zero or negative.
+    NotPositive,
+    /// Equal to the value before it (a duplicate row).
+    Repeats,
+    /// Against the direction of the rows before it (mixed order).
+    Turns(Direction),
+}
+
+/// The direction of `values` (from its first two rows; rising when they
+/// are fewer or equal) and the faults, in order: (index, fault). Each value
+/// is compared with the one just before it.
+pub fn abscissa_faults(values: &[f64]) -> (Direction, Vec<(usize, Step)>) {
+    let direction = match values {
+        [a, b, ..] if b < a => Direction::Falling,
+        _ => Direction::Rising,
+    };
+    let mut faults = Vec::new();
+    for (i, &v) in values.iter().enumerate() {
+        let fault = if v <= 0.0 {
+            Some(Step::NotPositive)
+        } else {
+            match i.checked_sub(1).map(|j| values[j]) {
+                Some(prev) if v == prev => Some(Step::Repeats),
+                Some(prev) if (v < prev) != (direction == Direction::Falling) => {
+                    Some(Step::Turns(direction))
+                }
+                _ => None,
+            }
+        };
+        if let Some(f) = fault {
+            faults.push((i, f));
+        }
+    }
+    (direction, faults)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -77,6 +126,33 @@ mod tests {
         assert_eq!(row_count(2), None);
         assert_eq!(row_count(MAX_ROWS), None);
         assert_eq!(row_count(MAX_ROWS + 1), Some(RowCount::TooMany));
+    }
+
+    #[test]
+    fn rows_rise_or_fall_but_not_both() {
+        assert_eq!(
+            abscissa_faults(&[2.0, 4.0, 6.0]),
+            (Direction::Rising, vec![])
+        );
+        assert_eq!(
+            abscissa_faults(&[6.0, 4.0, 2.0]),
+            (Direction::Falling, vec![])
+        );
+        assert_eq!(
+            abscissa_faults(&[6.0, 4.0, 5.0, 5.0, -1.0]),
+            (
+                Direction::Falling,
+                vec![
+                    (2, Step::Turns(Direction::Falling)),
+                    (3, Step::Repeats),
+                    (4, Step::NotPositive)
+                ]
+            )
+        );
+        assert_eq!(
+            abscissa_faults(&[2.0, 4.0, 3.0]),
+            (Direction::Rising, vec![(2, Step::Turns(Direction::Rising))])
+        );
     }
 
     #[test]

@@ -1,11 +1,14 @@
 //! The inputs of a case and ∂F/∂θ of each at the flutter point, from exact
 //! formulas (Namini et al. 1992, eq. 15; [`super::point`]):
 //!
-//! - a table cell y (row r, derivative d, in the case's convention) enters
-//!   linearly through the interpolation weight of its row at K_g: row i of
-//!   the segment [`crate::derivatives::Table::locate`] picks has weight
-//!   1 − t, row i + 1 weight t, every other row 0, times the convention
-//!   factor to `simiu-scanlan`;
+//! - a table cell y (row r, derivative d, in the case's convention, form
+//!   and directions, docs/method.md §1) enters linearly through the
+//!   interpolation weight of its row at K_g: row i of the segment
+//!   [`crate::derivatives::Table::locate`] picks has weight 1 − t, row
+//!   i + 1 weight t (clamped to [0, 1] for a Polimi table, held beyond its
+//!   ends), every other row 0, times the factor from the case's cell to
+//!   `simiu-scanlan` in pkflutter's directions (the directions' sign, 2
+//!   for `namini1992`, the Polimi relation's sign and factor q(v));
 //! - a quasi-steady coefficient enters linearly (method-notes §6), so the
 //!   set with that coefficient 1 and the others 0 is its partial; the
 //!   rotation lag m enters affinely: d(m = 1) − d(m = 0);
@@ -21,7 +24,7 @@
 use super::point::{contract, contract_width_slope, Linearised};
 use crate::aero::FlutterSystem;
 use crate::case::{Case, Dof, Structure};
-use crate::derivatives::{QuasiSteady, Source, Values, NAMES};
+use crate::derivatives::{QuasiSteady, Source, Values};
 use crate::error::join;
 use num_complex::Complex64;
 use serde_json::Value;
@@ -61,7 +64,7 @@ pub fn partials(
     lin: &Linearised,
 ) -> Vec<Partial> {
     let mut out = Vec::new();
-    table_cells(case, input, sys, lin, &mut out);
+    table_cells(input, sys, lin, &mut out);
     quasi_steady(sys, input, lin, &mut out);
     modes(case, input, sys, lin, &mut out);
     // ρ: −(U²/2) Σ_g K_g² Z(d)
@@ -88,32 +91,20 @@ fn used(sys: &FlutterSystem, set: usize) -> bool {
     sys.groups.iter().any(|g| g.set == set)
 }
 
-fn table_cells(
-    case: &Case,
-    input: &Value,
-    sys: &FlutterSystem,
-    lin: &Linearised,
-    out: &mut Vec<Partial>,
-) {
-    let factor = case.convention.map_or(1.0, |c| c.to_simiu_scanlan());
+fn table_cells(input: &Value, sys: &FlutterSystem, lin: &Linearised, out: &mut Vec<Partial>) {
     for (s, src) in sys.sets.iter().enumerate() {
         let Source::Table(t) = src else { continue };
         if !used(sys, s) {
             continue;
         }
         let base = join(&set_path(sys, s), "table");
+        let origin = &t.origin;
         for (d, col) in t.columns.iter().enumerate() {
             let Some(col) = col else { continue };
+            let factor = origin.factors[d];
             for (r, &internal) in col.iter().enumerate() {
                 let g = lin.aero_partial(sys, s, |f| {
-                    let (i, w) = t.locate(2.0 * std::f64::consts::PI / f.kg);
-                    let weight = if r == i {
-                        1.0 - w
-                    } else if r == i + 1 {
-                        w
-                    } else {
-                        return None;
-                    };
+                    let weight = t.cell_weight(2.0 * std::f64::consts::PI / f.kg, r, d)?;
                     let mut v = Values::default();
                     v.0[d] = factor * weight;
                     Some(v)
@@ -121,7 +112,8 @@ fn table_cells(
                 if g == Complex64::new(0.0, 0.0) {
                     continue;
                 }
-                let path = join(&join(&base, NAMES[d]), r);
+                let row = origin.case_row(r, col.len());
+                let path = join(&join(&base, origin.names[d]), row);
                 let value = given(input, &path, internal / factor);
                 out.push(partial(path, value, g));
             }

@@ -4,7 +4,9 @@
 //! depends on K through them (Namini et al. 1992, eq. 15), so ∂F/∂K needs
 //! these slopes.
 
-use crate::derivatives::{QuasiSteady, Source, Table, Values};
+use crate::derivatives::table::polimi_v;
+use crate::derivatives::table_convention::polimi_factor;
+use crate::derivatives::{Interpolation, QuasiSteady, Source, Table, Values};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -17,18 +19,42 @@ pub fn slope(source: &Source, k: f64) -> Values {
     }
 }
 
-/// A table is linear in U/(NB) = 2π/K on the segment [`Table::locate`]
-/// picks (extrapolated segments included): dd/dK = (Δd/Δv) · dv/dK with
-/// dv/dK = −2π/K².
+/// A linear table is linear in U/(NB) = 2π/K on the segment
+/// [`Table::locate`] picks (extrapolated segments included): dd/dK =
+/// (Δd/Δv) · dv/dK with dv/dK = −2π/K². A Polimi table's derivative is
+/// q(v)·c(U/(NB)) with c linear on that segment and constant beyond the
+/// ends, v = U/(ωB) (docs/method.md §1): dd/dK = q′(v)·c·dv/dK + q·c′·dU/(NB)/dK.
 fn table_slope(t: &Table, k: f64) -> Values {
     let vr = 2.0 * PI / k;
-    let (i, _) = t.locate(vr);
+    let (i, tw) = t.locate(vr);
     let dx = t.reduced_velocity[i + 1] - t.reduced_velocity[i];
     let dv_dk = -2.0 * PI / (k * k);
     let mut out = [0.0; 18];
-    for (o, col) in out.iter_mut().zip(&t.columns) {
-        if let Some(c) = col {
-            *o = (c[i + 1] - c[i]) / dx * dv_dk;
+    match t.interpolation {
+        Interpolation::Linear => {
+            for (o, col) in out.iter_mut().zip(&t.columns) {
+                if let Some(c) = col {
+                    *o = (c[i + 1] - c[i]) / dx * dv_dk;
+                }
+            }
+        }
+        Interpolation::Polimi => {
+            let inside = (0.0..=1.0).contains(&tw);
+            let tc = tw.clamp(0.0, 1.0);
+            let v = polimi_v(vr);
+            // v = U/(NB)/(2π): dv/dK = dv_dk/(2π)
+            let dvdk = dv_dk / (2.0 * PI);
+            for (d, (o, col)) in out.iter_mut().zip(&t.columns).enumerate() {
+                let Some(c) = col else { continue };
+                let value = (1.0 - tc) * c[i] + tc * c[i + 1];
+                let slope = if inside { (c[i + 1] - c[i]) / dx } else { 0.0 };
+                let (q, dq_dv) = match d % 6 {
+                    0 | 1 | 4 => (v, 1.0),
+                    2 => (v * v, 2.0 * v),
+                    _ => (polimi_factor(d, v).0, 0.0),
+                };
+                *o = dq_dv * dvdk * value + q * slope * dv_dk;
+            }
         }
     }
     Values(out)

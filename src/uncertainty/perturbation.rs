@@ -135,7 +135,7 @@ pub fn scaled_table(t: &Table, f: &[f64]) -> Table {
             c.iter_mut().for_each(|x| *x *= k);
         }
     }
-    Table::new(t.reduced_velocity.clone(), columns)
+    t.with_columns(columns)
 }
 
 /// A quasi-steady set with its six coefficients multiplied by `f` (order of
