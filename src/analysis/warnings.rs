@@ -7,6 +7,7 @@ use super::findings::{self, CurveExtrapolation, Divergence, Merged};
 use super::solve::{Solved, StructureJob};
 use crate::aero::FlutterSystem;
 use crate::criterion::scanlan::Outcome;
+use crate::derivatives::{Interpolation, Source};
 use crate::error::join;
 use crate::result::{km_h, Warning};
 use crate::solver::flutter::Onset;
@@ -112,10 +113,15 @@ fn flutter_extrapolated(
     k: f64,
     velocity: f64,
 ) -> Warning {
+    let beyond = if held(sys, set) {
+        "its Polimi coefficients there are held at the table's end values"
+    } else {
+        "its derivatives there are linear extrapolations"
+    };
     let mut w = warn(
         "flutter_extrapolated",
         format!(
-            "{label}the flutter point (U/(NB) = {:.3}) lies outside the reduced-velocity range of derivative set \"{}\"; its derivatives there are linear extrapolations",
+            "{label}the flutter point (U/(NB) = {:.3}) lies outside the reduced-velocity range of derivative set \"{}\"; {beyond}",
             2.0 * std::f64::consts::PI / k,
             sys.set_names[set]
         ),
@@ -246,16 +252,27 @@ fn point_failures(label: &str, sys: &FlutterSystem, failures: &[Failure]) -> Vec
     out
 }
 
+/// Whether set `set` is a Polimi table, whose coefficients are held
+/// constant beyond its ends rather than extrapolated (docs/method.md §1).
+fn held(sys: &FlutterSystem, set: usize) -> bool {
+    matches!(&sys.sets[set], Source::Table(t) if t.interpolation == Interpolation::Polimi)
+}
+
 fn curve_extrapolated(label: &str, sys: &FlutterSystem, x: &CurveExtrapolation) -> Warning {
     let names: Vec<String> = x
         .sets
         .iter()
         .map(|&s| format!("\"{}\"", sys.set_names[s]))
         .collect();
+    let how = if x.sets.iter().any(|&s| held(sys, s)) {
+        "read beyond their range (Scanlan-form tables extrapolated linearly, Polimi coefficients held at the end values)"
+    } else {
+        "extrapolated linearly"
+    };
     let mut w = warn(
         "curve_extrapolated",
         format!(
-            "{label}derivative tables ({}) were extrapolated linearly at {} of {} computed points (speeds {:.2} to {:.2} m/s); the curves there rest on extrapolated derivatives",
+            "{label}derivative tables ({}) were {how} at {} of {} computed points (speeds {:.2} to {:.2} m/s); the curves there rest on extrapolated derivatives",
             names.join(", "),
             x.points,
             x.total,
