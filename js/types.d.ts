@@ -2,10 +2,43 @@
 // docs/case-format.md, docs/results.md and schema/*.json). The entries'
 // declarations (web.d.mts, node.d.mts, node.d.cts, worker.d.mts) re-export
 // these. `npm run typecheck` checks them with js/typed-usage.ts.
-/** Convention a derivative table is quoted in (docs/case-format.md):
+/** The two named conventions (docs/case-format.md, "The conventions"):
  * `"namini1992"`: forces referenced to ½ρU²(2B), the paper's nine derivatives
- * H1-H3, P1-P3, A1-A3; `"simiu-scanlan"`: ½ρU²B, all eighteen. */
+ * H1-H3, P1-P3, A1-A3; `"simiu-scanlan"`: ½ρU²B, all eighteen; both in
+ * pkflutter's directions (heave down, sway downwind, twist nose-up). */
 export type Convention = "namini1992" | "simiu-scanlan";
+
+/** The form of a table's columns: `scanlan` (H1…A6 on ½ρU²B), `namini1992`
+ * (the paper's nine on ½ρU²(2B)) or `polimi` (Zasso's h1…h6, a1…a6, p1…p6,
+ * held constant beyond the table; docs/method.md §1). */
+export type TableForm = "scanlan" | "namini1992" | "polimi";
+
+/** A convention as an object: the form and the directions of the lab's
+ * axes; an absent direction is pkflutter's (down, downwind, nose-up). */
+export interface ConventionObject {
+  form: TableForm;
+  /** Direction of positive heave h and lift L; default "down". */
+  heave?: "down" | "up";
+  /** Direction of positive sway p and drag D; default "downwind". */
+  sway?: "downwind" | "upwind";
+  /** Direction of positive twist α and moment M; default "nose-up". */
+  twist?: "nose-up" | "nose-down";
+}
+
+/** `derivative_convention`: a name (`"simiu-scanlan"` = `{form:
+ * "scanlan"}`, `"namini1992"` = `{form: "namini1992"}`) or an object. */
+export type TableConvention = Convention | ConventionObject;
+
+/** The directions of a set's values, every one spelt out. */
+export interface Directions {
+  heave: "down" | "up";
+  sway: "downwind" | "upwind";
+  twist: "nose-up" | "nose-down";
+}
+
+/** A convention as results report it: the name when it is one of the two
+ * names', else the object with every field. */
+export type ReportedConvention = Convention | (Directions & { form: TableForm });
 
 /** The eighteen flutter-derivative names (without the star). */
 export type DerivativeName =
@@ -28,13 +61,47 @@ export type DerivativeName =
   | "A5"
   | "A6";
 
+/** The eighteen Polimi coefficient names (form `polimi`). */
+export type PolimiName =
+  | "h1"
+  | "h2"
+  | "h3"
+  | "h4"
+  | "h5"
+  | "h6"
+  | "a1"
+  | "a2"
+  | "a3"
+  | "a4"
+  | "a5"
+  | "a6"
+  | "p1"
+  | "p2"
+  | "p3"
+  | "p4"
+  | "p5"
+  | "p6";
+
 /** A table of flutter derivatives against reduced velocity U/(NB), strictly
- * increasing; each derivative column has one value per row. */
+ * increasing; each derivative column has one value per row (what
+ * `parseTable` and `theodorsenTable` return). */
 export type DerivativeTable = {
   reduced_velocity: number[];
   /** Where the values come from (free text, ignored by the computation). */
   source?: string;
 } & { [D in DerivativeName]?: number[] };
+
+/** A case-format table as a lab sends it: exactly one abscissa
+ * (`reduced_velocity` U/(NB), `reduced_velocity_omega` U/(ωB) = 1/K or
+ * `reduced_frequency` K = Bω/U), rows strictly rising or strictly falling,
+ * columns of the convention's form (H1…A6, or h1…p6 for `polimi`). */
+export type CaseTable = (
+  | { reduced_velocity: number[]; reduced_velocity_omega?: never; reduced_frequency?: never }
+  | { reduced_velocity_omega: number[]; reduced_velocity?: never; reduced_frequency?: never }
+  | { reduced_frequency: number[]; reduced_velocity?: never; reduced_velocity_omega?: never }
+) & {
+  source?: string;
+} & { [D in DerivativeName | PolimiName]?: number[] };
 
 /** Quasi-steady derivatives from static coefficients (referenced to B, B²). */
 export interface QuasiSteady {
@@ -51,7 +118,7 @@ export interface QuasiSteady {
 
 /** One derivative set: exactly one of `table`, `theodorsen`, `quasi_steady`. */
 export type DerivativeSet =
-  { table: DerivativeTable } | { theodorsen: Record<string, never> } | { quasi_steady: QuasiSteady };
+  { table: CaseTable } | { theodorsen: Record<string, never> } | { quasi_steady: QuasiSteady };
 
 /** Name, natural frequency and mechanical damping of a mode. */
 export interface ModeHeader {
@@ -238,7 +305,7 @@ export interface Case {
   /** B in m: the reference width of K = Bω/U and of the derivatives. */
   deck_width: number;
   /** Required when any set is a table; never guessed. */
-  derivative_convention?: Convention;
+  derivative_convention?: TableConvention;
   /** Named derivative sets, referenced by name from the structure. */
   derivatives: { [name: string]: DerivativeSet };
   structure: Structure;
@@ -419,7 +486,7 @@ export interface StageResult extends StructureResult {
 export interface AnalysisResult extends StructureResult {
   name?: string;
   method: "pkf" | "eigen";
-  derivative_convention: Convention | null;
+  derivative_convention: ReportedConvention | null;
   air_density: number;
   deck_width: number;
   /** [u_min, u_max, u_step] in m/s. */
@@ -614,7 +681,13 @@ export interface DerivativeCurveSet {
   /** The set's name in `Case.derivatives`. */
   set: string;
   kind: "table" | "theodorsen" | "quasi_steady";
+  /** A table's form; null for Theodorsen and quasi-steady sets. */
+  form: TableForm | null;
+  /** The reference force of the values (a polimi table's are shown as
+   * simiu-scanlan derivatives). */
   convention: Convention;
+  /** The directions of the values: the case's convention's. */
+  directions: Directions;
   reduced_velocity: number[];
   /** [first, last] reduced velocity of a table; null otherwise. */
   table_range: [number, number] | null;
@@ -626,7 +699,7 @@ export interface DerivativeCurveSet {
 /** derivativeCurves(): the derivative sets of a case as curves (for plots). */
 export interface DerivativeCurves {
   /** The case's `derivative_convention`; null when it states none. */
-  convention: Convention | null;
+  convention: ReportedConvention | null;
   /** The reduced velocities U/(NB) the wind range reaches [lowest, highest];
    * null when the case does not say (no valid structure). */
   reached: [number, number] | null;
@@ -680,15 +753,18 @@ export declare function bridgeModes(c: CaseInput): Case;
 /** Theodorsen's flat-plate derivatives at reduced velocities U/(NB). */
 export declare function theodorsenTable(
   reducedVelocities: ArrayLike<number> | string,
-  convention: Convention,
-): DerivativeTable;
-/** A derivative table in the other convention; a non-zero derivative the
- * target lacks is an error, never dropped. */
+  convention: TableConvention,
+): DerivativeTable & { [P in PolimiName]?: number[] };
+/** A derivative table in another convention (names or objects: form and
+ * directions); the abscissa is kept as given, cells converted row by row
+ * (exact at the rows); a non-zero derivative the target lacks is an error,
+ * never dropped. */
 export declare function convertTable(
-  table: DerivativeTable | string,
-  from: Convention,
-  to: Convention,
-): DerivativeTable;
+  table: DerivativeTable,
+  from: TableConvention,
+  to: TableConvention,
+): DerivativeTable & { [P in PolimiName]?: number[] };
+export declare function convertTable(table: CaseTable | string, from: TableConvention, to: TableConvention): CaseTable;
 /** A derivative table read from text pasted from a spreadsheet or a CSV/TSV
  * file. */
 export declare function parseTable(text: string, options?: ParseTableOptions | null): ParsedTable;

@@ -424,3 +424,73 @@ fn the_converter_goes_between_any_two_conventions() {
     .unwrap_err();
     assert_eq!(e.problems[0].path, "/h4");
 }
+
+fn nums(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn the_curves_show_a_table_in_its_own_convention_and_directions() {
+    use pkflutter::api::derivative_curves::{derivative_curves, CurveOptions};
+    let base = sway_case();
+    let table = &base["derivatives"]["deck"]["table"];
+    // heave up, twist nose-down, against K falling in U/(NB) order
+    let convention = json!({"form": "scanlan", "heave": "up", "twist": "nose-down"});
+    let mut v = negate_tables(&base, &[&HEAVE_FLIPS, &TWIST_FLIPS]);
+    v["derivative_convention"] = convention.clone();
+    let curves = derivative_curves(&v, &CurveOptions::default()).unwrap();
+    assert_eq!(
+        curves["convention"],
+        json!({"form": "scanlan", "heave": "up", "sway": "downwind", "twist": "nose-down"})
+    );
+    let set = &curves["sets"][0];
+    assert_eq!(set["form"], json!("scanlan"));
+    assert_eq!(set["convention"], json!("simiu-scanlan"));
+    assert_eq!(
+        set["directions"],
+        json!({"heave": "up", "sway": "downwind", "twist": "nose-down"})
+    );
+    // the tabulated points are the cells as given
+    let given = &v["derivatives"]["deck"]["table"];
+    assert_eq!(
+        nums(&set["tabulated"]["reduced_velocity"]),
+        nums(&table["reduced_velocity"])
+    );
+    for (name, col) in given.as_object().unwrap() {
+        if name != "reduced_velocity" {
+            assert_eq!(nums(&set["tabulated"]["values"][name]), nums(col), "{name}");
+        }
+    }
+    // a Polimi table: the Scanlan derivatives of the relation at its rows,
+    // in the table's directions
+    let polimi = json!({"form": "polimi", "heave": "up"});
+    let there = api::convert_table(table, &json!("simiu-scanlan"), &polimi).unwrap();
+    let mut w = base.clone();
+    w["derivative_convention"] = polimi;
+    w["derivatives"]["deck"]["table"] = there;
+    let curves = derivative_curves(&w, &CurveOptions::default()).unwrap();
+    let set = &curves["sets"][0];
+    assert_eq!(set["form"], json!("polimi"));
+    let heave_up = negate(table, &[&HEAVE_FLIPS]);
+    for (name, col) in heave_up.as_object().unwrap() {
+        if name == "reduced_velocity" {
+            continue;
+        }
+        for (x, y) in col
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(set["tabulated"]["values"][name].as_array().unwrap())
+        {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!(
+                (x - y).abs() <= 2.0 * f64::EPSILON * x.abs(),
+                "{name}: {x} vs {y}"
+            );
+        }
+    }
+}

@@ -58,9 +58,21 @@ test("derivativeCurves: Theodorsen sets as theodorsenTable gives them", () => {
   const s = d.sets[0];
   assert.deepEqual(
     Object.keys(s).sort(),
-    ["convention", "derivatives", "kind", "reduced_velocity", "set", "table_range", "tabulated"].sort(),
+    [
+      "convention",
+      "derivatives",
+      "directions",
+      "form",
+      "kind",
+      "reduced_velocity",
+      "set",
+      "table_range",
+      "tabulated",
+    ].sort(),
   );
   assert.equal(s.kind, "theodorsen");
+  assert.equal(s.form, null);
+  assert.deepEqual(s.directions, { heave: "down", sway: "downwind", twist: "nose-up" });
   assert.equal(s.table_range, null);
   assert.equal(s.tabulated, null);
   assert.deepEqual(s.reduced_velocity, rv);
