@@ -344,4 +344,43 @@ mod tests {
         assert_eq!(kinked.piece(7.0), (6.0, 8.0));
         assert_eq!(kinked.piece(11.0), (8.0, f64::INFINITY));
     }
+
+    #[test]
+    fn a_polimi_table_is_held_beyond_its_ends_and_bends_there() {
+        let vr = [2.0, 4.0, 6.0];
+        let mut columns: [Option<Vec<f64>>; 18] = Default::default();
+        columns[0] = Some(vec![1.0, 2.0, 3.0]); // H1 ← h1, straight
+        columns[3] = Some(vec![0.5, 0.5, 0.5]); // H4 ← h4, flat
+        let t = Table::read(
+            vr.to_vec(),
+            columns.clone(),
+            Interpolation::Polimi,
+            Origin::default(),
+        );
+        // the end knots bend (the values are held beyond them), the
+        // interior one does not
+        assert_eq!(t.bends, vec![2.0, 6.0]);
+        let v = |x: f64| x / (2.0 * std::f64::consts::PI);
+        let at = |x: f64| t.eval_reduced_velocity(x).values.0;
+        assert_eq!(at(4.0)[0], v(4.0) * 2.0);
+        assert_eq!(at(5.0)[0], v(5.0) * 2.5);
+        assert_eq!(at(9.0)[0], v(9.0) * 3.0);
+        assert_eq!(at(1.0)[0], v(1.0) * 1.0);
+        assert_eq!(at(9.0)[3], std::f64::consts::PI / 2.0 * 0.5);
+        assert!(t.eval_reduced_velocity(9.0).extrapolated);
+        assert_eq!(t.eval_columns(9.0, &[0, 3]), [at(9.0)[0], at(9.0)[3]]);
+        // beyond the end only the end row has weight, times q(v)
+        assert_eq!(t.cell_weight(9.0, 2, 0), Some(v(9.0)));
+        assert_eq!(t.cell_weight(9.0, 1, 0), Some(0.0));
+        assert_eq!(t.cell_weight(9.0, 0, 0), None);
+        // a flat Polimi table has no bends
+        columns[0] = Some(vec![1.0; 3]);
+        let flat = Table::read(
+            vr.to_vec(),
+            columns,
+            Interpolation::Polimi,
+            Origin::default(),
+        );
+        assert!(!flat.bends_anywhere());
+    }
 }

@@ -1,11 +1,14 @@
 //! The linear pieces of the derivative tables, seen from a mode's curve.
 //!
 //! A table is linear in reduced velocity between its knots
-//! ([`crate::derivatives::Table`]), so F(p) and a mode's root curve p(U)
-//! are smooth while K = Im p stays between two knots of every table and
-//! have a kink where K crosses one at which some column bends (changes
-//! slope: [`Table::piece`]; a knot where every column goes on straight is
-//! no kink, and "knot" below means one that bends). Each group reads its
+//! ([`crate::derivatives::Table`]; a Polimi table is a linear one times
+//! smooth factors of U/(ωB), held constant beyond its ends, docs/method.md
+//! §1), so F(p) and a mode's root curve p(U) are smooth while K = Im p
+//! stays between two knots of every table and have a kink where K crosses
+//! one at which some column bends (changes slope: [`Table::piece`]; a knot
+//! where every column goes on straight is no kink, and "knot" below means
+//! one that bends; a Polimi table's end knots bend where a column's end
+//! segment is not flat). Each group reads its
 //! set at Kg = K·Bg/B (as [`FlutterSystem::aero_into_rows`] does);
 //! Theodorsen's and quasi-steady derivatives have no knots.
 //!
