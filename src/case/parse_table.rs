@@ -47,6 +47,10 @@ pub const ABSCISSAS: [Abscissa; 3] = [
     },
 ];
 
+/// Largest U/(NB) a table may reach (the largest number of the case
+/// format), so that v² of the Polimi relation stays finite.
+const MAX_REDUCED_VELOCITY: f64 = 1e15;
+
 /// How the abscissas are named in messages.
 const ABSCISSAS_TEXT: &str = "exactly one of \"reduced_velocity\" (U/(NB)), \"reduced_velocity_omega\" (U/(ωB) = 1/K) or \"reduced_frequency\" (K = Bω/U), a list of positive numbers, strictly increasing or strictly decreasing";
 
@@ -185,14 +189,14 @@ pub fn parse_table(
         .map(|r| abscissa.reduced_velocity(x[origin_row(r)]))
         .collect();
     if p.total() == before {
-        if let Some(r) =
-            (0..n).find(|&r| !(rv[r].is_finite() && rv[r] > 0.0) || (r > 0 && rv[r] <= rv[r - 1]))
-        {
+        if let Some(r) = (0..n).find(|&r| {
+            !(rv[r] > 0.0 && rv[r] <= MAX_REDUCED_VELOCITY) || (r > 0 && rv[r] <= rv[r - 1])
+        }) {
             let i = origin_row(r);
             p.push(
                 ErrorCode::InvalidInput,
                 join(&x_path, i),
-                format!("{} {} at row {i} gives the reduced velocity U/(NB) = {}, not a positive number distinct from its neighbours'; expected values from which U/(NB) = 2π/K can be told apart", abscissa.what, x[i], rv[r]),
+                format!("{} {} at row {i} gives the reduced velocity U/(NB) = {:e}, not a positive number up to 1e15 distinct from its neighbours'; expected values whose U/(NB) is at most 1e15 and can be told apart", abscissa.what, show(&map[abscissa.key][i]), rv[r]),
             );
         }
     }
