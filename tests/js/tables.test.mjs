@@ -55,6 +55,38 @@ test("convertTable round-trips and never drops a derivative silently", () => {
   throwsPk(() => pk.convertTable(ss, "simiu-scanlan", "namini1992"), { code: "invalid_input", path: "/H4" });
 });
 
+test("convertTable takes convention objects: directions, the Polimi form, any abscissa", () => {
+  const ss = pk.theodorsenTable([2, 4, 8], "simiu-scanlan");
+  // heave up: the derivatives that couple heave with twist change sign (docs/method.md §1)
+  const up = pk.convertTable(ss, "simiu-scanlan", { form: "scanlan", heave: "up" });
+  for (const k of ["H1", "H4", "A2", "A3"]) assert.deepEqual(up[k], ss[k], k);
+  for (const k of ["H2", "H3", "A1", "A4"])
+    assert.deepEqual(
+      up[k],
+      ss[k].map((x) => -x),
+      k,
+    );
+  // Polimi: lower-case columns, H4 = (π/2)·h4, exact back within one rounding
+  const polimi = pk.convertTable(ss, "simiu-scanlan", { form: "polimi", heave: "up" });
+  assert.deepEqual(Object.keys(polimi).sort(), ["a1", "a2", "a3", "a4", "h1", "h2", "h3", "h4", "reduced_velocity"]);
+  polimi.h4.forEach((x, i) => assert.ok(Math.abs((Math.PI / 2) * x - ss.H4[i]) <= 2e-16 * Math.abs(ss.H4[i])));
+  const back = pk.convertTable(polimi, { form: "polimi", heave: "up" }, "simiu-scanlan");
+  for (const [k, col] of Object.entries(ss)) {
+    col.forEach((x, i) => assert.ok(Math.abs(back[k][i] - x) <= 4.5e-16 * Math.abs(x), `${k}/${i}`));
+  }
+  // the abscissa is kept as given: K, rows falling
+  const k = { reduced_frequency: [Math.PI, Math.PI / 2], H1: [-1, -2] };
+  assert.deepEqual(pk.convertTable(k, "namini1992", "simiu-scanlan"), {
+    reduced_frequency: k.reduced_frequency,
+    H1: [-2, -4],
+  });
+  throwsPk(() => pk.convertTable(ss, "simiu-scanlan", { form: "zasso" }), { code: "invalid_input", path: "/to/form" });
+  throwsPk(() => pk.convertTable(ss, { form: "scanlan", heave: "upward" }, "namini1992"), {
+    code: "invalid_input",
+    path: "/from/heave",
+  });
+});
+
 test("convertTable errors name the argument or the column", () => {
   const t = { reduced_velocity: [2, 4], H1: [-1, -2] };
   throwsPk(() => pk.convertTable(t, "simiu", "namini1992"), { code: "invalid_input", path: "/from" });
