@@ -20,7 +20,8 @@ wind y, up z, a positive rotation about +x lowers the upwind edge).
 
 The derivative tables are written in their own form, `{"form": "polimi", "heave":
 "up"}` (docs/case-format.md): the encoding's coefficients with heave and lift positive
-upward, sway downwind, twist nose-up. bb3-polimi.csv gives the coefficients of
+upward, sway downwind, twist nose-up (2a: nose-down, the set the benchmark's test uses; see
+its description). bb3-polimi.csv gives the coefficients of
 torsional motion (h2, h3, a2, a3, p2, p3) at their own reduced velocities U/(fB)_theta
 and the others at U/(fB)_z; a case table has one abscissa, so every column is
 written on the union of the two grids, each interpolated linearly on its own grid and
@@ -195,11 +196,14 @@ def case_2a():
         "derivatives in the Politecnico di Milano form (Zasso 1996), heave and lift positive upward, the "
         "torsional coefficients at their own reduced velocities (written on the union of the two grids, "
         "exactly). Mode shapes in pkflutter's directions: heave = -uz, sway = uy, twist = -rx (wind to +y, z up). "
-        "IABSE: flutter at 69.8 m/s (1 %).",
+        "The benchmark's own test reverses A1, A4, A5, A6, H2, H3, P2 and P3 of the converted set ('sign "
+        "convention'), which is the table read with twist nose-down: that is the set that reproduces the "
+        "published flutter speed, so it is the one written here (twist nose-down); with the encoding's directions "
+        "taken literally (twist nose-up) the flutter speed is 67.96 m/s instead. IABSE: flutter at 69.8 m/s (1 %).",
         "air_density": RHO,
         "deck_width": B,
         "aerodynamic_damping": "complex",
-        "derivative_convention": {"form": "polimi", "heave": "up"},
+        "derivative_convention": {"form": "polimi", "heave": "up", "twist": "nose-down"},
         "derivatives": {"bb3": {"table": bb3_table()}},
         "structure": {"modal": {"derivatives": "bb3", "stations": stations, "modes": modes}},
         "wind": {"u_min": 5, "u_max": 90, "u_step": 1},

@@ -123,8 +123,9 @@ pub struct Analysis {
     /// `"harmonic"` or `"complex"`: the velocity the aerodynamic damping
     /// acts on (docs/method.md §3).
     pub aerodynamic_damping: &'static str,
-    /// `derivative_convention` as stated in the case (null when not stated).
-    pub derivative_convention: Option<&'static str>,
+    /// `derivative_convention` as stated in the case (null when not
+    /// stated): the name, or the object with every field spelt out.
+    pub derivative_convention: Option<serde_json::Value>,
     pub air_density: f64,
     pub deck_width: f64,
     /// The swept range in m/s.

@@ -61,6 +61,21 @@ fn iabse_11a_headline() {
     close("IABSE 11a", f.frequency_hz, 0.1935805);
 }
 
+/// IABSE TG3.1 steps 11c and 2a (their descriptions; tests/iabse.rs).
+#[test]
+fn iabse_11c_and_2a_headlines() {
+    close(
+        "IABSE 11c",
+        run(&case("examples/iabse-11c-storebaelt.json")).main.flutter.unwrap().velocity_m_s,
+        72.211790,
+    );
+    close(
+        "IABSE 2a",
+        run(&case("examples/iabse-2a-bb3.json")).main.flutter.unwrap().velocity_m_s,
+        69.855053,
+    );
+}
+
 #[test]
 fn table3_headline() {
     close(

@@ -64,6 +64,8 @@ CASES = [
     "examples/luling-like-profile.json",
     "examples/frame-deck-stages.json",
     "examples/iabse-11a-flat-plate.json",
+    "examples/iabse-11c-storebaelt.json",
+    "examples/iabse-2a-bb3.json",
 ]
 
 # The in-wind frequencies and damping of the complex-root definition at the
