@@ -197,6 +197,50 @@ impl EigenSolver {
 }
 
 impl EigenSolver {
+    /// Every root of eq. 15 at speed `u` and the fixed reduced frequency `k`
+    /// (the 2m eigenvalues of §8, each with its unit eigenvector in modal
+    /// coordinates, normalised by [`super::qep::normalize`]), for the
+    /// sweep's assignment of roots to modes at their first point
+    /// (docs/method.md §4 step 8). The solver's stored shapes are untouched.
+    pub fn roots_at(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        k: f64,
+    ) -> Result<Vec<(Complex64, Vec<Complex64>)>, super::qep::QepError> {
+        let m = sys.m();
+        self.ensure_size(m);
+        self.fill(sys, u, k);
+        self.schur_count += 1;
+        let roots = quadratic_eigenvalues(&self.a2, &self.a1, &self.a0, m)?;
+        roots
+            .into_iter()
+            .map(|r| {
+                Ok((
+                    r,
+                    quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, r)?,
+                ))
+            })
+            .collect()
+    }
+
+    /// The unit eigenvector (modal coordinates) of a root `p` of eq. 15 at
+    /// speed `u`: the null vector of the flutter matrix at p with K = Im p
+    /// (§8), which tells whose mode the root is (docs/method.md §4 step 8).
+    pub fn vector_at(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        p: Complex64,
+    ) -> Result<Vec<Complex64>, super::qep::QepError> {
+        let m = sys.m();
+        self.ensure_size(m);
+        self.fill(sys, u, p.im);
+        quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, p)
+    }
+}
+
+impl EigenSolver {
     /// The root of `mode` at speed `u` and the current K by Newton steps
     /// from `start` (with eigenvector estimate `x0`), or `None` when it cannot
     /// be shown to be the root [`Self::select`] would pick from the full set

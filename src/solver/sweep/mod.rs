@@ -5,8 +5,8 @@
 //!   mode's curve crosses a knot of the derivative tables) and
 //!   `across_knot` (the starting values just past one) and `polynomial`
 //!   (Lagrange's form, which both extrapolate with);
-//! - `step`: every mode at one speed, the first roots shared out, and one
-//!   mode across the speeds;
+//! - `step`: every mode at one speed and one mode across the speeds;
+//! - `identity`: each mode's own root at its first point, by eigenvector;
 //! - `threads`: the modes and independent tasks on several threads (not on
 //!   wasm32), with `cpu_time` for its report.
 //!
@@ -18,6 +18,7 @@ mod across_knot;
 mod cpu_time;
 mod curves;
 mod guesses;
+pub mod identity;
 mod pieces;
 mod polynomial;
 mod step;
@@ -71,8 +72,8 @@ pub fn run_threads(
 /// The modes are independent of one another once each holds a root: the
 /// starting values of a mode come from its own curve (eqs. 20-23) and a
 /// solver that forks ([`PointSolver::fork`]) keeps its memory per mode.
-/// Only the first roots are shared out between modes
-/// ([`step::separate_first_roots`]). So the speeds are stepped for all modes together until every mode holds
+/// Only the first roots are shared out between modes, by eigenvector
+/// ([`identity`]). So the speeds are stepped for all modes together until every mode holds
 /// a root (usually the first speed alone); then each thread takes whole
 /// modes, one after the other, and runs each across the remaining speeds
 /// with its own fork of the solver; once every mode is taken the threads

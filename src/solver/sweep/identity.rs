@@ -1,0 +1,138 @@
+//! A mode's identity at its first point (docs/method.md §4 step 8): the
+//! root of mode i at the lowest speed is the one whose eigenvector (modal
+//! coordinates, §8) is dominated by mode i. In still air the modes are
+//! uncoupled, each root's eigenvector a unit vector; at a low speed the wind
+//! couples them a little. Two modes of (nearly) equal natural frequency
+//! start from (nearly) the same guesses (eqs. 22-23), and the iteration
+//! from them may give both one root, or each the other's; the eigenvectors
+//! tell them apart.
+
+use super::curves::ModeCurve;
+use crate::aero::FlutterSystem;
+use crate::solver::eigen::EigenSolver;
+use crate::solver::{PointFailure, PointSolver};
+use num_complex::Complex64;
+
+/// Two roots are one when |Δp| ≤ 1e-6·|p| (as `analysis::findings::merged_modes`).
+pub fn same_root(a: Complex64, b: Complex64) -> bool {
+    (a - b).norm_sqr() <= 1e-12 * a.norm_sqr()
+}
+
+/// The mode whose component of the eigenvector `x` is the largest in
+/// modulus (the lowest such index in a tie): the mode that dominates it.
+pub fn dominant(x: &[Complex64]) -> usize {
+    let mut best = 0;
+    for (j, z) in x.iter().enumerate() {
+        if z.norm_sqr() > x[best].norm_sqr() {
+            best = j;
+        }
+    }
+    best
+}
+
+/// Check the roots of the modes at their first point (`curves` empty) and
+/// give each mode its own: a root is the mode's when its eigenvector is
+/// dominated by the mode and no mode already on its curve holds it. The
+/// others are solved again from the mode's root of the eigen solver's
+/// roots ([`assigned_root`]). Roots that pass are left as they are, bit for
+/// bit; a failed point is left for the next speed. Where two modes are
+/// truly indistinguishable (one root, e.g. two identical modes that do not
+/// interact) they may still share a root: `modes_merged` says so.
+pub(super) fn own_first_roots(
+    sys: &FlutterSystem,
+    u: f64,
+    solver: &mut dyn PointSolver,
+    curves: &[ModeCurve],
+    results: &mut [Result<Complex64, PointFailure>],
+) {
+    let m = results.len();
+    if curves.iter().all(|c| !c.p.is_empty()) {
+        return;
+    }
+    let mut eig = EigenSolver::new(m);
+    let mut lost = Vec::new();
+    for mode in (0..m).filter(|&i| curves[i].p.is_empty()) {
+        let Ok(p) = results[mode] else { continue };
+        let held = (0..m).any(|j| {
+            j != mode && !curves[j].p.is_empty() && matches!(results[j], Ok(q) if same_root(p, q))
+        });
+        let own = eig.vector_at(sys, u, p).is_ok_and(|x| dominant(&x) == mode);
+        if held || !own {
+            lost.push(mode);
+        }
+    }
+    for mode in lost {
+        if let Some(r) = assigned_root(&mut eig, sys, u, mode) {
+            results[mode] = solver.solve(sys, u, mode, r, r * (1.0 + 1e-7));
+        }
+    }
+}
+
+/// The eigen solver's root of `mode` at speed `u` by assignment: at a
+/// fixed K every root of eq. 15 with Im p > 0 and its unit eigenvector x
+/// ([`EigenSolver::roots_at`]); roots and modes paired greedily by the
+/// largest |x_j|² (each root and each mode once, ties to the lower indices),
+/// the mode's root taken, and K ← Im p repeated (with the eigen solver's
+/// secant safeguard, §8) until |ΔK| ≤ 1e-12·K. `None` when the mode gets
+/// no root or the iteration does not settle.
+pub fn assigned_root(
+    eig: &mut EigenSolver,
+    sys: &FlutterSystem,
+    u: f64,
+    mode: usize,
+) -> Option<Complex64> {
+    let mut k = sys.modes[mode].omega() * sys.b / u;
+    let mut prev: Option<(f64, f64)> = None;
+    for _ in 0..200 {
+        let roots = eig.roots_at(sys, u, k).ok()?;
+        let p = assign(&roots, sys.m())[mode]?;
+        let g = p.im - k;
+        if g.abs() <= 1e-12 * p.im {
+            return Some(p);
+        }
+        let mut next = p.im;
+        if let Some((k0, g0)) = prev {
+            if g.abs() > 0.5 * g0.abs() && g != g0 {
+                let ks = k - g * (k - k0) / (g - g0);
+                if ks.is_finite() && ks > 0.0 {
+                    next = ks;
+                }
+            }
+        }
+        if !(next.is_finite() && next > 0.0) {
+            return None;
+        }
+        prev = Some((k, g));
+        k = next;
+    }
+    None
+}
+
+/// Each of the `m` modes' root among `roots` (with their unit
+/// eigenvectors): the pairs (root with Im p > 0, mode) taken greedily by
+/// the largest |x_mode|², each root and each mode once.
+pub fn assign(roots: &[(Complex64, Vec<Complex64>)], m: usize) -> Vec<Option<Complex64>> {
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for (r, (p, x)) in roots.iter().enumerate() {
+        if p.im > 0.0 && p.is_finite() {
+            pairs.extend(
+                x.iter()
+                    .take(m)
+                    .enumerate()
+                    .map(|(j, z)| (z.norm_sqr(), r, j)),
+            );
+        }
+    }
+    crate::sort::sort_by(&mut pairs, |a, b| {
+        b.0.total_cmp(&a.0).then(a.2.cmp(&b.2)).then(a.1.cmp(&b.1))
+    });
+    let mut out = vec![None; m];
+    let mut used = vec![false; roots.len()];
+    for (_, r, j) in pairs {
+        if out[j].is_none() && !used[r] {
+            out[j] = Some(roots[r].0);
+            used[r] = true;
+        }
+    }
+    out
+}

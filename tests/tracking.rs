@@ -1,0 +1,355 @@
+//! Issue 24, "never lose a mode": every mode starts at its own root, the
+//! one whose eigenvector is dominated by the mode (docs/method.md §4 step
+//! 8), and the pK-F curves are the eigen method's (§8), point by point, on
+//! the IABSE step 2a bridge (`tests/data/tracking/`, test data for mode
+//! tracking, not a validation), its variant with pairs 1 % apart, the
+//! suspension-bridge example at B = 31 m, every example, and 2 000
+//! generated cases with close modes; `modes_merged` still fires where two
+//! modes are truly indistinguishable.
+
+mod common;
+use common::*;
+use num_complex::Complex64;
+use pkflutter::aero::FlutterSystem;
+use pkflutter::case::{parse_case, Case};
+use pkflutter::solver::eigen::EigenSolver;
+use pkflutter::solver::pkf::PkfSolver;
+use pkflutter::solver::sweep::identity::{dominant, same_root};
+use pkflutter::solver::sweep::{self, Sweep};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use serde_json::{json, Value};
+
+/// pK-F against the eigen method, point by point: relative.
+const SAME: f64 = 1e-9;
+
+struct Swept {
+    sys: FlutterSystem,
+    speeds: Vec<f64>,
+    pkf: Sweep,
+    eigen: Sweep,
+}
+
+fn sweep_both(c: &Case) -> Swept {
+    let sys = c.system(&c.structure, None);
+    let speeds = sweep::speeds(c.wind.u_min, c.wind.u_max, c.wind.u_step);
+    let pkf = sweep::run(&sys, &speeds, &mut PkfSolver::new(sys.m()));
+    let eigen = sweep::run(&sys, &speeds, &mut EigenSolver::new(sys.m()));
+    Swept {
+        sys,
+        speeds,
+        pkf,
+        eigen,
+    }
+}
+
+/// Pairs of modes on one root at a common speed (as `modes_merged`).
+fn merged(sw: &Sweep) -> Vec<(usize, usize, f64)> {
+    let mut out = Vec::new();
+    for (i, a) in sw.curves.iter().enumerate() {
+        for (j, b) in sw.curves.iter().enumerate().skip(i + 1) {
+            for (x, &k) in a.index.iter().enumerate() {
+                if let Some(y) = b.index.iter().position(|&l| l == k) {
+                    if same_root(a.p[x], b.p[y]) {
+                        out.push((i, j, a.velocity[x]));
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Every pK-F point is the eigen method's to [`SAME`], at the same speeds.
+fn pkf_is_eigen(s: &Swept) -> Result<f64, String> {
+    let mut worst: f64 = 0.0;
+    for (mode, (a, b)) in s.pkf.curves.iter().zip(&s.eigen.curves).enumerate() {
+        if a.index != b.index {
+            return Err(format!(
+                "mode {mode}: pK-F has {} points, eigen {}",
+                a.index.len(),
+                b.index.len()
+            ));
+        }
+        for ((&u, &p), &q) in a.velocity.iter().zip(&a.p).zip(&b.p) {
+            let off = (p - q).norm() / q.norm();
+            worst = worst.max(off);
+            if off > SAME {
+                return Err(format!(
+                    "mode {mode} at {u} m/s: pK-F {p} vs eigen {q} ({off:e})"
+                ));
+            }
+        }
+    }
+    Ok(worst)
+}
+
+/// At each mode's first point the eigenvector of its root is dominated by
+/// the mode (both methods).
+fn own_roots(s: &Swept) -> Result<(), String> {
+    let mut eig = EigenSolver::new(s.sys.m());
+    for (name, sw) in [("pkf", &s.pkf), ("eigen", &s.eigen)] {
+        for (mode, c) in sw.curves.iter().enumerate() {
+            let (Some(&u), Some(&p)) = (c.velocity.first(), c.p.first()) else {
+                return Err(format!("{name}: mode {mode} has no point"));
+            };
+            let x = eig
+                .vector_at(&s.sys, u, p)
+                .map_err(|e| format!("{name}: mode {mode}: {e:?}"))?;
+            let d = dominant(&x);
+            if d != mode {
+                let share: Vec<String> = x.iter().map(|z| format!("{:.3}", z.norm_sqr())).collect();
+                return Err(format!(
+                    "{name}: mode {mode} at {u} m/s holds mode {d}'s root {p} (|x|² {share:?})"
+                ));
+            }
+        }
+    }
+    let _ = s.speeds.len();
+    Ok(())
+}
+
+fn check_all(label: &str, c: &Case) -> f64 {
+    let s = sweep_both(c);
+    if let Err(e) = own_roots(&s) {
+        panic!("{label}: {e}");
+    }
+    let m = merged(&s.pkf);
+    assert!(m.is_empty(), "{label}: pK-F merged {m:?}");
+    pkf_is_eigen(&s).unwrap_or_else(|e| panic!("{label}: {e}"))
+}
+
+fn no_modes_merged_warning(label: &str, c: &Case) {
+    let a = run(c);
+    let w: Vec<_> = a
+        .warnings
+        .iter()
+        .filter(|w| w.code == "modes_merged")
+        .collect();
+    assert!(w.is_empty(), "{label}: {w:?}");
+}
+
+#[test]
+fn step_2a_keeps_every_mode() {
+    let rel = "tests/data/tracking/iabse-2a-modal.json";
+    let c = case(rel);
+    no_modes_merged_warning(rel, &c);
+    let worst = check_all(rel, &c);
+    assert!(worst < SAME, "{worst:e}");
+    // modes 5 and 6 (0.1317 and 0.1345 Hz) keep two roots at every speed
+    let s = sweep_both(&c);
+    for (p5, p6) in s.pkf.curves[4].p.iter().zip(&s.pkf.curves[5].p) {
+        assert!((p5 - p6).norm() > 1e-3 * p5.norm(), "{p5} {p6}");
+    }
+}
+
+#[test]
+fn step_2a_with_pairs_one_per_cent_apart_keeps_every_mode() {
+    let rel = "tests/data/tracking/iabse-2a-close-pairs.json";
+    let c = case(rel);
+    no_modes_merged_warning(rel, &c);
+    check_all(rel, &c);
+}
+
+#[test]
+fn the_suspension_bridge_at_b_31_keeps_every_mode() {
+    let mut v = load("examples/suspension-bridge-parameters.json");
+    v["deck_width"] = json!(31);
+    let c = parse_case(&v).unwrap();
+    no_modes_merged_warning("suspension bridge, B = 31 m", &c);
+    check_all("suspension bridge, B = 31 m", &c);
+}
+
+#[test]
+fn every_example_starts_each_mode_at_its_own_root() {
+    let mut n = 0;
+    for e in std::fs::read_dir(root().join("examples")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "json") {
+            let rel = format!("examples/{}", p.file_name().unwrap().to_string_lossy());
+            let c = case(&rel);
+            let s = sweep_both(&c);
+            own_roots(&s).unwrap_or_else(|e| panic!("{rel}: {e}"));
+            let m = merged(&s.pkf);
+            assert!(m.is_empty(), "{rel}: pK-F merged {m:?}");
+            n += 1;
+        }
+    }
+    assert!(n >= 6, "{n} examples");
+}
+
+/// Two identical modes that do not interact (each moves its own half of
+/// the deck, the halves mirror images): one double root, truly
+/// indistinguishable; pK-F gives both modes that root and says so.
+#[test]
+fn modes_merged_still_fires_for_truly_indistinguishable_modes() {
+    let half = |left: bool| -> Vec<f64> {
+        (0..5)
+            .map(|i| match (left, i) {
+                (true, 1) | (false, 3) => 1.0,
+                _ => 0.0,
+            })
+            .collect()
+    };
+    let v = json!({
+        "deck_width": 20.0,
+        "air_density": 1.25,
+        "derivatives": {"plate": {"theodorsen": {}}},
+        "structure": {"modal": {
+            "stations": [0.0, 100.0, 200.0, 300.0, 400.0],
+            "derivatives": "plate",
+            "modes": [
+                {"name": "left", "frequency_hz": 0.2, "damping_ratio": 0.005,
+                 "generalized_mass": 1.0e6, "heave": half(true)},
+                {"name": "right", "frequency_hz": 0.2, "damping_ratio": 0.005,
+                 "generalized_mass": 1.0e6, "heave": half(false)},
+            ]
+        }},
+        "wind": {"u_min": 2, "u_max": 20, "u_step": 2}
+    });
+    let c = parse_case(&v).unwrap();
+    let a = run(&c);
+    assert!(
+        a.warnings.iter().any(|w| w.code == "modes_merged"),
+        "{:?}",
+        a.warnings
+    );
+    let s = sweep_both(&c);
+    assert_eq!(merged(&s.pkf).first().map(|m| (m.0, m.1)), Some((0, 1)));
+}
+
+// ---- generated cases with close modes ---------------------------------------
+
+/// Generated cases: 2-5 modes whose natural frequencies follow each other
+/// by 1-3 % (a few by more), with heave, sway and twist at 3-5 stations
+/// (coupled shapes), Theodorsen or quasi-steady derivatives, generalized
+/// masses 300-3 000 times the air's ρB²∫|φ|² (so that at the lowest speed
+/// the wind couples the modes less than their frequencies differ), swept
+/// from U/(f₁B) = 0.5 to 6 in 12 steps.
+#[derive(Debug, Clone)]
+struct Gen {
+    f0: f64,
+    gaps: Vec<f64>,
+    shapes: Vec<Vec<[f64; 3]>>,
+    ratio: Vec<f64>,
+    quasi: Option<[f64; 6]>,
+    width: f64,
+}
+
+fn gen() -> impl Strategy<Value = Gen> {
+    (2usize..=5, 3usize..=5).prop_flat_map(|(m, n)| {
+        (
+            0.08f64..0.5,
+            prop::collection::vec(prop_oneof![4 => 0.01f64..0.03, 1 => 0.1f64..0.5], m - 1),
+            prop::collection::vec(
+                prop::collection::vec(
+                    (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0).prop_map(|(a, b, c)| [a, b, c]),
+                    n,
+                ),
+                m,
+            ),
+            prop::collection::vec(300.0f64..3000.0, m),
+            prop::option::of((
+                -0.3f64..0.3,
+                0.05f64..0.5,
+                -0.1f64..0.1,
+                3.0f64..6.0,
+                -1.0f64..1.0,
+                0.5f64..1.5,
+            )),
+            10.0f64..40.0,
+        )
+            .prop_map(|(f0, gaps, shapes, ratio, quasi, width)| Gen {
+                f0,
+                gaps,
+                shapes,
+                ratio,
+                quasi: quasi.map(|(a, b, c, d, e, f)| [a, b, c, d, e, f]),
+                width,
+            })
+    })
+}
+
+fn generated_case(g: &Gen) -> Value {
+    let n = g.shapes[0].len();
+    let span = 600.0;
+    let stations: Vec<f64> = (0..n).map(|i| span * i as f64 / (n - 1) as f64).collect();
+    let (b, rho) = (g.width, 1.25);
+    let mut f = g.f0;
+    let modes: Vec<Value> = g
+        .shapes
+        .iter()
+        .enumerate()
+        .map(|(i, shape)| {
+            if i > 0 {
+                f *= 1.0 + g.gaps[i - 1];
+            }
+            let h: Vec<f64> = shape.iter().map(|s| s[0]).collect();
+            let p: Vec<f64> = shape.iter().map(|s| s[1]).collect();
+            // twist of the order of a heave of 1 m at the deck's edge
+            let a: Vec<f64> = shape.iter().map(|s| s[2] * 2.0 / b).collect();
+            // trapezoid ∫ (h² + p² + (Bα)²) dx
+            let w = span / (n - 1) as f64;
+            let s2: f64 = (0..n)
+                .map(|j| {
+                    let end = if j == 0 || j == n - 1 { 0.5 } else { 1.0 };
+                    end * w * (h[j] * h[j] + p[j] * p[j] + b * b * a[j] * a[j])
+                })
+                .sum();
+            json!({
+                "name": format!("m{i}"),
+                "frequency_hz": f,
+                "damping_ratio": 0.005,
+                "generalized_mass": g.ratio[i] * rho * b * b * s2,
+                "heave": h, "sway": p, "torsion": a,
+            })
+        })
+        .collect();
+    let set = match g.quasi {
+        None => json!({"theodorsen": {}}),
+        Some([cl, cd, cm, dcl, dcd, dcm]) => json!({"quasi_steady": {
+            "cl": cl, "cd": cd, "cm": cm, "dcl_dalpha": dcl, "dcd_dalpha": dcd,
+            "dcm_dalpha": dcm, "rotation_lag": 0.25}}),
+    };
+    let (lo, hi) = (0.5 * g.f0 * b, 6.0 * g.f0 * b);
+    json!({
+        "deck_width": b,
+        "air_density": rho,
+        "derivatives": {"deck": set},
+        "structure": {"modal": {"stations": stations, "derivatives": "deck", "modes": modes}},
+        "wind": {"u_min": lo, "u_max": hi, "u_step": (hi - lo) / 12.0},
+    })
+}
+
+const GENERATED: u32 = 2000;
+
+#[test]
+fn generated_close_modes_pkf_is_the_eigen_method_and_no_mode_is_lost() {
+    let config = Config {
+        cases: GENERATED,
+        failure_persistence: None,
+        max_shrink_iters: 50,
+        ..Config::default()
+    };
+    let mut runner = TestRunner::new_with_rng(
+        config,
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[24u8; 32]),
+    );
+    let result = runner.run(&gen(), |g| {
+        let v = generated_case(&g);
+        let c = parse_case(&v).map_err(|e| TestCaseError::fail(format!("{e}")))?;
+        let s = sweep_both(&c);
+        own_roots(&s).map_err(TestCaseError::fail)?;
+        let m = merged(&s.pkf);
+        prop_assert!(m.is_empty(), "pK-F merged {m:?}");
+        pkf_is_eigen(&s).map_err(TestCaseError::fail)?;
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+}
+
+#[allow(dead_code)]
+fn unused(_: Complex64) {}
