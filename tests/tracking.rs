@@ -9,13 +9,13 @@
 
 mod common;
 use common::*;
-use num_complex::Complex64;
 use pkflutter::aero::FlutterSystem;
 use pkflutter::case::{parse_case, Case};
 use pkflutter::solver::eigen::EigenSolver;
 use pkflutter::solver::pkf::PkfSolver;
-use pkflutter::solver::sweep::identity::{dominant, same_root};
+use pkflutter::solver::sweep::identity::{assigned_root, dominant, same_root};
 use pkflutter::solver::sweep::{self, Sweep};
+use pkflutter::solver::PointSolver;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use serde_json::{json, Value};
@@ -85,36 +85,56 @@ fn pkf_is_eigen(s: &Swept) -> Result<f64, String> {
     Ok(worst)
 }
 
-/// At each mode's first point the eigenvector of its root is dominated by
-/// the mode (both methods).
-fn own_roots(s: &Swept) -> Result<(), String> {
+/// At each mode's first point its root is its own (both methods): where
+/// some root of eq. 15 there (all roots at K = Im p) has an eigenvector
+/// dominated by the mode, the mode's root is such a root; where none has
+/// (modes so mixed that no root is mostly this mode's), it is the root the
+/// assignment by eigenvector gives it. The second kind are counted.
+fn own_roots(s: &Swept) -> Result<usize, String> {
     let mut eig = EigenSolver::new(s.sys.m());
+    let mut mixed = 0;
     for (name, sw) in [("pkf", &s.pkf), ("eigen", &s.eigen)] {
         for (mode, c) in sw.curves.iter().enumerate() {
             let (Some(&u), Some(&p)) = (c.velocity.first(), c.p.first()) else {
                 return Err(format!("{name}: mode {mode} has no point"));
             };
-            let x = eig
+            let (x, residual) = eig
                 .vector_at(&s.sys, u, p)
                 .map_err(|e| format!("{name}: mode {mode}: {e:?}"))?;
+            if residual > 1e-7 {
+                return Err(format!(
+                    "{name}: mode {mode} at {u} m/s: {p} is no root ({residual:e})"
+                ));
+            }
             let d = dominant(&x);
-            if d != mode {
-                let share: Vec<String> = x.iter().map(|z| format!("{:.3}", z.norm_sqr())).collect();
+            if d == mode {
+                continue;
+            }
+            let roots = eig
+                .roots_at(&s.sys, u, p.im)
+                .map_err(|e| format!("{name}: mode {mode}: {e:?}"))?;
+            let share: Vec<String> = x.iter().map(|z| format!("{:.3}", z.norm_sqr())).collect();
+            if roots.iter().any(|(r, y)| r.im > 0.0 && dominant(y) == mode) {
                 return Err(format!(
                     "{name}: mode {mode} at {u} m/s holds mode {d}'s root {p} (|x|² {share:?})"
                 ));
             }
+            let a = assigned_root(&mut eig, &s.sys, u, mode);
+            if !a.is_some_and(|a| (a - p).norm() <= 1e-8 * p.norm()) {
+                return Err(format!(
+                    "{name}: mode {mode} at {u} m/s: {p} (|x|² {share:?}), assigned {a:?}"
+                ));
+            }
+            mixed += 1;
         }
     }
-    let _ = s.speeds.len();
-    Ok(())
+    Ok(mixed)
 }
 
 fn check_all(label: &str, c: &Case) -> f64 {
     let s = sweep_both(c);
-    if let Err(e) = own_roots(&s) {
-        panic!("{label}: {e}");
-    }
+    let mixed = own_roots(&s).unwrap_or_else(|e| panic!("{label}: {e}"));
+    assert_eq!(mixed, 0, "{label}: every mode has a root of its own");
     let m = merged(&s.pkf);
     assert!(m.is_empty(), "{label}: pK-F merged {m:?}");
     pkf_is_eigen(&s).unwrap_or_else(|e| panic!("{label}: {e}"))
@@ -170,7 +190,8 @@ fn every_example_starts_each_mode_at_its_own_root() {
             let rel = format!("examples/{}", p.file_name().unwrap().to_string_lossy());
             let c = case(&rel);
             let s = sweep_both(&c);
-            own_roots(&s).unwrap_or_else(|e| panic!("{rel}: {e}"));
+            let mixed = own_roots(&s).unwrap_or_else(|e| panic!("{rel}: {e}"));
+            assert_eq!(mixed, 0, "{rel}: every mode has a root of its own");
             let m = merged(&s.pkf);
             assert!(m.is_empty(), "{rel}: pK-F merged {m:?}");
             n += 1;
@@ -222,15 +243,19 @@ fn modes_merged_still_fires_for_truly_indistinguishable_modes() {
 // ---- generated cases with close modes ---------------------------------------
 
 /// Generated cases: 2-5 modes whose natural frequencies follow each other
-/// by 1-3 % (a few by more), with heave, sway and twist at 3-5 stations
-/// (coupled shapes), Theodorsen or quasi-steady derivatives, generalized
-/// masses 300-3 000 times the air's ρB²∫|φ|² (so that at the lowest speed
-/// the wind couples the modes less than their frequencies differ), swept
-/// from U/(f₁B) = 0.5 to 6 in 12 steps.
+/// by 1-3 % (a few by more), at 5-7 stations; mode i moves its own station
+/// (i) in its own component (heave, sway, twist by turns) plus a coupling
+/// part of up to 30 % in every component at every station (coupled
+/// shapes), with Theodorsen or quasi-steady derivatives and generalized
+/// masses 10-100 times the air's ρB²∫|φ|² (the wind shifts the frequencies
+/// by more than the gaps between them, so that the guesses of eqs. 22-23
+/// often lie nearer another mode's root), swept from U/(f₁B) = 1 to 6 in
+/// 20 steps.
 #[derive(Debug, Clone)]
 struct Gen {
     f0: f64,
     gaps: Vec<f64>,
+    coupling: f64,
     shapes: Vec<Vec<[f64; 3]>>,
     ratio: Vec<f64>,
     quasi: Option<[f64; 6]>,
@@ -238,10 +263,11 @@ struct Gen {
 }
 
 fn gen() -> impl Strategy<Value = Gen> {
-    (2usize..=5, 3usize..=5).prop_flat_map(|(m, n)| {
+    (2usize..=5, 5usize..=7).prop_flat_map(|(m, n)| {
         (
             0.08f64..0.5,
             prop::collection::vec(prop_oneof![4 => 0.01f64..0.03, 1 => 0.1f64..0.5], m - 1),
+            0.0f64..0.3,
             prop::collection::vec(
                 prop::collection::vec(
                     (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0).prop_map(|(a, b, c)| [a, b, c]),
@@ -249,7 +275,7 @@ fn gen() -> impl Strategy<Value = Gen> {
                 ),
                 m,
             ),
-            prop::collection::vec(300.0f64..3000.0, m),
+            prop::collection::vec(ratio_range(), m),
             prop::option::of((
                 -0.3f64..0.3,
                 0.05f64..0.5,
@@ -260,9 +286,10 @@ fn gen() -> impl Strategy<Value = Gen> {
             )),
             10.0f64..40.0,
         )
-            .prop_map(|(f0, gaps, shapes, ratio, quasi, width)| Gen {
+            .prop_map(|(f0, gaps, coupling, shapes, ratio, quasi, width)| Gen {
                 f0,
                 gaps,
+                coupling,
                 shapes,
                 ratio,
                 quasi: quasi.map(|(a, b, c, d, e, f)| [a, b, c, d, e, f]),
@@ -285,10 +312,14 @@ fn generated_case(g: &Gen) -> Value {
             if i > 0 {
                 f *= 1.0 + g.gaps[i - 1];
             }
-            let h: Vec<f64> = shape.iter().map(|s| s[0]).collect();
-            let p: Vec<f64> = shape.iter().map(|s| s[1]).collect();
+            let part = |j: usize, c: usize| {
+                let own = if j == i && c == i % 3 { 1.0 } else { 0.0 };
+                own + g.coupling * shape[j][c]
+            };
+            let h: Vec<f64> = (0..n).map(|j| part(j, 0)).collect();
+            let p: Vec<f64> = (0..n).map(|j| part(j, 1)).collect();
             // twist of the order of a heave of 1 m at the deck's edge
-            let a: Vec<f64> = shape.iter().map(|s| s[2] * 2.0 / b).collect();
+            let a: Vec<f64> = (0..n).map(|j| part(j, 2) * 2.0 / b).collect();
             // trapezoid ∫ (h² + p² + (Bα)²) dx
             let w = span / (n - 1) as f64;
             let s2: f64 = (0..n)
@@ -312,17 +343,47 @@ fn generated_case(g: &Gen) -> Value {
             "cl": cl, "cd": cd, "cm": cm, "dcl_dalpha": dcl, "dcd_dalpha": dcd,
             "dcm_dalpha": dcm, "rotation_lag": 0.25}}),
     };
-    let (lo, hi) = (0.5 * g.f0 * b, 6.0 * g.f0 * b);
+    let (lo, hi) = (g.f0 * b, 6.0 * g.f0 * b);
     json!({
         "deck_width": b,
         "air_density": rho,
         "derivatives": {"deck": set},
         "structure": {"modal": {"stations": stations, "derivatives": "deck", "modes": modes}},
-        "wind": {"u_min": lo, "u_max": hi, "u_step": (hi - lo) / 12.0},
+        "wind": {"u_min": lo, "u_max": hi, "u_step": (hi - lo) / 20.0},
     })
 }
 
 const GENERATED: u32 = 2000;
+
+/// Generalized masses over ρB²∫|φ|².
+fn ratio_range() -> std::ops::Range<f64> {
+    10.0..100.0
+}
+
+/// Whether the paper's iteration from each mode's own guesses (eqs. 22-23)
+/// alone, at the lowest speed, would give some mode a root that is not its
+/// own (another mode's, or one that two modes share): the cases that need
+/// the eigenvector.
+fn naive_loses_a_mode(s: &Swept) -> bool {
+    let (sys, u) = (&s.sys, s.speeds[0]);
+    let mut eig = EigenSolver::new(sys.m());
+    let mut roots = Vec::new();
+    for mode in 0..sys.m() {
+        let (g1, g2) = sweep::initial_guesses(sys, mode, u);
+        let Ok(p) = PkfSolver::new(sys.m()).solve(sys, u, mode, g1, g2) else {
+            return true;
+        };
+        if roots.iter().any(|&q| same_root(p, q))
+            || eig
+                .vector_at(sys, u, p)
+                .map_or(true, |(x, r)| r > 1e-7 || dominant(&x) != mode)
+        {
+            return true;
+        }
+        roots.push(p);
+    }
+    false
+}
 
 #[test]
 fn generated_close_modes_pkf_is_the_eigen_method_and_no_mode_is_lost() {
@@ -336,11 +397,15 @@ fn generated_close_modes_pkf_is_the_eigen_method_and_no_mode_is_lost() {
         config,
         TestRng::from_seed(RngAlgorithm::ChaCha, &[24u8; 32]),
     );
+    let naive = std::cell::Cell::new(0u32);
+    let mixed_modes = std::cell::Cell::new(0u32);
     let result = runner.run(&gen(), |g| {
         let v = generated_case(&g);
         let c = parse_case(&v).map_err(|e| TestCaseError::fail(format!("{e}")))?;
         let s = sweep_both(&c);
-        own_roots(&s).map_err(TestCaseError::fail)?;
+        naive.set(naive.get() + u32::from(naive_loses_a_mode(&s)));
+        let mixed = own_roots(&s).map_err(TestCaseError::fail)?;
+        mixed_modes.set(mixed_modes.get() + mixed as u32);
         let m = merged(&s.pkf);
         prop_assert!(m.is_empty(), "pK-F merged {m:?}");
         pkf_is_eigen(&s).map_err(TestCaseError::fail)?;
@@ -349,7 +414,11 @@ fn generated_close_modes_pkf_is_the_eigen_method_and_no_mode_is_lost() {
     if let Err(e) = result {
         panic!("{e}");
     }
+    eprintln!(
+        "generated cases the iteration from eqs. 22-23 alone gets wrong: {}; first points with no root dominated by their mode: {}",
+        naive.get(),
+        mixed_modes.get()
+    );
+    // the cases exercise the assignment: without it, these would lose a mode
+    assert!(naive.get() >= 100, "{} of {GENERATED}", naive.get());
 }
-
-#[allow(dead_code)]
-fn unused(_: Complex64) {}

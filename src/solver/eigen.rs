@@ -224,19 +224,42 @@ impl EigenSolver {
             .collect()
     }
 
-    /// The unit eigenvector (modal coordinates) of a root `p` of eq. 15 at
-    /// speed `u`: the null vector of the flutter matrix at p with K = Im p
-    /// (§8), which tells whose mode the root is (docs/method.md §4 step 8).
+    /// The unit eigenvector x (modal coordinates) of a root `p` of eq. 15 at
+    /// speed `u`: the null vector of the flutter matrix P(p) at K = Im p
+    /// (§8), which tells whose mode the root is (docs/method.md §4 step 8),
+    /// with the residual ‖P(p)x‖/‖P(p)‖ (Frobenius), which is at round-off
+    /// for a root and not for a point that is none.
     pub fn vector_at(
         &mut self,
         sys: &FlutterSystem,
         u: f64,
         p: Complex64,
-    ) -> Result<Vec<Complex64>, super::qep::QepError> {
+    ) -> Result<(Vec<Complex64>, f64), super::qep::QepError> {
         let m = sys.m();
         self.ensure_size(m);
         self.fill(sys, u, p.im);
-        quadratic_eigenvector(&self.a2, &self.a1, &self.a0, m, p)
+        let a = super::qep::quadratic_matrix(&self.a2, &self.a1, &self.a0, m, p);
+        let x = super::qep::null_vector(&a, m)?;
+        let norm = a.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        let residual = (0..m)
+            .map(|i| {
+                let row = &a[i * m..(i + 1) * m];
+                row.iter()
+                    .zip(&x)
+                    .map(|(b, y)| b * y)
+                    .sum::<Complex64>()
+                    .norm_sqr()
+            })
+            .sum::<f64>()
+            .sqrt();
+        Ok((
+            x,
+            if norm > 0.0 {
+                residual / norm
+            } else {
+                residual
+            },
+        ))
     }
 }
 

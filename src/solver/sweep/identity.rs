@@ -30,9 +30,22 @@ pub fn dominant(x: &[Complex64]) -> usize {
     best
 }
 
+/// A point is a root when the flutter matrix's null vector leaves a
+/// residual ‖P(p)x‖/‖P(p)‖ of at most this ([`EigenSolver::vector_at`]):
+/// the curves' roots (1e-10 relative) leave about 1e-11 and less; an
+/// iteration that stopped on a point that is none (|F| = 1e-6 where the
+/// roots beside it have 1e-18, seen on a generated case of
+/// `tests/tracking.rs`) leaves far more.
+const ROOT: f64 = 1e-7;
+
+/// A root is clearly a mode's when the mode's share |x_i|² of its unit
+/// eigenvector is more than all the others' together.
+const CLEAR: f64 = 0.5;
+
 /// Check the roots of the modes at their first point (`curves` empty) and
 /// give each mode its own: a root is the mode's when its eigenvector is
-/// dominated by the mode and no mode already on its curve holds it. The
+/// clearly dominated by the mode ([`CLEAR`]), no mode already on its
+/// curve holds it, and it is a root ([`ROOT`]). The
 /// others are solved again from the mode's root of the eigen solver's
 /// roots ([`assigned_root`]). Roots that pass are left as they are, bit for
 /// bit; a failed point is left for the next speed. Where two modes are
@@ -56,7 +69,9 @@ pub(super) fn own_first_roots(
         let held = (0..m).any(|j| {
             j != mode && !curves[j].p.is_empty() && matches!(results[j], Ok(q) if same_root(p, q))
         });
-        let own = eig.vector_at(sys, u, p).is_ok_and(|x| dominant(&x) == mode);
+        let own = eig.vector_at(sys, u, p).is_ok_and(|(x, residual)| {
+            residual <= ROOT && dominant(&x) == mode && x[mode].norm_sqr() > CLEAR
+        });
         if held || !own {
             lost.push(mode);
         }
