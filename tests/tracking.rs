@@ -13,7 +13,7 @@ use pkflutter::aero::FlutterSystem;
 use pkflutter::case::{parse_case, Case};
 use pkflutter::solver::eigen::EigenSolver;
 use pkflutter::solver::pkf::PkfSolver;
-use pkflutter::solver::sweep::identity::{assigned_root, dominant, same_root};
+use pkflutter::solver::sweep::identity::{assigned_root, dominant, same_root, shares};
 use pkflutter::solver::sweep::{self, Sweep};
 use pkflutter::solver::PointSolver;
 use proptest::prelude::*;
@@ -106,23 +106,29 @@ fn own_roots(s: &Swept) -> Result<usize, String> {
                     "{name}: mode {mode} at {u} m/s: {p} is no root ({residual:e})"
                 ));
             }
-            let d = dominant(&x);
+            let d = dominant(&s.sys, &x);
             if d == mode {
                 continue;
             }
             let roots = eig
                 .roots_at(&s.sys, u, p.im)
                 .map_err(|e| format!("{name}: mode {mode}: {e:?}"))?;
-            let share: Vec<String> = x.iter().map(|z| format!("{:.3}", z.norm_sqr())).collect();
-            if roots.iter().any(|(r, y)| r.im > 0.0 && dominant(y) == mode) {
+            let share: Vec<String> = shares(&s.sys, &x)
+                .iter()
+                .map(|w| format!("{w:.3}"))
+                .collect();
+            if roots
+                .iter()
+                .any(|(r, y)| r.im > 0.0 && dominant(&s.sys, y) == mode)
+            {
                 return Err(format!(
-                    "{name}: mode {mode} at {u} m/s holds mode {d}'s root {p} (|x|² {share:?})"
+                    "{name}: mode {mode} at {u} m/s holds mode {d}'s root {p} (shares {share:?})"
                 ));
             }
             let a = assigned_root(&mut eig, &s.sys, u, mode);
             if !a.is_some_and(|a| (a - p).norm() <= 1e-8 * p.norm()) {
                 return Err(format!(
-                    "{name}: mode {mode} at {u} m/s: {p} (|x|² {share:?}), assigned {a:?}"
+                    "{name}: mode {mode} at {u} m/s: {p} (shares {share:?}), assigned {a:?}"
                 ));
             }
             mixed += 1;
@@ -376,7 +382,7 @@ fn naive_loses_a_mode(s: &Swept) -> bool {
         if roots.iter().any(|&q| same_root(p, q))
             || eig
                 .vector_at(sys, u, p)
-                .map_or(true, |(x, r)| r > 1e-7 || dominant(&x) != mode)
+                .map_or(true, |(x, r)| r > 1e-7 || dominant(sys, &x) != mode)
         {
             return true;
         }

@@ -18,12 +18,31 @@ pub fn same_root(a: Complex64, b: Complex64) -> bool {
     (a - b).norm_sqr() <= 1e-12 * a.norm_sqr()
 }
 
-/// The mode whose component of the eigenvector `x` is the largest in
-/// modulus (the lowest such index in a tie): the mode that dominates it.
-pub fn dominant(x: &[Complex64]) -> usize {
+/// Each mode's share of the eigenvector `x` (modal coordinates):
+/// Mg_j|x_j|² / Σ Mg_k|x_k|², its share of the motion's kinetic energy.
+/// Independent of how each mode shape is scaled (a heave shape in m, a
+/// twist in rad), which the raw |x_j| are not.
+pub fn shares(sys: &FlutterSystem, x: &[Complex64]) -> Vec<f64> {
+    let w: Vec<f64> = x
+        .iter()
+        .zip(&sys.modes)
+        .map(|(z, mode)| mode.generalized_mass * z.norm_sqr())
+        .collect();
+    let total: f64 = w.iter().sum();
+    if total > 0.0 && total.is_finite() {
+        w.iter().map(|v| v / total).collect()
+    } else {
+        vec![0.0; x.len()]
+    }
+}
+
+/// The mode with the largest share of the eigenvector `x` ([`shares`]; the
+/// lowest such index in a tie): the mode that dominates it.
+pub fn dominant(sys: &FlutterSystem, x: &[Complex64]) -> usize {
+    let s = shares(sys, x);
     let mut best = 0;
-    for (j, z) in x.iter().enumerate() {
-        if z.norm_sqr() > x[best].norm_sqr() {
+    for (j, v) in s.iter().enumerate() {
+        if *v > s[best] {
             best = j;
         }
     }
@@ -38,8 +57,8 @@ pub fn dominant(x: &[Complex64]) -> usize {
 /// `tests/tracking.rs`) leaves far more.
 const ROOT: f64 = 1e-7;
 
-/// A root is clearly a mode's when the mode's share |x_i|² of its unit
-/// eigenvector is more than all the others' together.
+/// A root is clearly a mode's when the mode's share of its eigenvector
+/// ([`shares`]) is more than all the others' together.
 const CLEAR: f64 = 0.5;
 
 /// Check the roots of the modes at their first point (`curves` empty) and
@@ -69,9 +88,9 @@ pub(super) fn own_first_roots(
         let held = (0..m).any(|j| {
             j != mode && !curves[j].p.is_empty() && matches!(results[j], Ok(q) if same_root(p, q))
         });
-        let own = eig.vector_at(sys, u, p).is_ok_and(|(x, residual)| {
-            residual <= ROOT && dominant(&x) == mode && x[mode].norm_sqr() > CLEAR
-        });
+        let own = eig
+            .vector_at(sys, u, p)
+            .is_ok_and(|(x, residual)| residual <= ROOT && shares(sys, &x)[mode] > CLEAR);
         if held || !own {
             lost.push(mode);
         }
@@ -86,7 +105,8 @@ pub(super) fn own_first_roots(
 /// The eigen solver's root of `mode` at speed `u` by assignment: at a
 /// fixed K every root of eq. 15 with Im p > 0 and its unit eigenvector x
 /// ([`EigenSolver::roots_at`]); roots and modes paired greedily by the
-/// largest |x_j|² (each root and each mode once, ties to the lower indices),
+/// largest share ([`assign`]; each root and each mode once, ties to the
+/// lower indices),
 /// the mode's root taken, and K ← Im p repeated (with the eigen solver's
 /// secant safeguard, §8) until |ΔK| ≤ 1e-12·K. `None` when the mode gets
 /// no root or the iteration does not settle.
@@ -100,7 +120,7 @@ pub fn assigned_root(
     let mut prev: Option<(f64, f64)> = None;
     for _ in 0..200 {
         let roots = eig.roots_at(sys, u, k).ok()?;
-        let p = assign(&roots, sys.m())[mode]?;
+        let p = assign(sys, &roots)[mode]?;
         let g = p.im - k;
         if g.abs() <= 1e-12 * p.im {
             return Some(p);
@@ -123,18 +143,24 @@ pub fn assigned_root(
     None
 }
 
-/// Each of the `m` modes' root among `roots` (with their unit
-/// eigenvectors): the pairs (root with Im p > 0, mode) taken greedily by
-/// the largest |x_mode|², each root and each mode once.
-pub fn assign(roots: &[(Complex64, Vec<Complex64>)], m: usize) -> Vec<Option<Complex64>> {
+/// Each mode's root among `roots` (with their eigenvectors): the pairs
+/// (root with Im p > 0, mode) taken greedily by the largest share of the
+/// mode in the root's eigenvector ([`shares`]), each root and each mode
+/// once.
+pub fn assign(
+    sys: &FlutterSystem,
+    roots: &[(Complex64, Vec<Complex64>)],
+) -> Vec<Option<Complex64>> {
+    let m = sys.m();
     let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
     for (r, (p, x)) in roots.iter().enumerate() {
         if p.im > 0.0 && p.is_finite() {
             pairs.extend(
-                x.iter()
+                shares(sys, x)
+                    .into_iter()
                     .take(m)
                     .enumerate()
-                    .map(|(j, z)| (z.norm_sqr(), r, j)),
+                    .map(|(j, w)| (w, r, j)),
             );
         }
     }
