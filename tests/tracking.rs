@@ -379,11 +379,9 @@ fn naive_loses_a_mode(s: &Swept) -> bool {
         let Ok(p) = PkfSolver::new(sys.m()).solve(sys, u, mode, g1, g2) else {
             return true;
         };
-        if roots.iter().any(|&q| same_root(p, q))
-            || eig
-                .vector_at(sys, u, p)
-                .map_or(true, |(x, r)| r > 1e-7 || dominant(sys, &x) != mode)
-        {
+        let own = matches!(eig.vector_at(sys, u, p),
+            Ok((x, r)) if r <= 1e-7 && dominant(sys, &x) == mode);
+        if !own || roots.iter().any(|&q| same_root(p, q)) {
             return true;
         }
         roots.push(p);
