@@ -6,7 +6,7 @@
 //! Scanlan forms in pkflutter's own directions.
 
 use super::values::NAMES;
-use super::Convention;
+use super::convention::Convention;
 use std::f64::consts::PI;
 
 /// The form of a table's columns.
