@@ -5,8 +5,8 @@
 //! the case format is one of these; the two names are shorthands for the
 //! Scanlan forms in pkflutter's own directions.
 
-use super::values::NAMES;
 use super::convention::Convention;
+use super::values::NAMES;
 use std::f64::consts::PI;
 
 /// The form of a table's columns.
