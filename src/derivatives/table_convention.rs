@@ -204,7 +204,7 @@ impl From<Convention> for TableConvention {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::derivatives::index_of;
+    use crate::derivatives::values::index_of;
 
     fn flips(d: Directions) -> Vec<&'static str> {
         (0..18)
