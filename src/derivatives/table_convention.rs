@@ -5,8 +5,8 @@
 //! the case format is one of these; the two names are shorthands for the
 //! Scanlan forms in pkflutter's own directions.
 
+use super::convention::Convention;
 use super::values::NAMES;
-use super::Convention;
 use std::f64::consts::PI;
 
 /// The form of a table's columns.
@@ -204,7 +204,7 @@ impl From<Convention> for TableConvention {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::derivatives::index_of;
+    use crate::derivatives::values::index_of;
 
     fn flips(d: Directions) -> Vec<&'static str> {
         (0..18)
