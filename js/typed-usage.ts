@@ -151,6 +151,9 @@ export async function flutterSpeeds(): Promise<string[]> {
   );
   const fromCsv: ParsedTable = parseTable("U/NB,H1\n2,-0.5\n4,-1.1\n"); // options may be left out
   lines.push(fromCsv.delimiter);
+  const kTable: ParsedTable = parseTable("K\th1\n1.2\t-0.5\n0.4\t-1.6\n", { form: "polimi" });
+  const abscissa: "reduced_velocity" | "reduced_velocity_omega" | "reduced_frequency" = kTable.abscissa;
+  lines.push(abscissa);
   const pasted: Case = {
     ...flatPlate,
     derivative_convention: "simiu-scanlan",
@@ -212,6 +215,8 @@ export function rejectedAtCompileTime(): void {
   parseTable(42);
   // @ts-expect-error the option is decimalComma
   parseTable("U/NB,H1", { decimal_comma: true });
+  // @ts-expect-error the form is one of scanlan, namini1992, polimi
+  parseTable("K,H1", { form: "simiu-scanlan" });
   // @ts-expect-error curvesCsv takes a result document, not a case
   curvesCsv(flatPlate);
   const pool = createPool();

@@ -556,13 +556,24 @@ export interface ParseTableOptions {
   /** true: numbers use a decimal comma (0,25); false: a decimal point;
    * absent or null: detected from the cells. */
   decimalComma?: boolean | null;
+  /** parseTable only: the form of the derivatives, which names the columns:
+   * "scanlan" (absent or null) and "namini1992" give H1..A6, "polimi"
+   * gives h1..a6. */
+  form?: "scanlan" | "namini1992" | "polimi" | null;
 }
+
+/** The abscissa key of a derivative table: U/(NB) (N in Hz), U/(ωB) = 1/K
+ * (ω in rad/s) or K = Bω/U (B the full deck width). */
+export type TableAbscissa = "reduced_velocity" | "reduced_velocity_omega" | "reduced_frequency";
 
 /** A derivative table read from text. */
 export interface ParsedTable {
-  /** Ready for `{ table }` in a derivative set; the text says nothing of the
-   * convention, so the case must state `derivative_convention`. */
+  /** Ready for `{ table }` in a derivative set, its rows in the order of the
+   * text (rising or falling); the text says nothing of the convention, so
+   * the case must state `derivative_convention`. */
   table: DerivativeTable;
+  /** Which key of `table` holds the abscissa. */
+  abscissa: TableAbscissa;
   /** The column delimiter found: "\t", ";", "," or " " (runs of spaces). */
   delimiter: "\t" | ";" | "," | " ";
   /** Whether numbers were read with a decimal comma. */
@@ -571,7 +582,7 @@ export interface ParsedTable {
   warnings: string[];
 }
 
-export type ParseShapesOptions = ParseTableOptions;
+export type ParseShapesOptions = Pick<ParseTableOptions, "decimalComma">;
 
 /** Mode shapes read from text (parseShapes): one row per station, a column
  * of stations (x in m) and one column per mode and degree of freedom. */

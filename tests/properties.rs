@@ -628,14 +628,21 @@ fn random_text_into_parse_table_never_panics() {
     ];
     let options = prop_oneof![Just(None), Just(Some(true)), Just(Some(false))];
     run(TABLE_TEXTS, (text, options), |(t, dc)| {
-        let opts = TableTextOptions { decimal_comma: dc };
+        let opts = TableTextOptions {
+            decimal_comma: dc,
+            ..TableTextOptions::default()
+        };
         match parse_table(&t, &opts) {
             Ok(table) => {
                 ok.fetch_add(1, Relaxed);
-                let n = table.reduced_velocity.len();
+                let n = table.abscissa_values.len();
                 prop_assert!(n >= 2);
-                for w in table.reduced_velocity.windows(2) {
-                    prop_assert!(w[1] > w[0]);
+                // strictly rising or strictly falling, positive
+                let x = &table.abscissa_values;
+                let rising = x[1] > x[0];
+                for w in x.windows(2) {
+                    prop_assert!(w[0] > 0.0 && w[1] > 0.0);
+                    prop_assert!(if rising { w[1] > w[0] } else { w[1] < w[0] });
                 }
                 for (_, col) in &table.columns {
                     prop_assert_eq!(col.len(), n);

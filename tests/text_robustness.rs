@@ -68,6 +68,94 @@ fn corrupted_shape_text_and_frame_files() {
     assert!(text::parse_shapes(Some(&serde_json::to_string(shapes).unwrap()), None).is_ok());
 }
 
+/// Derivative tables as labs send them (every abscissa header, rows rising
+/// or falling, the polimi names), corrupted: a table or a structured error
+/// naming a row and column; a table read has one positive, strictly
+/// monotonic abscissa column under its key and columns as long.
+#[test]
+fn corrupted_table_text_of_every_abscissa() {
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let tables = [
+        "K\tH1*\tH4*\tA2*\n1.2\t-0.5\t0.1\t-0.1\n0.6\t-1.6\t0.2\t-0.2\n0.2\t\u{2212}2.9\t0.4\t-0.3\n",
+        "U/(\u{3c9}B);H1;A2\n0,5;-0,1;0,01\n1,5;-0,3;0,02\n3;-0,9;0,05\n",
+        "1/K,h1*,a2*,p1*\n8,1,2,3\n4,4,5,6\n2,7,8,9\n",
+        "U/(fB) H1 A1\n2 -1 0.1\n4 -2 0.2\n",
+        "U/(wB)\tA3\n12\t1\n6\t0.5\n",
+    ];
+    let junk = [
+        "\t", "\n", ";", ",", ".", "-", "+", "\u{2212}", "e", "#", "\"", "/", "(", ")", "1", "0",
+        "\r", " ", "K", "k", "\u{3c9}", "h", "H", "*",
+    ];
+    let options = [
+        None,
+        Some("{\"form\": \"polimi\"}"),
+        Some("{\"form\": \"namini1992\", \"decimalComma\": true}"),
+        Some("{\"form\": \"scanlan\", \"decimalComma\": false}"),
+        Some("{\"form\": null}"),
+    ];
+    let mut read = 0;
+    for i in 0..3000 {
+        let base = tables[i % tables.len()];
+        let mut chars: Vec<String> = base.chars().map(String::from).collect();
+        for _ in 0..rng.below(3) {
+            let k = rng.below(chars.len().max(1));
+            let j = junk[rng.below(junk.len())].to_string();
+            match rng.below(3) {
+                0 if !chars.is_empty() => {
+                    chars.remove(k);
+                }
+                1 => chars.insert(k, j),
+                _ if !chars.is_empty() => chars[k] = j,
+                _ => {}
+            }
+        }
+        let s: String = chars.concat();
+        let arg = serde_json::to_string(&s).unwrap();
+        let r = text::parse_table(Some(&arg), options[rng.below(options.len())]);
+        match &r {
+            Ok(out) => {
+                read += 1;
+                let v: Value = serde_json::from_str(out).unwrap();
+                let key = v["abscissa"].as_str().unwrap();
+                let t = v["table"].as_object().unwrap();
+                let x: Vec<f64> = serde_json::from_value(t[key].clone()).unwrap();
+                assert!(x.len() >= 2, "{s:?}");
+                let rising = x[1] > x[0];
+                for w in x.windows(2) {
+                    assert!(w[0] > 0.0 && w[1] > 0.0, "{s:?}");
+                    assert!(if rising { w[1] > w[0] } else { w[1] < w[0] }, "{s:?}");
+                }
+                let others = [
+                    "reduced_velocity",
+                    "reduced_velocity_omega",
+                    "reduced_frequency",
+                ];
+                for (k, col) in t {
+                    assert!(
+                        k == key || !others.contains(&k.as_str()),
+                        "{s:?}: two abscissas"
+                    );
+                    assert_eq!(col.as_array().unwrap().len(), x.len(), "{s:?}");
+                }
+            }
+            Err(e) => {
+                for p in &e.problems {
+                    // a row's or a cell's problem names its line; a header
+                    // cell's its column
+                    if p.path.starts_with("/rows/") {
+                        assert!(p.message.starts_with("line "), "{s:?}: {}", p.message);
+                    }
+                    if p.path.starts_with("/header/") {
+                        assert!(p.message.contains("column "), "{s:?}: {}", p.message);
+                    }
+                }
+            }
+        }
+        structured(r, &s);
+    }
+    assert!(read > 300, "only {read} of the corrupted tables were read");
+}
+
 const WEIRD: [&str; 14] = [
     "null",
     "true",

@@ -7,7 +7,7 @@ use super::args::{self, document};
 use super::derivative_curves;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::io::shapes_text;
-use crate::io::table_text::{self, TableTextOptions};
+use crate::io::table_text::{self, TableForm, TableTextOptions};
 use serde_json::{json, Value};
 
 /// What a case argument must be, for messages.
@@ -100,20 +100,50 @@ pub fn convert_table(
     super::convert_table(&t, &from, &to).map(|v| to_text(&v))
 }
 
-/// [`table_text::parse_table`]: `{table, delimiter, decimalComma, warnings}`.
+/// [`table_text::parse_table`]: `{table, abscissa, delimiter, decimalComma,
+/// warnings}`; `abscissa` is the table's abscissa key (`reduced_velocity`,
+/// `reduced_velocity_omega` or `reduced_frequency`). Options:
+/// `decimalComma`, and `form` (`"scanlan"`, the default, `"namini1992"` or
+/// `"polimi"`), which names the derivative columns.
 pub fn parse_table(text: Option<&str>, options: Option<&str>) -> Result<String, Error> {
     let text = args::text(text, TABLE_TEXT)?;
-    let o = args::options(options, &["decimalComma"], "{decimalComma: true}")?;
+    let o = args::options(
+        options,
+        &["decimalComma", "form"],
+        "{decimalComma: true, form: \"polimi\"}",
+    )?;
     let options = TableTextOptions {
         decimal_comma: args::decimal_comma(&o)?,
+        form: table_form(&o)?,
     };
     let t = table_text::parse_table(&text, &options)?;
     Ok(to_text(&json!({
         "table": t.to_json(),
+        "abscissa": t.abscissa.key(),
         "delimiter": t.delimiter.to_string(),
         "decimalComma": t.decimal_comma,
         "warnings": t.warnings,
     })))
+}
+
+/// The `form` option of [`parse_table`]: the Scanlan form when absent or
+/// null.
+fn table_form(options: &serde_json::Map<String, Value>) -> Result<TableForm, Error> {
+    let v = match options.get("form") {
+        None | Some(Value::Null) => return Ok(TableForm::default()),
+        Some(v) => v,
+    };
+    v.as_str().and_then(TableForm::parse).ok_or_else(|| {
+        Error::one(
+            ErrorCode::InvalidInput,
+            "/options/form",
+            format!(
+                "form is {}, expected \"scanlan\", \"namini1992\" or \"polimi\" (or null: \
+                 \"scanlan\")",
+                args::describe(Some(v))
+            ),
+        )
+    })
 }
 
 /// [`super::uncertainty_samples`]: samples `start` .. `start + count` of

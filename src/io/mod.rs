@@ -6,6 +6,9 @@
 pub mod decimal;
 pub mod grid;
 pub mod shapes_text;
+pub mod table_names;
 pub mod table_text;
 
-pub use table_text::{canonical_name, parse_table, ParsedTable, TableTextOptions};
+pub use table_text::{
+    canonical_name, parse_table, Abscissa, ParsedTable, TableForm, TableTextOptions,
+};

@@ -4,7 +4,11 @@
 //!
 //! [`parse_table`] turns such text into a [`ParsedTable`], whose
 //! [`ParsedTable::to_json`] is the table object of the case format,
-//! `{"reduced_velocity": [...], "H1": [...], "A2": [...], ...}`.
+//! `{"reduced_velocity": [...], "H1": [...], "A2": [...], ...}` (or with
+//! `reduced_velocity_omega` or `reduced_frequency` for the abscissa). The
+//! text says nothing of the convention (form, heave, sway and twist
+//! directions): the case's `derivative_convention` does, and the reader only
+//! needs the form for the names of the columns ([`TableTextOptions::form`]).
 //!
 //! # Format
 //!
@@ -25,15 +29,24 @@
 //!   Line numbers in messages count every line of the text from 1, including
 //!   comments and blank lines.
 //! * **Header.** The first line that is neither blank nor a comment names the
-//!   columns, in any order. Names are case-insensitive and trimmed:
-//!   - reduced velocity U/(NB) (required, exactly once): `U/NB`, `U/(NB)`,
-//!     `U/(N B)`, `Ur`, `Vr`, `reduced velocity`, `reduced_velocity`,
-//!     `reduced-velocity`;
-//!   - derivatives H1..H6, P1..P6, A1..A6 (at least one; each at most once),
-//!     written `A2`, `A2*`, `a2*`, `A_2`, `A_2*`, `A2star`, `A2^*` or `A*2`.
+//!   columns, in any order. Names are case-insensitive and trimmed (names in
+//!   [`super::table_names`]):
+//!   - the abscissa (required, exactly one column): the reduced velocity
+//!     U/(NB), N in Hz (`U/NB`, `U/(NB)`, `U/(N B)`, `U/(fB)`, `Ur`, `Vr`,
+//!     `reduced velocity`, ...; key `reduced_velocity`), the reduced
+//!     velocity U/(ωB) = 1/K, ω in rad/s (`U/(ωB)`, `U/(wB)`, `1/K`; key
+//!     `reduced_velocity_omega`) or the reduced frequency K = Bω/U (`K`,
+//!     `reduced frequency`; key `reduced_frequency`), B the full deck width.
+//!     A lower-case `k` or `1/k` is refused (it is as often ωb/U with b =
+//!     B/2);
+//!   - derivatives (at least one; each at most once): H1..H6, P1..P6,
+//!     A1..A6 in the Scanlan forms, h1..h6, p1..p6, a1..a6 in the polimi
+//!     form, written `A2`, `A2*`, `a2*`, `A_2`, `A_2*`, `A2star`, `A2^*` or
+//!     `A*2`.
 //!
-//!   Any other name, an empty name between named columns, or two columns
-//!   meaning the same quantity (`H1` and `H1*`) is an error.
+//!   Any other name, an empty name between named columns, two columns
+//!   meaning the same quantity (`H1` and `H1*`) or two abscissas (`U/NB` and
+//!   `K`) is an error.
 //! * **Delimiter**, decided from the header row: tab if it contains a tab,
 //!   else semicolon if it contains one, else comma if it contains one, else
 //!   runs of spaces. With runs of spaces, the two-word names `reduced
@@ -43,10 +56,11 @@
 //! * **Rows.** Every data row holds one number per header column. Empty
 //!   cells at the end of a row beyond the header's columns (trailing
 //!   delimiters) are ignored; an empty cell within the columns, or a row with
-//!   fewer or more cells, is an error. At least two data rows are needed.
-//!   The reduced velocity must be positive and strictly increasing down the
-//!   table (no duplicates); at most 1 000 rows. These are the rules of every
-//!   derivative table, JSON or text ([`crate::derivatives::table_rules`]).
+//!   fewer or more cells, is an error. At least two data rows are needed, at
+//!   most 1 000 ([`crate::derivatives::table_rules`]). The abscissa must be
+//!   positive and strictly rising or strictly falling down the table (the
+//!   first two different values say which; no duplicates): the rows are
+//!   kept in the order given, the case reader orders them.
 //! * **Numbers.** Decimal numbers with an optional sign (`+`, `-` or the
 //!   Unicode minus `−`) and exponent (`1e-3`, `2.5E+2`). NaN and infinities
 //!   are rejected. *Decimal comma* (`0,25`): with tab, semicolon or space
@@ -63,7 +77,7 @@
 //! `path`: `/header/{c}` for a header cell (0-based column index c),
 //! `/header` for the header as a whole, `/rows/{r}` for a data row and
 //! `/rows/{r}/{c}` for a cell (0-based data-row index r, counting only data
-//! rows; c counts all header columns, the reduced-velocity column included),
+//! rows; c counts all header columns, the abscissa column included),
 //! `/rows` for the row count and the empty path for the whole text. Messages
 //! name the line, the column header, the cell text and what was expected,
 //! e.g. `line 5, column "A2*": "0.1x" is not a number (...)`. Problems are
@@ -74,34 +88,24 @@
 use serde_json::{Map, Value};
 
 use super::grid::{self, parse_number};
-use crate::derivatives::index_of;
-use crate::derivatives::table_rules::{self, Order, RowCount};
+pub use super::table_names::{canonical_name, Abscissa, TableForm};
+use super::table_names::{column, is_ambiguous_k, Column};
+use crate::derivatives::table_rules::{self, RowCount};
 use crate::error::Problems;
 use crate::error::{join, Error, ErrorCode};
 
 pub use super::grid::MAX_PROBLEMS;
 
 /// Accepted column names, for messages.
-const ACCEPTED: &str = "U/NB, U/(NB), U/(N B), Ur, Vr or reduced velocity \
-     (also reduced_velocity, reduced-velocity) for the reduced velocity, and \
-     H1..H6, P1..P6, A1..A6 for the derivatives, also written H1*, H_1, H*1 or \
-     H1star; names are case-insensitive";
-
-/// Accepted spellings of the reduced-velocity column (lower case, inner
-/// whitespace collapsed to one space).
-const REDUCED_VELOCITY_NAMES: [&str; 8] = [
-    "u/nb",
-    "u/(nb)",
-    "u/(n b)",
-    "ur",
-    "vr",
-    "reduced velocity",
-    "reduced_velocity",
-    "reduced-velocity",
-];
-
-/// Canonical name of the reduced-velocity column.
-const REDUCED_VELOCITY: &str = "reduced_velocity";
+fn accepted(form: TableForm) -> String {
+    format!(
+        "exactly one abscissa: U/NB, U/(NB), U/(fB), Ur, Vr or reduced velocity for U/(NB) \
+         (N in Hz); U/(ωB), U/(wB) or 1/K for U/(ωB) (ω in rad/s); K or reduced frequency \
+         for K = Bω/U (B the full deck width); and the derivatives {}, also written with \
+         a star (H1*), H_1, H*1 or H1star; names are case-insensitive",
+        form.derivative_names()
+    )
+}
 
 /// How to read the text.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -110,16 +114,22 @@ pub struct TableTextOptions {
     /// decimal point; `None`: detect from the cells (decimal comma only when
     /// columns are not comma-separated).
     pub decimal_comma: Option<bool>,
+    /// The form the derivatives are in: it names the columns (`H1` in the
+    /// Scanlan forms, `h1` in the polimi form).
+    pub form: TableForm,
 }
 
 /// A table read from text.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParsedTable {
-    /// Reduced velocities U/(NB), positive and strictly increasing, two or
-    /// more.
-    pub reduced_velocity: Vec<f64>,
-    /// Derivative columns by canonical name (`"H1"`, `"A2"`, ...) in the order
-    /// of the header, each as long as `reduced_velocity`.
+    /// Which of the three reduced quantities the rows are tabulated at.
+    pub abscissa: Abscissa,
+    /// Its values, positive and strictly rising or strictly falling, in the
+    /// order of the text; two or more.
+    pub abscissa_values: Vec<f64>,
+    /// Derivative columns by canonical name (`"H1"`, `"A2"`, ..., or
+    /// `"h1"`, `"a2"`, ... in the polimi form) in the order of the header,
+    /// each as long as `abscissa_values`.
     pub columns: Vec<(String, Vec<f64>)>,
     /// The column delimiter found: `'\t'`, `';'`, `','`, or `' '` for runs of
     /// spaces.
@@ -132,13 +142,13 @@ pub struct ParsedTable {
 }
 
 impl ParsedTable {
-    /// The table object of the case format:
-    /// `{"reduced_velocity": [...], "H1": [...], ...}`.
+    /// The table object of the case format, e.g.
+    /// `{"reduced_frequency": [...], "H1": [...], ...}`.
     pub fn to_json(&self) -> Value {
         let mut map = Map::new();
         map.insert(
-            REDUCED_VELOCITY.to_string(),
-            Value::from(self.reduced_velocity.clone()),
+            self.abscissa.key().to_string(),
+            Value::from(self.abscissa_values.clone()),
         );
         for (name, values) in &self.columns {
             map.insert(name.clone(), Value::from(values.clone()));
@@ -147,57 +157,47 @@ impl ParsedTable {
     }
 }
 
-/// Canonical name of a column header: `"reduced_velocity"` for the
-/// reduced-velocity column (`U/NB`, `Ur`, `reduced velocity`, ...), `"A2"`
-/// for `A2`, `a2*`, `A_2`, `A2star`, `A*2`, ...; `None` if not recognised.
-pub fn canonical_name(header: &str) -> Option<String> {
-    let lower = header
-        .split_whitespace()
-        .collect::<Vec<_>>()
-        .join(" ")
-        .to_ascii_lowercase();
-    if lower.is_empty() {
-        return None;
-    }
-    if REDUCED_VELOCITY_NAMES.contains(&lower.as_str()) {
-        return Some(REDUCED_VELOCITY.to_string());
-    }
-    derivative_name(&lower)
+/// What is wrong with one abscissa value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Fault {
+    /// Zero or negative.
+    NotPositive,
+    /// Equal to the value before it (a duplicate row).
+    Repeats,
+    /// Going the other way than the rows before: `rising` is the way the
+    /// column goes, set by the values at `since` and `since + 1`.
+    Turns { rising: bool, since: usize },
 }
 
-/// `"a2*"` → `"A2"` (input lower-cased and trimmed).
-fn derivative_name(lower: &str) -> Option<String> {
-    let mut chars = lower.chars();
-    let letter = match chars.next()? {
-        'h' => 'H',
-        'p' => 'P',
-        'a' => 'A',
-        _ => return None,
-    };
-    let rest = chars.as_str();
-    let (star_before, rest) = if let Some(r) = rest.strip_prefix('*') {
-        (true, r)
-    } else if let Some(r) = rest.strip_prefix('_') {
-        (false, r)
-    } else {
-        (false, rest)
-    };
-    let mut chars = rest.chars();
-    let digit = chars.next()?;
-    if !('1'..='6').contains(&digit) {
-        return None;
+/// The faults of an abscissa column, in order: (index in `values`, fault).
+/// The column must be positive and strictly monotonic, rising or falling
+/// (the first two different values say which); each value is compared with
+/// the one just before it, whatever that one's own fault.
+fn abscissa_faults(values: &[f64]) -> Vec<(usize, Fault)> {
+    let mut faults = Vec::new();
+    let mut way: Option<(bool, usize)> = None;
+    for (i, &v) in values.iter().enumerate() {
+        if v <= 0.0 {
+            faults.push((i, Fault::NotPositive));
+            continue;
+        }
+        let Some(prev) = i.checked_sub(1).map(|j| values[j]) else {
+            continue;
+        };
+        if v == prev {
+            faults.push((i, Fault::Repeats));
+            continue;
+        }
+        let up = v > prev;
+        match way {
+            None => way = Some((up, i - 1)),
+            Some((rising, since)) if rising != up => {
+                faults.push((i, Fault::Turns { rising, since }));
+            }
+            Some(_) => {}
+        }
     }
-    let suffix = chars.as_str();
-    let suffix_ok = if star_before {
-        suffix.is_empty()
-    } else {
-        matches!(suffix, "" | "*" | "star" | "^*")
-    };
-    if !suffix_ok {
-        return None;
-    }
-    let name = format!("{letter}{digit}");
-    index_of(&name).map(|_| name)
+    faults
 }
 
 /// Read a flutter-derivative table from spreadsheet or CSV/TSV text (format
@@ -212,10 +212,11 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
              at least two rows of numbers",
         ));
     };
+    let form = options.form;
     let header_line = grid.header_line;
     let delimiter = grid.delimiter;
     let format = grid.number_format(options.decimal_comma)?;
-    let header = join_two_word_names(&grid.header, delimiter);
+    let header = join_two_word_names(&grid.header, delimiter, form);
     if header.iter().all(|h| looks_numeric(h)) {
         return Err(Error::one(
             ErrorCode::InvalidTable,
@@ -229,22 +230,18 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
     }
 
     let mut problems = grid::problems();
-    let names = read_header(&header, header_line, &mut problems);
+    let (names, abscissa, x_col) = read_header(&header, header_line, form, &mut problems);
     if !problems.is_empty() {
         return Err(problems.into_error());
     }
-    let vr_col = names
-        .iter()
-        .position(|n| n == REDUCED_VELOCITY)
-        .expect("checked by read_header");
     let ncols = header.len();
     let rows = &grid.rows;
     let warnings = grid.warnings(&format);
     let decimal_comma = format.decimal_comma;
+    let quantity = abscissa.quantity();
 
-    // Cells: every one read first, then the reduced velocities checked by
-    // the rules every table obeys; problems are listed row by row, cell by
-    // cell.
+    // Cells: every one read first, then the abscissa checked; problems are
+    // listed row by row, cell by cell.
     let parsed: Vec<Option<Vec<Result<f64, String>>>> = rows
         .iter()
         .map(|row| {
@@ -252,21 +249,26 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
                 .then(|| row.cells.iter().map(|c| parse_number(c, &format)).collect())
         })
         .collect();
-    // the reduced velocities read, with their row
-    let (vr_rows, vr_values): (Vec<usize>, Vec<f64>) = parsed
+    // the abscissa values read, with their row
+    let (x_rows, x_values): (Vec<usize>, Vec<f64>) = parsed
         .iter()
         .enumerate()
-        .filter_map(|(r, cells)| match cells.as_ref()?[vr_col] {
+        .filter_map(|(r, cells)| match cells.as_ref()?[x_col] {
             Ok(v) => Some((r, v)),
             Err(_) => None,
         })
         .unzip();
-    let mut vr_fault: Vec<Option<(Order, usize)>> = vec![None; rows.len()];
-    for (i, fault) in table_rules::reduced_velocity_faults(&vr_values) {
-        // (the row before is the one of the value before)
-        vr_fault[vr_rows[i]] = Some((fault, i.saturating_sub(1)));
+    let mut x_fault: Vec<Option<Fault>> = vec![None; rows.len()];
+    for (i, fault) in abscissa_faults(&x_values) {
+        x_fault[x_rows[i]] = Some(fault);
     }
+    // the line and text of the abscissa value number i (of those read)
+    let at_value = |i: usize| {
+        let row = &rows[x_rows[i]];
+        (row.line, row.cells[x_col].as_str())
+    };
     let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(rows.len()); ncols];
+    let mut read: usize = 0; // abscissa values read so far
     for (r, (row, cells)) in rows.iter().zip(&parsed).enumerate() {
         let row_path = join("/rows", r);
         let Some(cells) = cells else {
@@ -296,28 +298,35 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
                 }
             };
             values[c].push(v);
-            if c != vr_col {
+            if c != x_col {
                 continue;
             }
-            let Some((fault, before)) = vr_fault[r] else {
+            read += 1;
+            let Some(fault) = x_fault[r] else {
                 continue;
             };
-            let prev = &rows[vr_rows[before]];
-            let (pline, ptext) = (prev.line, &prev.cells[vr_col]);
+            let (pline, ptext) = at_value(read.saturating_sub(2));
             let message = match fault {
-                Order::NotPositive => {
-                    format!("{at}: reduced velocity \"{cell}\" must be positive")
+                Fault::NotPositive => {
+                    format!("{at}: {quantity} \"{cell}\" must be positive")
                 }
-                Order::Repeats => format!(
-                    "{at}: reduced velocity \"{cell}\" repeats the value \"{ptext}\" of \
-                     line {pline}; reduced velocities must increase strictly from row to \
-                     row (no duplicates)"
+                Fault::Repeats => format!(
+                    "{at}: {quantity} \"{cell}\" repeats the value \"{ptext}\" of line \
+                     {pline}; the column must rise or fall strictly from row to row (no \
+                     duplicates)"
                 ),
-                Order::Decreases => format!(
-                    "{at}: reduced velocity \"{cell}\" is less than \"{ptext}\" on line \
-                     {pline}; reduced velocities must increase strictly from row to row \
-                     (sort the table by reduced velocity)"
-                ),
+                Fault::Turns { rising, since } => {
+                    let (l0, t0) = at_value(since);
+                    let (l1, t1) = at_value(since + 1);
+                    format!(
+                        "{at}: {quantity} \"{cell}\" is {} \"{ptext}\" on line {pline}, but \
+                         the column {} from \"{t0}\" (line {l0}) to \"{t1}\" (line {l1}); it \
+                         must rise strictly throughout or fall strictly throughout (sort the \
+                         table)",
+                        if rising { "less than" } else { "greater than" },
+                        if rising { "rises" } else { "falls" },
+                    )
+                }
             };
             problems.push(ErrorCode::InvalidTable, path, message);
         }
@@ -349,17 +358,18 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
         return Err(problems.into_error());
     }
 
-    let mut reduced_velocity = Vec::new();
+    let mut abscissa_values = Vec::new();
     let mut columns = Vec::new();
     for (c, (name, column)) in names.into_iter().zip(values).enumerate() {
-        if c == vr_col {
-            reduced_velocity = column;
+        if c == x_col {
+            abscissa_values = column;
         } else {
             columns.push((name, column));
         }
     }
     Ok(ParsedTable {
-        reduced_velocity,
+        abscissa,
+        abscissa_values,
         columns,
         delimiter,
         decimal_comma,
@@ -367,93 +377,138 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
     })
 }
 
-/// Canonical names of the header cells; problems for unknown, empty and
-/// duplicate names and for a missing reduced-velocity or derivative column.
-fn read_header(header: &[String], header_line: usize, problems: &mut Problems) -> Vec<String> {
+/// Canonical names of the header cells (the abscissa's key for its column),
+/// the abscissa and its column; problems for unknown, empty and duplicate
+/// names, for a second abscissa and for a missing abscissa or derivative
+/// column. (Where there are problems, the abscissa and column returned mean
+/// nothing.)
+fn read_header(
+    header: &[String],
+    header_line: usize,
+    form: TableForm,
+    problems: &mut Problems,
+) -> (Vec<String>, Abscissa, usize) {
     let mut names: Vec<String> = Vec::with_capacity(header.len());
+    let mut abscissa: Option<(Abscissa, usize)> = None;
     for (c, h) in header.iter().enumerate() {
         let path = join("/header", c);
         let number = c + 1;
+        let refuse = |problems: &mut Problems, message: String| {
+            problems.push(ErrorCode::InvalidTable, path.clone(), message);
+            String::new()
+        };
         let name = if h.is_empty() {
-            problems.push(
-                ErrorCode::InvalidTable,
-                path,
+            refuse(
+                problems,
                 format!(
                     "line {header_line}, column {number}: the header cell is empty; every \
-                     column needs a name ({ACCEPTED})"
+                     column needs a name ({})",
+                    accepted(form)
                 ),
-            );
-            String::new()
-        } else if let Some(name) = canonical_name(h) {
+            )
+        } else if is_ambiguous_k(h) {
+            refuse(
+                problems,
+                format!(
+                    "line {header_line}, column {number} \"{h}\": a lower-case k is often \
+                     ωb/U with the half width b = B/2; write K for K = Bω/U (B the full deck \
+                     width), 1/K or U/(ωB) for its inverse, or convert the column"
+                ),
+            )
+        } else if let Some(col) = column(h, form) {
+            let name = match &col {
+                Column::Abscissa(a) => a.key().to_string(),
+                Column::Derivative(d) => d.clone(),
+            };
             if let Some(first) = names.iter().position(|n| *n == name) {
-                let what = if name == REDUCED_VELOCITY {
-                    "the reduced velocity".to_string()
-                } else {
-                    name.clone()
+                let what = match col {
+                    Column::Abscissa(a) => format!("the {}", a.quantity()),
+                    Column::Derivative(_) => name.clone(),
                 };
-                problems.push(
-                    ErrorCode::InvalidTable,
-                    path,
+                refuse(
+                    problems,
                     format!(
                         "line {header_line}, column {number} \"{h}\" repeats column {} \"{}\" \
                          (both are {what}); each column may appear only once",
                         first + 1,
                         header[first]
                     ),
-                );
-                String::new()
+                )
+            } else if let (Column::Abscissa(a), Some((b, first))) = (&col, abscissa) {
+                refuse(
+                    problems,
+                    format!(
+                        "line {header_line}, column {number} \"{h}\" ({}) is a second abscissa \
+                         besides column {} \"{}\" ({}); a table has exactly one of U/(NB), \
+                         U/(ωB) and K",
+                        a.quantity(),
+                        first + 1,
+                        header[first],
+                        b.quantity()
+                    ),
+                )
             } else {
+                if let Column::Abscissa(a) = col {
+                    abscissa = Some((a, c));
+                }
                 name
             }
         } else {
-            problems.push(
-                ErrorCode::InvalidTable,
-                path,
+            refuse(
+                problems,
                 format!(
                     "line {header_line}, column {number} \"{h}\" is not a known column name; \
-                     accepted: {ACCEPTED}"
+                     accepted: {}",
+                    accepted(form)
                 ),
-            );
-            String::new()
+            )
         };
         names.push(name);
     }
     let header_ok = problems.is_empty();
-    if !names.iter().any(|n| n == REDUCED_VELOCITY) {
+    if abscissa.is_none() && header_ok {
         problems.push(
             ErrorCode::InvalidTable,
             "/header".to_string(),
             format!(
-                "line {header_line}: the header has no reduced-velocity column; name one U/NB, \
-                 U/(NB), U/(N B), Ur, Vr or reduced velocity"
+                "line {header_line}: the header has no abscissa column; name one U/NB (or \
+                 U/(fB)) for U/(NB), U/(ωB) or 1/K for U/(ωB), or K for K = Bω/U"
             ),
         );
     }
-    if header_ok && !names.iter().any(|n| !n.is_empty() && n != REDUCED_VELOCITY) {
+    let x_col = abscissa.map_or(0, |(_, c)| c);
+    if header_ok
+        && !names
+            .iter()
+            .enumerate()
+            .any(|(c, n)| !n.is_empty() && c != x_col)
+    {
         problems.push(
             ErrorCode::InvalidTable,
             "/header".to_string(),
             format!(
                 "line {header_line}: the header has no derivative column; add at least one of \
-                 H1..H6, P1..P6, A1..A6"
+                 {}",
+                form.derivative_names()
             ),
         );
     }
-    names
+    let a = abscissa.map_or(Abscissa::ReducedVelocity, |(a, _)| a);
+    (names, a, x_col)
 }
 
 /// With space delimiters, the two-word names (`reduced velocity`,
-/// `U/(N B)`) split by the tokenizer joined again.
-fn join_two_word_names(cells: &[String], delimiter: char) -> Vec<String> {
+/// `U/(N B)`, `reduced frequency`) split by the tokenizer joined again.
+fn join_two_word_names(cells: &[String], delimiter: char, form: TableForm) -> Vec<String> {
     if delimiter != ' ' {
         return cells.to_vec();
     }
     let mut joined = Vec::with_capacity(cells.len());
     let mut i = 0;
     while i < cells.len() {
-        if canonical_name(&cells[i]).is_none() && i + 1 < cells.len() {
+        if column(&cells[i], form).is_none() && i + 1 < cells.len() {
             let two = format!("{} {}", cells[i], cells[i + 1]);
-            if canonical_name(&two).is_some() {
+            if column(&two, form).is_some() {
                 joined.push(two);
                 i += 2;
                 continue;
@@ -533,7 +588,7 @@ mod tests {
         let t = parse(text).unwrap();
         assert_eq!(t.delimiter, '\t');
         assert!(!t.decimal_comma);
-        assert_eq!(t.reduced_velocity, vec![2.0, 4.0, 6.0]);
+        assert_eq!(t.abscissa_values, vec![2.0, 4.0, 6.0]);
         assert_eq!(names(&t), vec!["H1", "A2"]);
         assert_eq!(column(&t, "H1"), &[-0.52, -1.6, -2.9]);
         assert_eq!(column(&t, "A2"), &[-0.04, -0.09, 0.11]);
@@ -546,7 +601,7 @@ mod tests {
         let t = parse(text).unwrap();
         assert_eq!(t.delimiter, ',');
         assert!(!t.decimal_comma);
-        assert_eq!(t.reduced_velocity, vec![1.5, 3.0]);
+        assert_eq!(t.abscissa_values, vec![1.5, 3.0]);
         assert_eq!(names(&t), vec!["H1", "H4", "A1", "A2", "A3", "P1"]);
         assert_eq!(column(&t, "P1"), &[0.0, 0.1]);
     }
@@ -555,7 +610,7 @@ mod tests {
     fn csv_with_quotes_and_spaces() {
         let text = "\"U/(N B)\", \"H1*\" , \"A2*\"\n\"1.0\", -0.1 , \"0.2\"\n2.0,-0.3,0.4\n";
         let t = parse(text).unwrap();
-        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+        assert_eq!(t.abscissa_values, vec![1.0, 2.0]);
         assert_eq!(column(&t, "H1"), &[-0.1, -0.3]);
         assert_eq!(column(&t, "A2"), &[0.2, 0.4]);
     }
@@ -566,7 +621,7 @@ mod tests {
         let t = parse(text).unwrap();
         assert_eq!(t.delimiter, ';');
         assert!(t.decimal_comma);
-        assert_eq!(t.reduced_velocity, vec![2.5, 5.0]);
+        assert_eq!(t.abscissa_values, vec![2.5, 5.0]);
         assert_eq!(column(&t, "H1"), &[-0.1, -1.25]);
         assert_eq!(column(&t, "A2"), &[0.05, 0.015]);
         assert_eq!(t.warnings.len(), 1);
@@ -588,7 +643,7 @@ mod tests {
         let t = parse(text).unwrap();
         assert_eq!(t.delimiter, ';');
         assert!(!t.decimal_comma);
-        assert_eq!(t.reduced_velocity, vec![1.5, 2.5]);
+        assert_eq!(t.abscissa_values, vec![1.5, 2.5]);
         assert!(t.warnings.is_empty());
     }
 
@@ -598,7 +653,7 @@ mod tests {
         let t = parse(text).unwrap();
         assert_eq!(t.delimiter, ' ');
         assert_eq!(names(&t), vec!["H1", "A2"]);
-        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+        assert_eq!(t.abscissa_values, vec![1.0, 2.0]);
 
         let t = parse("U/(N B) H1\n1 0,5\n2 0,6\n").unwrap();
         assert_eq!(t.delimiter, ' ');
@@ -610,7 +665,7 @@ mod tests {
     fn comments_and_blank_lines() {
         let text = "# deck section A\n// measured 2024\n% matlab style\n\n   \nU/NB\tH1*\n\n1\t0.1\n# 1.5\t0.15  (suspect point)\n\n2\t0.2\n  // note\n3\t0.3\n\n";
         let t = parse(text).unwrap();
-        assert_eq!(t.reduced_velocity, vec![1.0, 2.0, 3.0]);
+        assert_eq!(t.abscissa_values, vec![1.0, 2.0, 3.0]);
         assert_eq!(column(&t, "H1"), &[0.1, 0.2, 0.3]);
         assert_eq!(t.warnings.len(), 1, "{:?}", t.warnings);
         assert!(t.warnings[0].contains("lines 9, 12"), "{:?}", t.warnings);
@@ -619,14 +674,14 @@ mod tests {
     #[test]
     fn old_mac_line_endings() {
         let t = parse("U/NB,H1\r1,0.1\r2,0.2\r").unwrap();
-        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+        assert_eq!(t.abscissa_values, vec![1.0, 2.0]);
     }
 
     #[test]
     fn reduced_velocity_column_anywhere() {
         let t = parse("A2*\tH1*\tVr\n0.1\t1\t2\n0.2\t2\t4\n").unwrap();
         assert_eq!(names(&t), vec!["A2", "H1"]);
-        assert_eq!(t.reduced_velocity, vec![2.0, 4.0]);
+        assert_eq!(t.abscissa_values, vec![2.0, 4.0]);
         assert_eq!(column(&t, "A2"), &[0.1, 0.2]);
         assert_eq!(column(&t, "H1"), &[1.0, 2.0]);
     }
@@ -635,7 +690,7 @@ mod tests {
     fn number_forms() {
         let text = "U/NB\tH1\tH2\tH3\tH4\n+1\t1e-3\t1E+2\t\u{2212}0.5\t-.5\n2.\t+2.5e1\t-1e\u{2212}2\t0\t-0\n";
         let t = parse(text).unwrap();
-        assert_eq!(t.reduced_velocity, vec![1.0, 2.0]);
+        assert_eq!(t.abscissa_values, vec![1.0, 2.0]);
         assert_eq!(column(&t, "H1"), &[1e-3, 25.0]);
         assert_eq!(column(&t, "H2"), &[100.0, -0.01]);
         assert_eq!(column(&t, "H3"), &[-0.5, 0.0]);
@@ -661,9 +716,11 @@ mod tests {
     fn forced_decimal_comma_options() {
         let comma = TableTextOptions {
             decimal_comma: Some(true),
+            ..TableTextOptions::default()
         };
         let point = TableTextOptions {
             decimal_comma: Some(false),
+            ..TableTextOptions::default()
         };
         // Forced on, no commas in the cells.
         let t = parse_table("U/NB\tH1\n1\t2\n2\t3\n", &comma).unwrap();
@@ -690,55 +747,6 @@ mod tests {
         // Forced off with decimal points: fine.
         let t = parse_table("U/NB;H1\n1;0.5\n2;3\n", &point).unwrap();
         assert!(!t.decimal_comma);
-    }
-
-    // ----- canonical names -----
-
-    #[test]
-    fn canonical_names() {
-        for h in [
-            "U/NB",
-            "u/nb",
-            "U/(NB)",
-            "U/(N B)",
-            "u/(n  b)",
-            " Ur ",
-            "VR",
-            "reduced velocity",
-            "Reduced  Velocity",
-            "reduced_velocity",
-            "Reduced-Velocity",
-        ] {
-            assert_eq!(
-                canonical_name(h).as_deref(),
-                Some("reduced_velocity"),
-                "{h}"
-            );
-        }
-        for (h, want) in [
-            ("H1", "H1"),
-            ("H1*", "H1"),
-            ("h1*", "H1"),
-            ("H_1", "H1"),
-            ("H_1*", "H1"),
-            ("H1star", "H1"),
-            ("H1STAR", "H1"),
-            ("H*1", "H1"),
-            ("H1^*", "H1"),
-            ("A2*", "A2"),
-            (" a6 ", "A6"),
-            ("P3*", "P3"),
-            ("p_5", "P5"),
-            ("A*4", "A4"),
-        ] {
-            assert_eq!(canonical_name(h).as_deref(), Some(want), "{h}");
-        }
-        for h in [
-            "", "  ", "H", "H0", "H7", "H12", "B1", "Q2*", "H1**", "H*1*", "H_*1", "H 1", "U/N",
-            "U", "velocity", "K", "H1 star", "A2x", "*A2",
-        ] {
-            assert_eq!(canonical_name(h), None, "{h:?}");
-        }
     }
 
     // ----- header errors -----
@@ -785,15 +793,18 @@ mod tests {
         let e = parse_err("Ur\tH1\tVr\n1\t2\t3\n2\t3\t4\n");
         let p = only(&e);
         assert_eq!(p.path, "/header/2");
-        has(p, &["\"Vr\"", "\"Ur\"", "reduced velocity"]);
+        has(p, &["\"Vr\"", "\"Ur\"", "reduced velocity U/(NB)"]);
     }
 
     #[test]
-    fn missing_reduced_velocity() {
+    fn missing_abscissa() {
         let e = parse_err("H1\tA2\n1\t2\n2\t3\n");
         let p = only(&e);
         assert_eq!(p.path, "/header");
-        has(p, &["line 1", "no reduced-velocity column", "U/NB"]);
+        has(
+            p,
+            &["line 1", "no abscissa column", "U/NB", "U/(ωB)", "K = Bω/U"],
+        );
     }
 
     #[test]
@@ -904,7 +915,7 @@ mod tests {
     }
 
     #[test]
-    fn reduced_velocity_increasing() {
+    fn abscissa_rising_then_falling() {
         let e = parse_err("H1;U/NB\n0.1;1\n0.2;3\n0.3;2\n0.4;4\n");
         let p = only(&e);
         assert_eq!(p.path, "/rows/2/1");
@@ -912,11 +923,161 @@ mod tests {
             p,
             &[
                 "line 4, column \"U/NB\"",
-                "\"2\"",
+                "reduced velocity U/(NB) \"2\"",
                 "less than \"3\" on line 3",
-                "increase strictly",
+                "rises from \"1\" (line 2) to \"3\" (line 3)",
+                "rise strictly throughout or fall strictly throughout",
             ],
         );
+    }
+
+    #[test]
+    fn abscissa_falling_then_rising() {
+        // a K column falls; a row that rises again is named with its line,
+        // after a skipped duplicate
+        let e = parse_err("K\tH1*\n1.2\t0.1\n0.8\t0.2\n0.8\t0.25\n\n0.9\t0.3\n0.4\t0.4\n");
+        assert_eq!(e.problems.len(), 2, "{e}");
+        assert_eq!(e.problems[0].path, "/rows/2/0");
+        has(
+            &e.problems[0],
+            &[
+                "line 4, column \"K\"",
+                "reduced frequency K = Bω/U \"0.8\"",
+                "repeats",
+                "line 3",
+            ],
+        );
+        assert_eq!(e.problems[1].path, "/rows/3/0");
+        has(
+            &e.problems[1],
+            &[
+                "line 6, column \"K\"",
+                "\"0.9\" is greater than \"0.8\" on line 4",
+                "falls from \"1.2\" (line 2) to \"0.8\" (line 3)",
+            ],
+        );
+    }
+
+    #[test]
+    fn falling_rows_are_kept_as_given() {
+        let t = parse("1/K\tA2*\tH1*\n12\t-0.5\t-3\n8\t-0.3\t-2\n4\t-0.1\t-1\n").unwrap();
+        assert_eq!(t.abscissa, Abscissa::ReducedVelocityOmega);
+        assert_eq!(t.abscissa_values, vec![12.0, 8.0, 4.0]);
+        assert_eq!(column(&t, "A2"), &[-0.5, -0.3, -0.1]);
+        assert_eq!(
+            t.to_json(),
+            serde_json::json!({
+                "reduced_velocity_omega": [12.0, 8.0, 4.0],
+                "A2": [-0.5, -0.3, -0.1],
+                "H1": [-3.0, -2.0, -1.0],
+            })
+        );
+    }
+
+    #[test]
+    fn every_abscissa_header_gives_its_key() {
+        for (h, a) in [
+            ("U/NB", Abscissa::ReducedVelocity),
+            ("U/(NB)", Abscissa::ReducedVelocity),
+            ("U/(fB)", Abscissa::ReducedVelocity),
+            ("U/(ωB)", Abscissa::ReducedVelocityOmega),
+            ("U/(wB)", Abscissa::ReducedVelocityOmega),
+            ("1/K", Abscissa::ReducedVelocityOmega),
+            ("K", Abscissa::ReducedFrequency),
+        ] {
+            let t = parse(&format!("{h};H1*\n0,5;-0,1\n0,25;-0,2\n")).unwrap();
+            assert_eq!(t.abscissa, a, "{h}");
+            assert_eq!(t.abscissa_values, vec![0.5, 0.25], "{h}");
+            let j = t.to_json();
+            assert_eq!(j[a.key()], serde_json::json!([0.5, 0.25]), "{h}");
+            assert_eq!(j.as_object().unwrap().len(), 2, "{h}");
+        }
+        // with runs of spaces, the two-word names
+        let t = parse("reduced frequency  H1\n0.2  -1\n0.1  -2\n").unwrap();
+        assert_eq!(t.abscissa, Abscissa::ReducedFrequency);
+        let t = parse("U/(ω B)  H1\n2  -1\n4  -2\n").unwrap();
+        assert_eq!(t.abscissa, Abscissa::ReducedVelocityOmega);
+        let t = parse("U/(f B)  H1\n2  -1\n4  -2\n").unwrap();
+        assert_eq!(t.abscissa, Abscissa::ReducedVelocity);
+    }
+
+    #[test]
+    fn two_abscissas() {
+        let e = parse_err("U/NB\tH1\tK\n1\t2\t3\n2\t3\t4\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header/2");
+        has(
+            p,
+            &[
+                "line 1, column 3 \"K\"",
+                "reduced frequency K = Bω/U",
+                "second abscissa",
+                "column 1 \"U/NB\"",
+                "exactly one",
+            ],
+        );
+        // the same abscissa twice is a repeat
+        let e = parse_err("K\tH1\treduced_frequency\n1\t2\t3\n2\t3\t4\n");
+        let p = only(&e);
+        assert_eq!(p.path, "/header/2");
+        has(p, &["repeats column 1 \"K\"", "only once"]);
+    }
+
+    #[test]
+    fn lower_case_k_is_refused_with_the_reason() {
+        for h in ["k", "1/k"] {
+            let e = parse_err(&format!("H1*\t{h}\n1\t2\n2\t3\n"));
+            let p = only(&e);
+            assert_eq!(p.path, "/header/1");
+            has(
+                p,
+                &[
+                    "column 2",
+                    &format!("\"{h}\""),
+                    "b = B/2",
+                    "write K",
+                    "full deck width",
+                ],
+            );
+        }
+    }
+
+    #[test]
+    fn polimi_form_names_the_columns_in_lower_case() {
+        let polimi = TableTextOptions {
+            form: TableForm::Polimi,
+            ..TableTextOptions::default()
+        };
+        let text = "K\th1*\tH4\ta_2\tP1*\n0.1\t1\t2\t3\t4\n0.5\t5\t6\t7\t8\n";
+        let t = parse_table(text, &polimi).unwrap();
+        assert_eq!(names(&t), vec!["h1", "h4", "a2", "p1"]);
+        assert_eq!(
+            t.to_json(),
+            serde_json::json!({
+                "reduced_frequency": [0.1, 0.5],
+                "h1": [1.0, 5.0],
+                "h4": [2.0, 6.0],
+                "a2": [3.0, 7.0],
+                "p1": [4.0, 8.0],
+            })
+        );
+        // the Scanlan forms name the same columns in upper case
+        for form in [TableForm::Scanlan, TableForm::Namini1992] {
+            let o = TableTextOptions {
+                form,
+                ..TableTextOptions::default()
+            };
+            let t = parse_table(text, &o).unwrap();
+            assert_eq!(names(&t), vec!["H1", "H4", "A2", "P1"]);
+        }
+        // a duplicate in the polimi form, and the polimi names in messages
+        let e = parse_table("K\th1\tH1*\n1\t2\t3\n2\t3\t4\n", &polimi).unwrap_err();
+        let p = only(&e);
+        has(p, &["(both are h1)"]);
+        let e = parse_table("K\th7\n1\t2\n2\t3\n", &polimi).unwrap_err();
+        has(only(&e), &["\"h7\"", "h1..h6, p1..p6, a1..a6"]);
+        let e = parse_table("K\n1\n2\n", &polimi).unwrap_err();
+        has(only(&e), &["no derivative column", "h1..h6"]);
     }
 
     #[test]
@@ -1051,7 +1212,7 @@ mod tests {
         };
         let max = crate::derivatives::table_rules::MAX_ROWS;
         let ok = parse_table(&table(max), &TableTextOptions::default()).unwrap();
-        assert_eq!(ok.reduced_velocity.len(), max);
+        assert_eq!(ok.abscissa_values.len(), max);
         let e = parse_err(&table(max + 1));
         assert_eq!(e.problems.len(), 1, "{e}");
         assert_eq!(e.problems[0].code, ErrorCode::TooLarge);

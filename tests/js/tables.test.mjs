@@ -100,7 +100,8 @@ const TSV =
 test("parseTable reads spreadsheet text into a case-format table", () => {
   const r = pk.parseTable(TSV);
   assertPlainJson(r);
-  assert.deepEqual(Object.keys(r).sort(), ["decimalComma", "delimiter", "table", "warnings"]);
+  assert.deepEqual(Object.keys(r).sort(), ["abscissa", "decimalComma", "delimiter", "table", "warnings"]);
+  assert.equal(r.abscissa, "reduced_velocity");
   assert.equal(r.delimiter, "\t");
   assert.equal(r.decimalComma, false);
   assert.deepEqual(r.warnings, []);
@@ -116,6 +117,31 @@ test("parseTable reads spreadsheet text into a case-format table", () => {
   assert.deepEqual(pk.parseTable(TSV.replaceAll("\t", ","), {}).table, r.table);
   assert.deepEqual(pk.parseTable(TSV, { decimalComma: null }).table, r.table);
   assert.deepEqual(pk.parseTable(TSV, null).table, r.table);
+});
+
+test("parseTable: every abscissa header, rows as given, the polimi names", () => {
+  for (const [h, key] of [
+    ["U/NB", "reduced_velocity"],
+    ["U/(fB)", "reduced_velocity"],
+    ["U/(ωB)", "reduced_velocity_omega"],
+    ["U/(wB)", "reduced_velocity_omega"],
+    ["1/K", "reduced_velocity_omega"],
+    ["K", "reduced_frequency"],
+  ]) {
+    const r = pk.parseTable(`${h}\tH1*\n3\t-1\n2\t-0.5\n`);
+    assert.equal(r.abscissa, key, h);
+    assert.deepEqual(r.table, { [key]: [3, 2], H1: [-1, -0.5] }, h);
+  }
+  const p = pk.parseTable("K;h1*;a2*\n1,2;-0,5;-0,1\n0,4;-1,6;-0,3\n", { form: "polimi" });
+  assert.deepEqual(p.table, { reduced_frequency: [1.2, 0.4], h1: [-0.5, -1.6], a2: [-0.1, -0.3] });
+  assert.deepEqual(pk.parseTable("K\th1\n1\t2\n2\t3\n", { form: "scanlan" }).table.H1, [2, 3]);
+  assert.deepEqual(pk.parseTable("K\th1\n1\t2\n2\t3\n", { form: null }).table.H1, [2, 3]);
+  throwsPk(() => pk.parseTable("k\tH1\n1\t2\n2\t3\n"), { code: "invalid_table", path: "/header/0" });
+  throwsPk(() => pk.parseTable("U/NB\tK\tH1\n1\t2\t3\n2\t3\t4\n"), { code: "invalid_table", path: "/header/1" });
+  throwsPk(() => pk.parseTable("K\tH1\n1\t2\n2\t3\n", { form: "simiu-scanlan" }), {
+    code: "invalid_input",
+    path: "/options/form",
+  });
 });
 
 test("a parsed table runs in a case", () => {
