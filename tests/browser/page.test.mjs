@@ -111,10 +111,26 @@ test("a pasted TSV table is read and run", { timeout: 120000 }, async () => {
   await page.selectOption('[data-testid="set-kind-0"]', "table");
   await page.fill('[data-testid="table-paste-0"]', tsv);
   await page.click('[data-testid="table-read-0"]');
+  // a pasted table needs its convention, asked at the paste: nothing is used before
+  assert.match(
+    await page.textContent('[data-testid="error"]'),
+    /state the convention it is in \(form, heave, sway, twist/,
+  );
+  assert.equal(await page.$('[data-testid="table-grid-0"]'), null);
+  await page.selectOption('[data-testid="table-conv-0-form"]', "scanlan");
+  for (const [k, v] of [
+    ["heave", "down"],
+    ["sway", "downwind"],
+    ["twist", "nose-up"],
+  ])
+    await page.selectOption(`[data-testid="table-conv-0-${k}"]`, v);
+  await page.click('[data-testid="table-read-0"]');
   await page.waitForSelector('[data-testid="table-grid-0"]');
-  // a table needs its convention: the page says so at the convention field
-  assert.match(await page.textContent('[data-testid="error"]'), /derivative_convention/);
-  await page.selectOption("#f-convention", "simiu-scanlan");
+  // the case had none: it now states the table's, which is the name simiu-scanlan
+  assert.equal(await page.inputValue("#f-convention"), "scanlan");
+  assert.equal(JSON.parse(await caseJson(page)).derivative_convention, "simiu-scanlan");
+  // the next paste is asked again
+  assert.equal(await page.inputValue('[data-testid="table-conv-0-form"]'), "");
   await page.click('[data-testid="run"]');
   const text = await waitResult(page);
   const v = shownMs(text).value;
@@ -132,7 +148,7 @@ test("a pasted TSV table is read and run", { timeout: 120000 }, async () => {
   await loadExample(page, "table3-box-luling.json");
   const before = shownMs(await page.textContent('[data-testid="flutter-velocity"]')).value;
   const t0 = JSON.parse(await caseJson(page));
-  await page.selectOption("#convert-to", "simiu-scanlan");
+  await page.selectOption("#convert-to", "scanlan");
   await page.click('[data-testid="convert"]');
   const t1 = JSON.parse(await caseJson(page));
   assert.equal(t1.derivative_convention, "simiu-scanlan");
@@ -143,6 +159,96 @@ test("a pasted TSV table is read and run", { timeout: 120000 }, async () => {
   assert.deepEqual(page.errors, []);
   await context.close();
 });
+
+test(
+  "a K-table with heave up, pasted as the lab sends it, builds its case and computes",
+  { timeout: 120000 },
+  async () => {
+    const { context, page } = await newPage();
+    await page.goto(served.base);
+    await waitResult(page);
+    // Theodorsen's derivatives at U/(NB) = 0.5 … 39.5 (the core's), written as a
+    // lab with heave and lift positive up sends them: against K = Bω/U = 2π/(U/NB),
+    // so the rows fall, and the heave cross terms H2, H3, H5, H6, A1, A4, P5, P6
+    // with the other sign. The reference: the same table as pkflutter reads it.
+    const { text, reference, table } = await page.evaluate(async () => {
+      const pk = await import("./pkflutter/js/web.mjs");
+      await pk.default();
+      const rv = Array.from({ length: 40 }, (_, i) => 0.5 + i);
+      const t = pk.theodorsenTable(rv, "simiu-scanlan");
+      const flip = new Set(["H2", "H3", "H5", "H6", "A1", "A4", "P5", "P6"]);
+      const cols = ["H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4"].filter((c) => t[c]);
+      const up = (c, i) => (flip.has(c) ? -t[c][i] : t[c][i]);
+      const lines = ["K\t" + cols.map((c) => c + "*").join("\t")];
+      rv.forEach((u, i) => lines.push([(2 * Math.PI) / u, ...cols.map((c) => up(c, i))].join("\t")));
+      const c = structuredClone(window.pkflutterPage.store.state.case);
+      c.derivatives.plate = { table: t };
+      c.derivative_convention = "simiu-scanlan";
+      return { text: lines.join("\n"), reference: pk.analyze(c).flutter.velocity_m_s, table: t };
+    });
+    await page.selectOption('[data-testid="set-kind-0"]', "table");
+    await page.fill('[data-testid="table-paste-0"]', text);
+    const conv = { form: "scanlan", heave: "up", sway: "downwind", twist: "nose-up" };
+    for (const [k, v] of Object.entries(conv)) await page.selectOption(`[data-testid="table-conv-0-${k}"]`, v);
+    await page.click('[data-testid="table-read-0"]');
+    await page.waitForSelector('[data-testid="table-grid-0"]');
+    // the case the page built: the K column under its key, rows as pasted, the convention object
+    const c = JSON.parse(await caseJson(page));
+    assert.deepEqual(c.derivative_convention, conv);
+    const t = c.derivatives.plate.table;
+    assert.deepEqual(Object.keys(t).sort(), ["A1", "A2", "A3", "A4", "H1", "H2", "H3", "H4", "reduced_frequency"]);
+    assert.equal(t.reduced_frequency.length, 40);
+    assert.equal(t.reduced_frequency[0], (2 * Math.PI) / 0.5);
+    assert.ok(t.reduced_frequency[39] < t.reduced_frequency[0], "rows kept falling, as pasted");
+    assert.deepEqual(t.H1, table.H1);
+    assert.deepEqual(
+      t.H3,
+      table.H3.map((x) => -x),
+    );
+    // the page says which K it is, next to the abscissa
+    assert.equal(await page.getAttribute('[data-testid="table-grid-0"]', "data-abscissa"), "reduced_frequency");
+    assert.match(await page.textContent('[data-testid="table-abscissa-0"]'), /K = Bω\/U: B the full deck width/);
+    // it computes: the flutter speed of the same derivatives read the pkflutter way
+    const problems = await page.evaluate(() =>
+      window.pkflutterPage.store.state.problems.map((p) => `${p.path}: ${p.message}`),
+    );
+    assert.deepEqual(problems, [], "the core accepts the case the page built");
+    await page.click('[data-testid="run"]');
+    await waitResult(page);
+    const fresh = await page.evaluate(() => !window.pkflutterPage.store.resultIsStale());
+    assert.ok(fresh, `the result is of this case (status: ${await page.textContent('[data-testid="status"]')})`);
+    const v = await page.evaluate(() => window.pkflutterPage.store.state.result.flutter.velocity_m_s);
+    assert.ok(
+      Math.abs(v - reference) / reference < 1e-9,
+      `K-table heave up: ${v} m/s; U/(NB) heave down: ${reference} m/s`,
+    );
+    // pasted again but said to be heave down: it differs from the case's, so nothing is
+    // used until the user chooses; converting it to the case's (heave up) is the core's
+    await page.fill('[data-testid="table-paste-0"]', text);
+    await page.selectOption('[data-testid="table-conv-0-form"]', "scanlan");
+    for (const [k, v2] of [
+      ["heave", "down"],
+      ["sway", "downwind"],
+      ["twist", "nose-up"],
+    ])
+      await page.selectOption(`[data-testid="table-conv-0-${k}"]`, v2);
+    const unchanged = await caseJson(page);
+    await page.click('[data-testid="table-read-0"]');
+    assert.match(await page.textContent('[data-testid="table-choice-0"]'), /heave down.*the case states.*heave up/s);
+    assert.equal(await caseJson(page), unchanged, "nothing used before the user chooses");
+    await page.click('[data-testid="table-convert-0"]');
+    const c2 = JSON.parse(await caseJson(page));
+    assert.deepEqual(c2.derivative_convention, conv, "the case keeps its convention");
+    assert.deepEqual(
+      c2.derivatives.plate.table.H3,
+      table.H3,
+      "heave down converted to heave up: H3 takes the other sign of what was pasted",
+    );
+    assert.deepEqual(c2.derivatives.plate.table.H1, table.H1);
+    assert.deepEqual(page.errors, []);
+    await context.close();
+  },
+);
 
 test("a frame model imported from JSON runs; warnings show at their inputs", { timeout: 120000 }, async () => {
   const { context, page } = await newPage();
@@ -226,6 +332,7 @@ test("a bad table cell or field shows an error there and loses nothing", { timeo
   assert.equal(await caseJson(page), before);
   // a bad paste: the table stays as it was
   await page.fill('[data-testid="table-paste-0"]', "U/NB\tA2*\n2\t-0.1\n4\toops\n");
+  await page.click('[data-testid="table-conv-case-0"]');
   await page.click('[data-testid="table-read-0"]');
   assert.match(await page.textContent('[data-testid="error"]'), /oops/);
   assert.equal(await caseJson(page), before);

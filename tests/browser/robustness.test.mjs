@@ -81,7 +81,14 @@ const STRINGS = [
   "a/b~c",
 ];
 const SET_NAMES = ["", "deck 2°", 'set "q"', "a/b", "tilde~x", "ünï", "deck", "plate", "box", " padded "];
+const FORMS = ["scanlan", "namini1992", "polimi"];
+const AXES = ["form", "heave", "sway", "twist"];
+const DIRS = { heave: ["down", "up"], sway: ["downwind", "upwind"], twist: ["nose-up", "nose-down"] };
+const CONVERT_TO = ["scanlan", "namini1992", "polimi"];
 const BAD_TABLES = [
+  "K\tH1*\n0.5\t1\n0.5\t2\n",
+  "k\tH1*\n1\t2\n2\t3\n",
+  "U/NB\tK\tH1*\n1\t2\t3\n2\t3\t4\n",
   "",
   "hello",
   "U/NB\tA2*\n2\t-0.1\n4\toops\n",
@@ -162,12 +169,12 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
   const goodTables = await page.evaluate(async () => {
     const pk = await import("./pkflutter/js/web.mjs");
     await pk.default();
-    const make = (rv, conv, cols, sep, star) => {
+    const make = (rv, conv, cols, sep, star, head = "U/NB", x = (u) => u) => {
       const tt = pk.theodorsenTable(rv, conv);
       const have = cols.filter((c) => tt[c]);
       return [
-        ["U/NB", ...have.map((c) => c + (star ? "*" : ""))].join(sep),
-        ...rv.map((u, i) => [u, ...have.map((c) => tt[c][i])].join(sep)),
+        [head, ...have.map((c) => c + (star ? "*" : ""))].join(sep),
+        ...rv.map((u, i) => [x(u), ...have.map((c) => tt[c][i])].join(sep)),
       ].join("\n");
     };
     const all = ["H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4"];
@@ -188,6 +195,9 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
       ),
       make([2, 4, 6, 8, 10, 12], "simiu-scanlan", ["H1", "A2", "A3"], "\t", false),
       make([1, 3], "namini1992", ["A2"], "\t", true),
+      // as other labs send them: K = Bω/U (rows falling), 1/K = U/(ωB)
+      make([2, 4, 6, 8, 10, 12], "simiu-scanlan", ["H1", "H3", "A1", "A2"], "\t", true, "K", (u) => (2 * Math.PI) / u),
+      make([12, 10, 8, 6, 4, 2], "simiu-scanlan", ["H1", "A2", "A3"], ";", false, "1/K", (u) => u / (2 * Math.PI)),
     ];
   });
   const examples = await page.$$eval('[data-testid="example-select"] option', (os) => os.map((o) => o.value));
@@ -348,10 +358,36 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
         const good = chance(0.5);
         const text = good ? pick(goodTables) : pick(BAD_TABLES);
         await page.fill(`[data-testid="table-paste-${n}"]`, text);
+        // the convention of the paste: the case's (a click), one chosen, or left incomplete
+        const sameButton = await page.$(`[data-testid="table-conv-case-${n}"]`);
+        const how = pick(sameButton ? ["case", "case", "chosen", "chosen", "partly"] : ["chosen", "chosen", "partly"]);
+        let conv = how;
+        if (how === "case") await sameButton.click();
+        else {
+          const keys = how === "partly" ? ["form", "heave"].slice(0, 1 + (rnd() < 0.5 ? 1 : 0)) : AXES;
+          const chosen = keys.map((k) => [k, k === "form" ? pick(FORMS) : pick(DIRS[k])]);
+          for (const [k, v] of chosen) await page.selectOption(`[data-testid="table-conv-${n}-${k}"]`, v);
+          conv = chosen.map(([k, v]) => `${k} ${v}`).join(", ");
+        }
         await page.click(`[data-testid="table-read-${n}"]`);
+        // a convention other than the case's: the user converts the table, adopts its
+        // convention for the case, or cancels
+        let choice = "";
+        if (await page.$(`[data-testid="table-choice-${n}"]`)) {
+          choice = pick(["convert", "adopt", "choice-cancel"]);
+          await page.click(`[data-testid="table-${choice}-${n}"]`);
+        }
+        // a good table in a stated convention is read, unless the user cancelled or the
+        // core refused the conversion (said at the paste)
+        const refused = await page
+          .$eval(`[data-testid="table-paste-${n}"]`, (el) =>
+            el.closest(".table-set").textContent.includes("nothing changed"),
+          )
+          .catch(() => false);
+        const read = good && how !== "partly" && choice !== "choice-cancel" && !refused;
         return {
-          text: `paste a ${good ? "good" : "bad"} table (${text.split("\n").length} lines: ${JSON.stringify(text.slice(0, 30))}) into set ${n}`,
-          goodPaste: good ? n : null,
+          text: `paste a ${good ? "good" : "bad"} table (${text.split("\n").length} lines: ${JSON.stringify(text.slice(0, 30))}) into set ${n}, convention ${conv}${choice ? `, then ${choice}` : ""}`,
+          goodPaste: read ? n : null,
         };
       },
     },
@@ -596,10 +632,16 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
       name: "convert",
       ok: (s) => s.convert,
       run: async () => {
-        const to = pick(["simiu-scanlan", "namini1992"]);
+        const to = pick(CONVERT_TO);
         await page.selectOption("#convert-to", to);
+        const dirs = [];
+        for (const k of ["heave", "sway", "twist"]) {
+          const v = pick(DIRS[k]);
+          await page.selectOption(`#convert-to-${k}`, v);
+          dirs.push(v);
+        }
         await page.click('[data-testid="convert"]');
-        return `convert tables to ${to}: ${await page.textContent("#convert-msg")}`;
+        return `convert tables to ${to} ${dirs.join(" ")}: ${await page.textContent("#convert-msg")}`;
       },
     },
     {

@@ -4,6 +4,7 @@
 // between conventions (by the core). Each is one commit, so one undo step.
 
 import { clone, ptrGet, ptrJoin } from "./pointer.js";
+import { ABSCISSAS, PKFLUTTER, caseValue, describe, same, spell } from "./convention.js";
 
 /** @typedef {import('./store.js').Store} Store */
 
@@ -217,27 +218,159 @@ function problemsText(e) {
   return list.map((/** @type {{message: string}} */ p) => p.message).join(" · ");
 }
 
-/** Read a pasted derivative table with the core's table reader. @param {Store} store @param {any} pk @param {string} name @param {string} text */
-export function readPastedTable(store, pk, name, text) {
+/** The paste-box keys of a set's table: its text, and the convention chosen for it. @param {string} name */
+export function pasteKeys(name) {
+  const tpath = `${ptrJoin("/derivatives", name)}/table`;
+  return {
+    tpath,
+    text: `paste:${tpath}`,
+    /** @param {'form' | 'heave' | 'sway' | 'twist'} k */
+    conv: (k) => `conv:${tpath}/${k}`,
+    choice: `choice:${tpath}`,
+  };
+}
+
+/**
+ * The convention chosen for the table pasted into set `name` (the four
+ * selects beside the paste box), or the list of what is still to choose.
+ * @param {Store} store @param {string} name
+ * @returns {{spelled: import('./convention.js').Spelled | null, missing: string[]}}
+ */
+export function pastedConvention(store, name) {
+  const keys = pasteKeys(name);
+  /** @type {any} */
+  const chosen = {};
+  const missing = [];
+  for (const k of /** @type {const} */ (["form", "heave", "sway", "twist"])) {
+    const v = store.state.paste[keys.conv(k)] || "";
+    if (!v) missing.push(k);
+    chosen[k] = v;
+  }
+  return { spelled: missing.length ? null : spell(chosen), missing };
+}
+
+/** Choose the form or a direction of the table pasted into set `name`. @param {Store} store @param {string} name @param {'form' | 'heave' | 'sway' | 'twist'} k @param {string} value */
+export function choosePastedConvention(store, name, k, value) {
+  const keys = pasteKeys(name);
+  store.setPaste(keys.conv(k), value);
+  store.note(keys.choice, ""); // a choice offered for another convention is void
+}
+
+/** Choose the case's convention for the table pasted into set `name` (a click: the user confirms it). @param {Store} store @param {string} name */
+export function pasteInCaseConvention(store, name) {
+  const s = spell(store.state.case.derivative_convention);
+  if (!s) return;
+  const keys = pasteKeys(name);
+  for (const k of /** @type {const} */ (["form", "heave", "sway", "twist"])) store.setPaste(keys.conv(k), s[k]);
+  store.note(keys.choice, "");
+}
+
+/** The other sets that are tables with rows. @param {any} c @param {string} name */
+function otherTables(c, name) {
+  return setNames(c).filter(
+    (n) => n !== name && setKind(c.derivatives[n]) === "table" && hasRows(c.derivatives[n].table),
+  );
+}
+
+/** @param {any} t */
+function hasRows(t) {
+  return !!t && typeof t === "object" && ABSCISSAS.some((a) => Array.isArray(t[a.key]) && t[a.key].length > 0);
+}
+
+/**
+ * Read a pasted derivative table with the core's table reader, in the
+ * convention the user chose for it (never the case's by default). When the
+ * case states another convention, nothing is applied: the user is offered
+ * (`choice:` note) to convert the table to the case's convention
+ * (`resolve: "convert"`) or to make the table's convention the case's,
+ * converting the other tables (`"adopt"`); both conversions are the core's
+ * convertTable. Each is one commit.
+ * @param {Store} store @param {any} pk @param {string} name @param {string} text
+ * @param {'convert' | 'adopt'} [resolve]
+ */
+export function readPastedTable(store, pk, name, text, resolve) {
   const base = ptrJoin("/derivatives", name);
-  const key = `paste:${base}/table`;
+  const keys = pasteKeys(name);
+  const key = keys.text;
+  store.note(keys.choice, "");
   if (!text.trim()) return store.setLocal(key, `Table "${name}": nothing pasted.`);
+  const { spelled, missing } = pastedConvention(store, name);
+  if (!spelled)
+    return store.setLocal(
+      key,
+      `Table "${name}" was not used: state the convention it is in (${missing.join(", ")} not chosen yet, beside the pasted text).`,
+    );
   let parsed;
   try {
-    parsed = pk.parseTable(text, {});
+    parsed = pk.parseTable(text, { form: spelled.form });
   } catch (e) {
     return store.setLocal(key, `Table "${name}" was not used: ${problemsText(e)}`);
   }
+  const c0 = store.state.case;
+  const stated = c0.derivative_convention;
+  const ours = spell(stated);
+  const theirs = caseValue(spelled);
+  const others = otherTables(c0, name);
+  /** @type {Record<string, any>} */
+  const tables = { [name]: parsed.table };
+  let convention = stated === undefined ? theirs : stated;
+  let said = "";
+  if (stated !== undefined && !same(ours, spelled)) {
+    if (!resolve) {
+      store.clearLocal(key);
+      return store.note(
+        keys.choice,
+        `This table is in ${describe(theirs)}; the case states ${describe(stated)}. Convert this table to the case's convention, or make its convention the case's (converting ${others.length ? `the other tables: ${others.map((n) => `"${n}"`).join(", ")}` : "no other table"}).`,
+      );
+    }
+    try {
+      if (resolve === "convert") {
+        tables[name] = pk.convertTable(parsed.table, theirs, stated);
+        said = ` Converted from ${describe(theirs)} to the case's ${describe(stated)}.`;
+      } else {
+        for (const n of others) tables[n] = pk.convertTable(c0.derivatives[n].table, stated, theirs);
+        convention = theirs;
+        said = ` The case's convention is now ${describe(theirs)}${others.length ? `; converted ${others.map((n) => `"${n}"`).join(", ")} to it` : ""}.`;
+      }
+    } catch (e) {
+      return store.setLocal(key, `Table "${name}" was not used (nothing changed): ${problemsText(e)}`);
+    }
+  } else if (stated === undefined) {
+    said = ` The case's convention is now ${describe(theirs)}${others.length ? ` (also for ${others.map((n) => `"${n}"`).join(", ")}, which stated none)` : ""}.`;
+  }
   store.clearLocalUnder(base);
   store.setPaste(key, "");
+  // the next paste is asked its convention again
+  for (const k of /** @type {const} */ (["form", "heave", "sway", "twist"])) store.setPaste(keys.conv(k), "");
   store.commit((c) => {
-    c.derivatives[name] = { table: parsed.table };
+    for (const [n, t] of Object.entries(tables)) c.derivatives[n] = { table: t };
+    c.derivative_convention = convention;
   });
-  const n = parsed.table.reduced_velocity.length;
+  const n = parsed.table[parsed.abscissa].length;
+  const at = ABSCISSAS.find((a) => a.key === parsed.abscissa);
   const warn = parsed.warnings.length ? " " + parsed.warnings.join(" ") : "";
-  store.setStatus(
-    `Table "${name}" read: ${n} rows.${warn}${store.state.case.derivative_convention ? "" : " Now state its convention."}`,
-  );
+  store.setStatus(`Table "${name}" read: ${n} rows at ${at ? at.what : parsed.abscissa}.${said}${warn}`);
+}
+
+/**
+ * State the case's convention: a form ("" for none) or a direction, from
+ * the selects of the Deck card. The tables are not converted (they are
+ * stated to be in it); conversion is convertAll.
+ * @param {Store} store @param {'form' | 'heave' | 'sway' | 'twist'} k @param {string} value
+ */
+export function setCaseConvention(store, k, value) {
+  const cur = spell(store.state.case.derivative_convention);
+  store.clearLocalUnder("/derivative_convention");
+  if (k === "form" && !value) {
+    return store.commit((c) => {
+      delete c.derivative_convention;
+    });
+  }
+  const next = { ...(cur || { form: "scanlan", ...PKFLUTTER }), [k]: value };
+  if (!next.form) return;
+  store.commit((c) => {
+    c.derivative_convention = caseValue(next);
+  });
 }
 
 /** Read pasted mode shapes with the core's table reader. @param {Store} store @param {any} pk @param {string} text */
@@ -289,18 +422,23 @@ export function importFrame(store, pk, text, filename) {
   store.setStatus(`Frame model imported from ${filename}.`);
 }
 
-/** Convert every table between conventions with the core's convertTable. @param {Store} store @param {any} pk @param {string} to */
+/**
+ * Convert every table between conventions with the core's convertTable:
+ * from the case's convention to `to` (a name or a spelled-out convention).
+ * @param {Store} store @param {any} pk @param {import('./convention.js').Spelled} to
+ */
 export function convertAll(store, pk, to) {
   const c0 = store.state.case;
   const from = c0.derivative_convention;
-  if (!from) return store.note("convert", "First state the convention your tables are in (above).");
-  if (from === to) return store.note("convert", `The tables are already in ${to}.`);
+  if (from === undefined) return store.note("convert", "First state the convention your tables are in (above).");
+  const target = caseValue(to);
+  if (same(spell(from), to)) return store.note("convert", `The tables are already in ${describe(from)}.`);
   const tables = setNames(c0).filter((n) => setKind(c0.derivatives[n]) === "table");
   /** @type {Record<string, any>} */
   const converted = {};
   for (const n of tables) {
     try {
-      converted[n] = pk.convertTable(c0.derivatives[n].table, from, to);
+      converted[n] = pk.convertTable(c0.derivatives[n].table, from, target);
     } catch (e) {
       const msg = e instanceof Error ? e.message : String(e);
       return store.note("convert", `Not converted (nothing changed): set "${n}": ${msg}`);
@@ -308,13 +446,13 @@ export function convertAll(store, pk, to) {
   }
   store.commit((c) => {
     for (const [n, t] of Object.entries(converted)) c.derivatives[n] = { table: t };
-    c.derivative_convention = to;
+    c.derivative_convention = target;
   });
   store.note(
     "convert",
     tables.length
-      ? `Converted ${tables.length} table(s) from ${from} to ${to}.`
-      : `No tables; the convention is now ${to}.`,
+      ? `Converted ${tables.length} table(s) from ${describe(from)} to ${describe(target)}.`
+      : `No tables; the convention is now ${describe(target)}.`,
   );
 }
 

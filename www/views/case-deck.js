@@ -2,8 +2,11 @@
 // the derivative tables (with conversion by the core).
 
 import { html, useState } from "../ui/html.js";
-import { Input, Messages, NumberField, Select, useStore } from "../ui/fields.js";
-import { convertAll } from "../state/edits.js";
+import { Input, Messages, NumberField, useStore } from "../ui/fields.js";
+import { useAnchor } from "../ui/messages.js";
+import { convertAll, setCaseConvention } from "../state/edits.js";
+import { PKFLUTTER, describe, spell } from "../state/convention.js";
+import { ConventionPicker } from "./convention-picker.js";
 
 export function CaseCard() {
   const store = useStore();
@@ -19,16 +22,20 @@ export function CaseCard() {
   </fieldset>`;
 }
 
-const CONVENTIONS = [
-  { value: "", label: "not stated (only Theodorsen or quasi-steady sets)" },
-  { value: "namini1992", label: "namini1992: the paper, ½ρU²(2B), 9 derivatives" },
-  { value: "simiu-scanlan", label: "simiu-scanlan: modern, ½ρU²B, 18 derivatives" },
-];
-
 /** @param {{pk: any}} props */
 export function DeckCard({ pk }) {
   const store = useStore();
-  const [to, setTo] = useState("simiu-scanlan");
+  const [to, setTo] = useState({ form: "scanlan", ...PKFLUTTER });
+  const stated = store.state.case.derivative_convention;
+  const spelled = spell(stated);
+  /** @type {Record<string, string | null>} */
+  const marks = {
+    form: useAnchor("/derivative_convention"),
+    heave: useAnchor("/derivative_convention/heave", "/derivative_convention"),
+    sway: useAnchor("/derivative_convention/sway", "/derivative_convention"),
+    twist: useAnchor("/derivative_convention/twist", "/derivative_convention"),
+  };
+  const current = spelled || { form: "", ...PKFLUTTER };
   return html`<fieldset class="card" id="sec-deck">
     <legend>Deck and air</legend>
     <div class="grid2">
@@ -42,32 +49,54 @@ export function DeckCard({ pk }) {
       />
     </div>
     <div class="field">
-      <label for="f-convention">Convention of the derivative tables</label>
-      <${Select} path="/derivative_convention" name="Convention" id="f-convention" optional options=${CONVENTIONS} />
+      <span class="label">Convention of the derivative tables</span>
+      <${ConventionPicker}
+        value=${current}
+        id="f-convention"
+        testid="case-conv"
+        path=${(/** @type {string} */ k) => (k === "form" ? "/derivative_convention" : `/derivative_convention/${k}`)}
+        none="not stated (only Theodorsen or quasi-steady sets)"
+        invalid=${(/** @type {string} */ k) => marks[k] === "error"}
+        onChange=${(/** @type {any} */ k, /** @type {string} */ v) => setCaseConvention(store, k, v)}
+      />
+      ${
+        stated !== undefined && !spelled
+          ? html`<p class="hint" data-testid="case-conv-raw">The case states ${describe(stated)}.</p>`
+          : null
+      }
       <${Messages} host="/derivative_convention" />
     </div>
     <details class="explain">
       <summary>Which convention are my derivatives in?</summary>
       <p>
         <strong>namini1992</strong> (the paper, eqs. 1-3): L = ½ρU²(2B)[K H1* ḣ/U + K H2* Bα̇/U + K² H3* α], the same for
-        drag (P1*-P3*) and moment (½ρU²(2B²), A1*-A3*). Nine derivatives; heave and lift positive <em>downward</em>.
+        drag (P1*-P3*) and moment (½ρU²(2B²), A1*-A3*). Nine derivatives.
       </p>
       <p>
-        <strong>simiu-scanlan</strong> (Simiu & Scanlan 1996): L = ½ρU²B[K H1* ḣ/U + K H2* Bα̇/U + K² H3* α + K² H4* h/B
-        + K H5* ṗ/U + K² H6* p/B], likewise P1*-P6*, A1*-A6*. Eighteen derivatives.
+        <strong>scanlan</strong> (Simiu & Scanlan 1996; the name <em>simiu-scanlan</em> is this form with pkflutter's
+        directions): L = ½ρU²B[K H1* ḣ/U + K H2* Bα̇/U + K² H3* α + K² H4* h/B + K H5* ṗ/U + K² H6* p/B], likewise
+        P1*-P6*, A1*-A6*. Eighteen derivatives.
       </p>
       <p>
-        For the same forces a namini1992 derivative is <em>half</em> the simiu-scanlan one. If your tables take heave
-        and lift positive upward, the signs of H2*, H3*, A1*, A4* (and of the other heave cross terms) flip: change them
-        before use. The program never guesses the convention.
+        <strong>polimi</strong> (Politecnico di Milano, Zasso 1996): the coefficients h1…h6, a1…a6, p1…p6, interpolated
+        linearly in the table and held constant outside it.
+      </p>
+      <p>
+        <strong>Directions.</strong> pkflutter takes heave and lift positive <em>down</em>, sway and drag
+        <em>downwind</em>, twist and moment <em>nose-up</em>; choose the directions your lab used and the core converts.
+        K = Bω/U with B the full deck width and ω in rad/s; U/(NB) with N in Hz. The program never guesses the
+        convention.
       </p>
     </details>
     <div class="converter" id="converter">
-      <label for="convert-to">Convert every table to</label>
-      <select id="convert-to" value=${to} onChange=${(/** @type {any} */ e) => setTo(e.currentTarget.value)}>
-        <option value="simiu-scanlan">simiu-scanlan</option>
-        <option value="namini1992">namini1992</option>
-      </select>
+      <span class="label">Convert every table to</span>
+      <${ConventionPicker}
+        value=${to}
+        id="convert-to"
+        testid="convert-to"
+        onChange=${(/** @type {'form' | 'heave' | 'sway' | 'twist'} */ k, /** @type {string} */ v) =>
+          setTo({ ...to, [k]: v })}
+      />
       <button type="button" id="convert-run" data-testid="convert" onClick=${() => convertAll(store, pk, to)}>
         Convert
       </button>

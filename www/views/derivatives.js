@@ -8,35 +8,20 @@ import { ptrJoin } from "../state/pointer.js";
 import {
   addSet,
   changeSetKind,
+  choosePastedConvention,
   isSetReferenced,
+  pasteInCaseConvention,
+  pastedConvention,
+  pasteKeys,
   readPastedTable,
   removeSet,
   renameSet,
   setKind,
   setNames,
 } from "../state/edits.js";
+import { abscissaOf, derivativeColumns, describe, spell } from "../state/convention.js";
+import { ConventionPicker } from "./convention-picker.js";
 import { DerivativePlots } from "./plots.js";
-
-const NAMES = [
-  "H1",
-  "H2",
-  "H3",
-  "H4",
-  "H5",
-  "H6",
-  "P1",
-  "P2",
-  "P3",
-  "P4",
-  "P5",
-  "P6",
-  "A1",
-  "A2",
-  "A3",
-  "A4",
-  "A5",
-  "A6",
-];
 
 /** @param {{pk: any}} props */
 export function DerivativesCard({ pk }) {
@@ -56,7 +41,8 @@ export function DerivativesCard({ pk }) {
     <legend>Flutter derivatives</legend>
     <p class="hint">
       One set per angle of incidence or per deck portion. Paste a table straight from a spreadsheet (header row U/NB,
-      H1*, A2*, …; one row per reduced velocity), or use Theodorsen's flat plate or quasi-steady coefficients.
+      H1*, A2*, … or K, H1*, …; one row per reduced velocity or frequency) and say which convention it is in, or use
+      Theodorsen's flat plate or quasi-steady coefficients.
     </p>
     <div id="sets">
       ${names.map((name, idx) => html`<${SetEditor} key=${name} pk=${pk} name=${name} idx=${idx} many=${names.length > 2} />`)}
@@ -148,7 +134,7 @@ function SetEditor({ pk, name, idx, many }) {
     <div class="set-body">
       ${
         kind === "table"
-          ? html`<${TableSet} pk=${pk} name=${name} base=${base} table=${spec.table} idx=${idx} />`
+          ? html`<${TableSet} pk=${pk} name=${name} table=${spec.table} idx=${idx} />`
           : kind === "quasi_steady"
             ? html`<${QuasiSteady} base=${base} />`
             : html`<p class="hint">
@@ -161,22 +147,36 @@ function SetEditor({ pk, name, idx, many }) {
   </div>`;
 }
 
-/** @param {{pk: any, name: string, base: string, table: any, idx: number}} props */
-function TableSet({ pk, name, base, table, idx }) {
+/** @param {{pk: any, name: string, table: any, idx: number}} props */
+function TableSet({ pk, name, table, idx }) {
   const store = useStore();
-  const tpath = `${base}/table`;
-  const key = `paste:${tpath}`;
+  const keys = pasteKeys(name);
+  const tpath = keys.tpath;
+  const key = keys.text;
   const [text, setText] = useState(store.state.paste[key] || "");
   const mark = useAnchor(key);
   const t = table && typeof table === "object" ? table : {};
-  const rv = Array.isArray(t.reduced_velocity) ? t.reduced_velocity : [];
-  const cols = NAMES.filter((n) => Array.isArray(t[n]));
+  const ab = abscissaOf(t);
+  const rv = Array.isArray(t[ab.key]) ? t[ab.key] : [];
+  const cols = derivativeColumns(t);
   const grid = `grid:${tpath}`;
-  const read = (/** @type {string} */ v) => {
-    readPastedTable(store, pk, name, v);
-    if (!store.state.local.has(key)) setText("");
+  /** @param {string} v @param {'convert' | 'adopt'} [resolve] */
+  const read = (v, resolve) => {
+    readPastedTable(store, pk, name, v, resolve);
+    if (!store.state.local.has(key) && !store.state.notes[keys.choice]) setText("");
   };
   const pid = `paste-${idx}`;
+  const chosen = {
+    form: store.state.paste[keys.conv("form")] || "",
+    heave: store.state.paste[keys.conv("heave")] || "",
+    sway: store.state.paste[keys.conv("sway")] || "",
+    twist: store.state.paste[keys.conv("twist")] || "",
+  };
+  const caseConv = store.state.case.derivative_convention;
+  const caseSpelled = spell(caseConv);
+  const choice = store.state.notes[keys.choice];
+  const width = store.state.case.deck_width;
+  const b = typeof width === "number" ? `B = ${width} m` : "B";
   return html`<div class="table-set">
     <div class="field">
       <label for=${pid}>Paste a table for "${name}" (from a spreadsheet, CSV or TSV; header row first)</label>
@@ -192,42 +192,101 @@ function TableSet({ pk, name, base, table, idx }) {
         onInput=${(/** @type {any} */ e) => {
           setText(e.currentTarget.value);
           store.setPaste(key, e.currentTarget.value);
+          if (choice) store.note(keys.choice, "");
         }}
         onPaste=${(/** @type {any} */ e) => {
           const el = e.currentTarget;
-          setTimeout(() => read(el.value), 0);
+          // read at once when its convention is chosen; else wait for Use
+          setTimeout(() => (pastedConvention(store, name).spelled ? read(el.value) : store.setPaste(key, el.value)), 0);
         }}
       ></textarea>
       <${Messages} host=${key} />
     </div>
+    <fieldset class="paste-conv" data-testid=${`table-conv-${idx}`}>
+      <legend>Convention of this pasted table (asked for every paste)</legend>
+      <${ConventionPicker}
+        value=${chosen}
+        id=${`${pid}-form`}
+        testid=${`table-conv-${idx}`}
+        path=${(/** @type {any} */ k) => keys.conv(k)}
+        choose
+        directions
+        onChange=${(/** @type {any} */ k, /** @type {string} */ v) => choosePastedConvention(store, name, k, v)}
+      />
+      ${
+        caseSpelled
+          ? html`<button
+              type="button"
+              class="mini"
+              data-testid=${`table-conv-case-${idx}`}
+              onClick=${() => pasteInCaseConvention(store, name)}
+            >
+              Same as the case: ${describe(caseConv)}
+            </button>`
+          : null
+      }
+    </fieldset>
+    ${
+      choice
+        ? html`<div class="conv-choice" role="alert" data-testid=${`table-choice-${idx}`}>
+            <p>${choice}</p>
+            <button type="button" data-testid=${`table-convert-${idx}`} onClick=${() => read(text, "convert")}>
+              Convert this table to the case's convention
+            </button>
+            <button type="button" data-testid=${`table-adopt-${idx}`} onClick=${() => read(text, "adopt")}>
+              Make its convention the case's
+            </button>
+            <button
+              type="button"
+              class="mini"
+              data-testid=${`table-choice-cancel-${idx}`}
+              onClick=${() => store.note(keys.choice, "")}
+            >
+              Cancel
+            </button>
+          </div>`
+        : null
+    }
     <div class="row">
       <button type="button" data-testid=${`table-read-${idx}`} onClick=${() => read(text)}>Use pasted table</button>
       <span class="hint"
-        >Pasting reads it at once. Columns: U/NB, then any of H1*…H6*, P1*…P6*, A1*…A6* in the convention chosen
-        above.</span
+        >The first column is the abscissa: U/NB or U/(fB) for U/(NB), N in Hz; U/(ωB) or 1/K for U/(ωB); or K for the
+        reduced frequency K = Bω/U, with ${b} the full deck width and ω the circular frequency in rad/s (not k = ωb/U
+        with the half width b). Rows rising or falling. Then any of H1*…H6*, P1*…P6*, A1*…A6* (h1…h6, a1…a6, p1…p6 in
+        the polimi form).</span
       >
     </div>
     ${
       rv.length
-        ? html`<${TableGrid} name=${name} tpath=${tpath} rv=${rv} cols=${cols} idx=${idx} grid=${grid} />`
+        ? html`<${TableGrid}
+            name=${name}
+            tpath=${tpath}
+            rv=${rv}
+            ab=${ab}
+            cols=${cols}
+            idx=${idx}
+            grid=${grid}
+            b=${b}
+          />`
         : html`<p class="hint" data-path=${tpath}>No rows yet: paste a table above.</p>`
     }
   </div>`;
 }
 
-/** @param {{name: string, tpath: string, rv: any[], cols: string[], idx: number, grid: string}} props */
-function TableGrid({ name, tpath, rv, cols, idx, grid }) {
+/** @param {{name: string, tpath: string, rv: any[], ab: {key: string, head: string, what: string}, cols: string[], idx: number, grid: string, b: string}} props */
+function TableGrid({ name, tpath, rv, ab, cols, idx, grid, b }) {
   const store = useStore();
   useAnchor(tpath, grid);
   const conv = store.state.case.derivative_convention;
   return html`<div class="table-wrap">
-    <table class="grid" data-testid=${`table-grid-${idx}`}>
+    <table class="grid" data-testid=${`table-grid-${idx}`} data-abscissa=${ab.key}>
       <caption>
-        Table "${name}": ${rv.length} rows, ${cols.length} derivatives (${conv || "convention not stated"})
+        Table "${name}": ${rv.length} rows, ${cols.length} derivatives (${describe(conv)}); abscissa
+        <span data-testid=${`table-abscissa-${idx}`}>${ab.what}${ab.key === "reduced_velocity" ? "" : `, ${b}`}</span>
       </caption>
       <thead>
         <tr>
-          <th scope="col">U/(NB)</th>
+          <th scope="col" title=${ab.what}>${ab.head}</th>
           ${cols.map((c) => html`<th scope="col" key=${c}>${c}*</th>`)}
         </tr>
       </thead>
@@ -237,9 +296,9 @@ function TableGrid({ name, tpath, rv, cols, idx, grid }) {
             html`<tr key=${i}>
               <td>
                 <${Input}
-                  path=${`${tpath}/reduced_velocity/${i}`}
-                  name=${`U/(NB) in row ${i + 1}`}
-                  label=${`U/(NB) in row ${i + 1}`}
+                  path=${`${tpath}/${ab.key}/${i}`}
+                  name=${`${ab.head} in row ${i + 1}`}
+                  label=${`${ab.head} in row ${i + 1}`}
                   cls="cell"
                   host=${grid}
                   testid=${`cell-${idx}-${i}-0`}
@@ -250,8 +309,8 @@ function TableGrid({ name, tpath, rv, cols, idx, grid }) {
                   html`<td key=${c}>
                     <${Input}
                       path=${`${tpath}/${c}/${i}`}
-                      name=${`${c}* at row ${i + 1} (U/NB = ${u})`}
-                      label=${`${c}* at row ${i + 1} (U/NB = ${u})`}
+                      name=${`${c}* at row ${i + 1} (${ab.head} = ${u})`}
+                      label=${`${c}* at row ${i + 1} (${ab.head} = ${u})`}
                       cls="cell"
                       host=${grid}
                       testid=${`cell-${idx}-${i}-${j + 1}`}

@@ -7,6 +7,7 @@ import { useStore } from "../ui/fields.js";
 import { Chart } from "../ui/chart.js";
 import { PALETTE } from "../ui/charts.js";
 import { sig, slug } from "../ui/dom.js";
+import { describe } from "../state/convention.js";
 
 /** @param {{pk: any, name: string, open: boolean}} props */
 export function DerivativePlots({ pk, name, open: open0 }) {
@@ -39,8 +40,8 @@ function Plots({ curves, name }) {
   const range = reached ? ` (about ${sig(reached[0], 3)} to ${sig(reached[1], 3)})` : "";
   const hint =
     set.kind === "table"
-      ? `In ${set.convention || "the convention of the table (not stated yet)"}. Dots: tabulated values; solid: linear interpolation; dashed red: linear extrapolation of the end segments, as the program does outside the table. Grey lines: reduced velocities reached in the wind range${range}.`
-      : `${set.kind === "theodorsen" ? "Theodorsen" : "Quasi-steady"}, in ${set.convention}, over the reduced velocities reached in the wind range${range}.`;
+      ? `In ${set.convention ? describe(set.convention) : "the convention of the table (not stated yet)"}. Dots: tabulated values; solid: linear interpolation; dashed red: linear extrapolation of the end segments, as the program does outside the table. Grey lines: reduced velocities reached in the wind range${range}.`
+      : `${set.kind === "theodorsen" ? "Theodorsen" : "Quasi-steady"}, in ${describe(set.convention)}, over the reduced velocities reached in the wind range${range}.`;
   return html`<p class="hint">${hint}</p>
     <div class="small-multiples">
       ${specs.map((s) => html`<${Chart} key=${s.id} spec=${s} small cls="sm-cell" />`)}
@@ -56,8 +57,8 @@ function chartSpecs(curves, name) {
   const vlines = reached ? reached.map((/** @type {number} */ v) => ({ value: v, color: "#999" })) : [];
   const source =
     set.kind === "table"
-      ? set.convention || "convention not stated"
-      : `${set.kind === "theodorsen" ? "Theodorsen" : "quasi-steady"}, ${set.convention}`;
+      ? describe(set.convention)
+      : `${set.kind === "theodorsen" ? "Theodorsen" : "quasi-steady"}, ${describe(set.convention)}`;
   return set.derivatives.map((/** @type {{name: string, values: number[], extrapolated: boolean[]}} */ d) => {
     const base = {
       id: `d-${slug(name)}-${d.name}`,

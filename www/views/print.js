@@ -4,6 +4,7 @@ import { html } from "../ui/html.js";
 import { useStore } from "../ui/fields.js";
 import { setKind, setNames, structureKind } from "../state/edits.js";
 import { itemCount } from "../state/large.js";
+import { describe } from "../state/convention.js";
 
 export function PrintFacts() {
   const store = useStore();
@@ -23,7 +24,7 @@ export function PrintFacts() {
     ["Case", c.name || "(unnamed)"],
     ["Deck width B", `${c.deck_width} m`],
     ["Air density ρ", `${c.air_density ?? 1.25} kg/m³`],
-    ["Derivative convention", c.derivative_convention || "not stated"],
+    ["Derivative convention", describe(c.derivative_convention)],
     [
       "Derivative sets",
       setNames(c)

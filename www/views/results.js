@@ -9,6 +9,7 @@ import { fmt, sig } from "../ui/dom.js";
 import { minScanlan, speedIn } from "../ui/units.js";
 import { focusPath } from "./error-box.js";
 import { Curves, ProfileChart } from "./curves.js";
+import { describe } from "../state/convention.js";
 
 const KIND = {
   "damping-driven": "damping-driven (the mode loses its damping; single-degree, torsional flutter)",
@@ -39,7 +40,7 @@ export function Summary() {
   if (r) {
     facts.push(["Method", r.method === "eigen" ? "eigen (eigenvalue form)" : "pK-F (determinant iteration)"]);
     facts.push(["Wind range", `${sig(sp(w[0]))} to ${sig(sp(w[1]))} ${unit}, step ${sig(sp(w[2]))}`]);
-    facts.push(["Derivative convention", r.derivative_convention || "no tables"]);
+    facts.push(["Derivative convention", r.derivative_convention ? describe(r.derivative_convention) : "no tables"]);
   }
   const headline = !r
     ? "–"
