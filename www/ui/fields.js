@@ -6,7 +6,7 @@
 
 import { html, useState, useContext, createContext } from "./html.js";
 import { useAnchor, useHostMessages } from "./messages.js";
-import { ptrGet } from "../state/pointer.js";
+import { ptrGet, ptrParent } from "../state/pointer.js";
 
 export const StoreContext = createContext(/** @type {any} */ (null));
 
@@ -31,8 +31,13 @@ export function Input({ path, type = "number", name, optional = false, id, host,
   const mark = useAnchor(path, host);
   const local = store.state.local.get(path);
   const value = draft ?? (local && local.raw !== undefined ? local.raw : shown(ptrGet(store.state.case, path)));
+  // the case this input was drawn for: a change event that arrives after another edit
+  // removed the input's object (a set switched to another source, before the page is drawn
+  // again) is the old input's, and must not recreate the object
+  const drawnFor = store.state.caseText;
   const commit = (/** @type {string} */ raw) => {
     setDraft(null);
+    if (store.state.caseText !== drawnFor && ptrGet(store.state.case, ptrParent(path) ?? "") === undefined) return;
     store.editField(path, raw, { type, optional, name });
   };
   return html`<input
