@@ -57,10 +57,11 @@
 //!   cells at the end of a row beyond the header's columns (trailing
 //!   delimiters) are ignored; an empty cell within the columns, or a row with
 //!   fewer or more cells, is an error. At least two data rows are needed, at
-//!   most 1 000 ([`crate::derivatives::table_rules`]). The abscissa must be
-//!   positive and strictly rising or strictly falling down the table (the
-//!   first two different values say which; no duplicates): the rows are
-//!   kept in the order given, the case reader orders them.
+//!   most 1 000. The abscissa must be positive and strictly rising or
+//!   strictly falling down the table (the first two rows say which; no
+//!   duplicates): the rows are kept in the order given, the case reader
+//!   orders them. These are the rules of every derivative table, JSON or
+//!   text ([`crate::derivatives::table_rules`]).
 //! * **Numbers.** Decimal numbers with an optional sign (`+`, `-` or the
 //!   Unicode minus `−`) and exponent (`1e-3`, `2.5E+2`). NaN and infinities
 //!   are rejected. *Decimal comma* (`0,25`): with tab, semicolon or space
@@ -90,7 +91,7 @@ use serde_json::{Map, Value};
 use super::grid::{self, parse_number};
 pub use super::table_names::{canonical_name, Abscissa, TableForm};
 use super::table_names::{column, is_ambiguous_k, Column};
-use crate::derivatives::table_rules::{self, RowCount};
+use crate::derivatives::table_rules::{self, Direction, RowCount, Step};
 use crate::error::Problems;
 use crate::error::{join, Error, ErrorCode};
 
@@ -157,49 +158,6 @@ impl ParsedTable {
     }
 }
 
-/// What is wrong with one abscissa value.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Fault {
-    /// Zero or negative.
-    NotPositive,
-    /// Equal to the value before it (a duplicate row).
-    Repeats,
-    /// Going the other way than the rows before: `rising` is the way the
-    /// column goes, set by the values at `since` and `since + 1`.
-    Turns { rising: bool, since: usize },
-}
-
-/// The faults of an abscissa column, in order: (index in `values`, fault).
-/// The column must be positive and strictly monotonic, rising or falling
-/// (the first two different values say which); each value is compared with
-/// the one just before it, whatever that one's own fault.
-fn abscissa_faults(values: &[f64]) -> Vec<(usize, Fault)> {
-    let mut faults = Vec::new();
-    let mut way: Option<(bool, usize)> = None;
-    for (i, &v) in values.iter().enumerate() {
-        if v <= 0.0 {
-            faults.push((i, Fault::NotPositive));
-            continue;
-        }
-        let Some(prev) = i.checked_sub(1).map(|j| values[j]) else {
-            continue;
-        };
-        if v == prev {
-            faults.push((i, Fault::Repeats));
-            continue;
-        }
-        let up = v > prev;
-        match way {
-            None => way = Some((up, i - 1)),
-            Some((rising, since)) if rising != up => {
-                faults.push((i, Fault::Turns { rising, since }));
-            }
-            Some(_) => {}
-        }
-    }
-    faults
-}
-
 /// Read a flutter-derivative table from spreadsheet or CSV/TSV text (format
 /// in the module documentation).
 pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable, Error> {
@@ -258,8 +216,9 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
             Err(_) => None,
         })
         .unzip();
-    let mut x_fault: Vec<Option<Fault>> = vec![None; rows.len()];
-    for (i, fault) in abscissa_faults(&x_values) {
+    // the rules of every table with an abscissa (the case format's too)
+    let mut x_fault: Vec<Option<Step>> = vec![None; rows.len()];
+    for (i, fault) in table_rules::abscissa_faults(&x_values).1 {
         x_fault[x_rows[i]] = Some(fault);
     }
     // the line and text of the abscissa value number i (of those read)
@@ -307,17 +266,19 @@ pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable
             };
             let (pline, ptext) = at_value(read.saturating_sub(2));
             let message = match fault {
-                Fault::NotPositive => {
+                Step::NotPositive => {
                     format!("{at}: {quantity} \"{cell}\" must be positive")
                 }
-                Fault::Repeats => format!(
+                Step::Repeats => format!(
                     "{at}: {quantity} \"{cell}\" repeats the value \"{ptext}\" of line \
                      {pline}; the column must rise or fall strictly from row to row (no \
                      duplicates)"
                 ),
-                Fault::Turns { rising, since } => {
-                    let (l0, t0) = at_value(since);
-                    let (l1, t1) = at_value(since + 1);
+                Step::Turns(direction) => {
+                    // the direction is that of the first two rows
+                    let rising = direction == Direction::Rising;
+                    let (l0, t0) = at_value(0);
+                    let (l1, t1) = at_value(1);
                     format!(
                         "{at}: {quantity} \"{cell}\" is {} \"{ptext}\" on line {pline}, but \
                          the column {} from \"{t0}\" (line {l0}) to \"{t1}\" (line {l1}); it \
@@ -903,8 +864,13 @@ mod tests {
     #[test]
     fn reduced_velocity_positive() {
         let e = parse_err("U/NB\tH1\n0\t0.1\n-1\t0.2\n1\t0.3\n");
-        // 0, then -1 (not positive), then 1: only the positivity problems.
-        assert_eq!(e.problems.len(), 2, "{e}");
+        // 0, then -1 (not positive), then 1: the first two rows fall (the
+        // rules of every table, table_rules::abscissa_faults), so 1 turns
+        assert_eq!(e.problems.len(), 3, "{e}");
+        has(
+            &e.problems[2],
+            &["line 4", "\"1\" is greater than \"-1\"", "falls"],
+        );
         assert_eq!(e.problems[0].path, "/rows/0/0");
         has(
             &e.problems[0],
