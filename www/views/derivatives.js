@@ -183,7 +183,7 @@ function TableSet({ pk, name, table, idx }) {
       <textarea
         id=${pid}
         rows="4"
-        spellcheck="false"
+        spellcheck=${false}
         class=${mark === "error" ? "paste invalid" : "paste"}
         data-path=${key}
         data-testid=${`table-paste-${idx}`}

@@ -69,7 +69,7 @@ export function JsonCard() {
       id="case-json"
       ref=${ref}
       data-testid="case-json"
-      spellcheck="false"
+      spellcheck=${false}
       rows="14"
       data-path=""
       class=${mark === "error" ? "invalid" : undefined}

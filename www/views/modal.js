@@ -188,7 +188,7 @@ function ShapesPaste({ pk, base, stations, count }) {
         id="shapes-paste"
         rows="5"
         class=${mark === "error" ? "paste invalid" : "paste"}
-        spellcheck="false"
+        spellcheck=${false}
         data-path=${key}
         data-testid="shapes-paste"
         placeholder=${"x\tbend1:heave\ttors1:torsion\n0\t0\t0\n50\t0.71\t0.012\n100\t1.00\t0.017\n…"}
