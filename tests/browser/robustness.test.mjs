@@ -500,10 +500,7 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
       run: async () => {
         const c = JSON.parse(await caseText());
         const what = mutateCase(c);
-        // pretty-printed only while short: Chrome inserts a text line by line, and late in a
-        // session a 30 KB text of 1 000 lines took it over 30 s (the page's handler runs once)
-        const pretty = chance(0.5) && JSON.stringify(c).length < 8000;
-        await page.fill('[data-testid="case-json"]', JSON.stringify(c, null, pretty ? 2 : 0));
+        await page.fill('[data-testid="case-json"]', JSON.stringify(c, null, chance(0.5) ? 2 : 0));
         await page.click('[data-testid="json-apply"]');
         return `apply Case JSON (${what})`;
       },
