@@ -200,7 +200,15 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
       make([12, 10, 8, 6, 4, 2], "simiu-scanlan", ["H1", "A2", "A3"], ";", false, "1/K", (u) => u / (2 * Math.PI)),
     ];
   });
-  const examples = await page.$$eval('[data-testid="example-select"] option', (os) => os.map((o) => o.value));
+  // Examples of more than 30 000 characters (the IABSE 2a bridge: 12 modes at
+  // 71 stations) are left out of the random walk: they take no other path
+  // through the page, and every later "apply good JSON" would then fill the
+  // Case JSON editor with that much text, which Playwright's fill takes
+  // seconds per step to insert in headless Chromium. page.test.mjs computes
+  // every example.
+  const examples = (
+    await page.$$eval('[data-testid="example-select"] option', (os) => os.map((o) => o.value))
+  ).filter((f) => fs.readFileSync(path.join(root, "www", "examples", f), "utf8").length <= 30000);
   const exampleText = Object.fromEntries(
     examples.map((f) => [
       f,

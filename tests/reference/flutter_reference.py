@@ -250,6 +250,17 @@ class Portion:
     def add(self, weight, shape):
         self.weights.append(weight)
         self.shapes.append(np.asarray(shape, dtype=float))
+        self._integrals = None
+
+    def integrals(self):
+        """T[a, b, i, j] = sum over points of w phi_i^a phi_j^b: the shape
+        integrals of every pair of components (h, p, a), so that
+        sum_points w phi c phi^T = sum_ab c_ab T[a, b]."""
+        if getattr(self, "_integrals", None) is None:
+            w = np.asarray(self.weights)
+            s = np.stack(self.shapes)  # points x modes x 3
+            self._integrals = np.einsum("p,pia,pjb->abij", w, s, s)
+        return self._integrals
 
 
 def section_model(s, deck_width):
@@ -399,8 +410,7 @@ class System:
             # the lab's forces f' = S f on its motions u' = S u: f = S c S u
             sign = np.diag(derivatives.signs)
             c = sign @ c @ sign
-            for w, phi in zip(p.weights, p.shapes):
-                out += (w * bg**2) * (phi @ c @ phi.T)
+            out += bg**2 * np.einsum("ab,abij->ij", c, p.integrals())
         return out
 
     def frequencies(self, K):
@@ -526,19 +536,25 @@ def in_wind_branch(sys_, u, mu0):
         return r[np.argmin(np.abs(r - near))]
 
     mu = mu0
-    for _ in range(200):
+    for _ in range(8):
         K = sys_.b * mu.imag / u
         new = root(K, mu)
         if abs(new - mu) <= 1e-13 * abs(new):
             return new
         mu = new
 
+    # the fixed point contracts slowly: Brent's method on
+    # g(K) = B Im mu(K) / u - K in a bracket widened around the last iterate
     def g(K):
         return sys_.b * root(K, mu).imag / u - K
 
     K = sys_.b * mu.imag / u
-    lo, hi = 0.98 * K, 1.02 * K
-    K = scipy.optimize.brentq(g, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=500)
+    d = 1e-6
+    while g(K * (1 - d)) * g(K * (1 + d)) > 0:
+        d *= 4
+        if d > 0.5:
+            raise RuntimeError(f"in-wind root at {u} m/s: no bracket")
+    K = scipy.optimize.brentq(g, K * (1 - d), K * (1 + d), xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=500)
     return root(K, mu)
 
 
