@@ -11,20 +11,14 @@ use serde_json::{json, Value};
 
 /// Every example and validation case.
 fn cases() -> Vec<(String, Value)> {
-    let mut out = Vec::new();
-    for dir in ["examples", "tests/data/validation"] {
-        let mut files: Vec<_> = std::fs::read_dir(root().join(dir))
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .filter(|p| p.extension().is_some_and(|x| x == "json"))
-            .collect();
-        files.sort();
-        for f in files {
-            let rel = format!("{dir}/{}", f.file_name().unwrap().to_string_lossy());
-            out.push((rel.clone(), load(&rel)));
-        }
-    }
-    out
+    ["examples", "tests/data/validation"]
+        .into_iter()
+        .flat_map(json_files)
+        .map(|rel| {
+            let v = load(&rel);
+            (rel, v)
+        })
+        .collect()
 }
 
 fn analyze(v: &Value, method: &str, damping: &str) -> Analysis {

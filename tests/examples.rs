@@ -66,12 +66,20 @@ fn iabse_11a_headline() {
 fn iabse_11c_and_2a_headlines() {
     close(
         "IABSE 11c",
-        run(&case("examples/iabse-11c-storebaelt.json")).main.flutter.unwrap().velocity_m_s,
+        run(&case("examples/iabse-11c-storebaelt.json"))
+            .main
+            .flutter
+            .unwrap()
+            .velocity_m_s,
         72.211790,
     );
     close(
         "IABSE 2a",
-        run(&case("examples/iabse-2a-bb3.json")).main.flutter.unwrap().velocity_m_s,
+        run(&case("examples/iabse-2a-bb3.json"))
+            .main
+            .flutter
+            .unwrap()
+            .velocity_m_s,
         69.855053,
     );
 }

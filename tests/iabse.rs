@@ -121,10 +121,24 @@ fn step_11c_storebaelt() {
     // benchmark's test allows at that speed, while the two flutter speeds
     // are 0.12 % apart. The frequency is held to the 25 %, the damping ratio
     // to 5e-4 absolute (a third of the benchmark's value).
-    let c = &a.main.modes.iter().find(|m| m.name == "torsion").unwrap().curve;
+    let c = &a
+        .main
+        .modes
+        .iter()
+        .find(|m| m.name == "torsion")
+        .unwrap()
+        .curve;
     let i = c.velocity_m_s.iter().position(|&u| u == 72.0).unwrap();
-    assert!(rel_err(c.frequency_hz[i], 0.2049) < 0.25, "{}", c.frequency_hz[i]);
-    assert!((c.damping_ratio[i] - 0.0015).abs() < 5e-4, "{}", c.damping_ratio[i]);
+    assert!(
+        rel_err(c.frequency_hz[i], 0.2049) < 0.25,
+        "{}",
+        c.frequency_hz[i]
+    );
+    assert!(
+        (c.damping_ratio[i] - 0.0015).abs() < 5e-4,
+        "{}",
+        c.damping_ratio[i]
+    );
     assert!(c.damping_ratio[i] > 0.0, "stable below flutter");
 }
 

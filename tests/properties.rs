@@ -216,14 +216,8 @@ fn parse_and_analyse(v: &Value) -> Result<(), TestCaseError> {
 fn bases() -> Vec<Value> {
     let mut out = Vec::new();
     for dir in ["examples", "tests/data/validation", "tests/js/cases"] {
-        let mut files: Vec<_> = std::fs::read_dir(common::root().join(dir))
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .filter(|p| p.extension().is_some_and(|x| x == "json"))
-            .collect();
-        files.sort();
-        for f in files {
-            let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&f).unwrap()).unwrap();
+        for f in common::json_files(dir) {
+            let mut v: Value = common::load(&f);
             let (lo, hi) = (v["wind"]["u_min"].as_f64(), v["wind"]["u_max"].as_f64());
             if let (Some(lo), Some(hi)) = (lo, hi) {
                 if hi > lo {

@@ -22,6 +22,25 @@ impl Rng {
     }
 }
 
+/// `base` with `edits` characters removed, inserted (one of `junk`) or
+/// replaced, at random places.
+fn corrupt(rng: &mut Rng, base: &str, junk: &[&str], edits: usize) -> String {
+    let mut chars: Vec<String> = base.chars().map(String::from).collect();
+    for _ in 0..edits {
+        let k = rng.below(chars.len().max(1));
+        let j = junk[rng.below(junk.len())].to_string();
+        match rng.below(3) {
+            0 if !chars.is_empty() => {
+                chars.remove(k);
+            }
+            1 => chars.insert(k, j),
+            _ if !chars.is_empty() => chars[k] = j,
+            _ => {}
+        }
+    }
+    chars.concat()
+}
+
 fn structured(r: Result<String, Error>, what: &str) {
     if let Err(e) = r {
         assert!(!e.problems.is_empty(), "{what}: an error without problems");
@@ -42,20 +61,8 @@ fn corrupted_shape_text_and_frame_files() {
     ];
     for i in 0..2000 {
         let base = if i % 2 == 0 { shapes } else { frame.as_str() };
-        let mut chars: Vec<String> = base.chars().map(String::from).collect();
-        for _ in 0..1 + rng.below(3) {
-            let k = rng.below(chars.len().max(1));
-            let j = junk[rng.below(junk.len())].to_string();
-            match rng.below(3) {
-                0 if !chars.is_empty() => {
-                    chars.remove(k);
-                }
-                1 => chars.insert(k, j),
-                _ if !chars.is_empty() => chars[k] = j,
-                _ => {}
-            }
-        }
-        let s: String = chars.concat();
+        let edits = 1 + rng.below(3);
+        let s = corrupt(&mut rng, base, &junk, edits);
         let arg = serde_json::to_string(&s).unwrap();
         let options = [
             None,
@@ -96,20 +103,8 @@ fn corrupted_table_text_of_every_abscissa() {
     let mut read = 0;
     for i in 0..3000 {
         let base = tables[i % tables.len()];
-        let mut chars: Vec<String> = base.chars().map(String::from).collect();
-        for _ in 0..rng.below(3) {
-            let k = rng.below(chars.len().max(1));
-            let j = junk[rng.below(junk.len())].to_string();
-            match rng.below(3) {
-                0 if !chars.is_empty() => {
-                    chars.remove(k);
-                }
-                1 => chars.insert(k, j),
-                _ if !chars.is_empty() => chars[k] = j,
-                _ => {}
-            }
-        }
-        let s: String = chars.concat();
+        let edits = rng.below(3);
+        let s = corrupt(&mut rng, base, &junk, edits);
         let arg = serde_json::to_string(&s).unwrap();
         let r = text::parse_table(Some(&arg), options[rng.below(options.len())]);
         match &r {

@@ -205,5 +205,8 @@ fn complex_in_wind_values_agree_with_the_independent_reference() {
             }
         }
     }
-    assert!(compared >= 2 * (2 * 5 + 3 * 3 + 12 * 5), "{compared} points");
+    assert!(
+        compared >= 2 * (2 * 5 + 3 * 3 + 12 * 5),
+        "{compared} points"
+    );
 }

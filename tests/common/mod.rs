@@ -15,6 +15,19 @@ pub fn load(rel: &str) -> serde_json::Value {
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
 
+/// The JSON files of a folder of the repository, sorted, as paths relative
+/// to its root (`"examples/flat-plate-section.json"`).
+pub fn json_files(dir: &str) -> Vec<String> {
+    let mut files: Vec<String> = std::fs::read_dir(root().join(dir))
+        .unwrap_or_else(|e| panic!("{dir}: {e}"))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .map(|p| format!("{dir}/{}", p.file_name().unwrap().to_string_lossy()))
+        .collect();
+    files.sort();
+    files
+}
+
 pub fn case(rel: &str) -> Case {
     let text = std::fs::read_to_string(root().join(rel)).unwrap();
     parse_case_text(&text).unwrap_or_else(|e| panic!("{rel}: {e}"))
