@@ -206,9 +206,9 @@ test(`a seeded run of random user actions (seed ${SEED}, ${STEPS} steps)`, { tim
   // Case JSON editor with that much text, which Playwright's fill takes
   // seconds per step to insert in headless Chromium. page.test.mjs computes
   // every example.
-  const examples = (
-    await page.$$eval('[data-testid="example-select"] option', (os) => os.map((o) => o.value))
-  ).filter((f) => fs.readFileSync(path.join(root, "www", "examples", f), "utf8").length <= 30000);
+  const examples = (await page.$$eval('[data-testid="example-select"] option', (os) => os.map((o) => o.value))).filter(
+    (f) => fs.readFileSync(path.join(root, "www", "examples", f), "utf8").length <= 30000,
+  );
   const exampleText = Object.fromEntries(
     examples.map((f) => [
       f,
