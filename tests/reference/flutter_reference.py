@@ -522,25 +522,38 @@ def in_wind_roots(sys_, u, K):
     eye, zero = np.eye(m), np.zeros((m, m))
     lhs = np.block([[zero, eye], [-a0, -a1]])
     rhs = np.block([[eye, zero], [zero, a2]])
-    return scipy.linalg.eig(lhs, rhs, right=False) * s
+    w, v = scipy.linalg.eig(lhs, rhs)
+    return w * s, v[:m, :]
 
 
-def in_wind_branch(sys_, u, mu0):
-    """The root mu with Im mu > 0 that continues mu0, K = B Im mu / u solved by
+def mac(x, y):
+    return abs(np.vdot(x, y)) ** 2 / (np.vdot(x, x).real * np.vdot(y, y).real)
+
+
+def in_wind_branch(sys_, u, mu0, shape):
+    """The root mu with Im mu > 0 that continues (mu0, shape): of the roots
+    with Im mu > 0, the one whose eigenvector has the largest MAC with
+    `shape` (a mode is its eigenvector: two modes of nearly equal frequency
+    are told apart by it, not by their roots), K = B Im mu / u solved by
     fixed-point iteration (as multimode codes do), then by Brent's method on
-    g(K) = B Im mu(K) / u - K if the iteration does not settle."""
+    g(K) = B Im mu(K) / u - K if the iteration does not settle. Returns the
+    root and its eigenvector."""
+
+    def pick(K):
+        r, v = in_wind_roots(sys_, u, K)
+        up = np.flatnonzero(r.imag > 0)
+        best = max(up, key=lambda j: mac(v[:, j], shape))
+        return r[best], v[:, best]
 
     def root(K, near):
-        r = in_wind_roots(sys_, u, K)
-        r = r[r.imag > 0]
-        return r[np.argmin(np.abs(r - near))]
+        return pick(K)[0]
 
     mu = mu0
     for _ in range(8):
         K = sys_.b * mu.imag / u
         new = root(K, mu)
         if abs(new - mu) <= 1e-13 * abs(new):
-            return new
+            return pick(K)
         mu = new
 
     # the fixed point contracts slowly: Brent's method on
@@ -555,23 +568,25 @@ def in_wind_branch(sys_, u, mu0):
         if d > 0.5:
             raise RuntimeError(f"in-wind root at {u} m/s: no bracket")
     K = scipy.optimize.brentq(g, K * (1 - d), K * (1 + d), xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=500)
-    return root(K, mu)
+    return pick(K)
 
 
 def in_wind_curves(sys_, speeds, step=0.25):
     """Per mode, the in-wind frequency |Im mu|/2 pi and damping ratio
     -Re mu/|mu| at each speed in `speeds`, each branch followed from its
-    still-air root at 0.5 m/s upward in steps of `step` m/s."""
+    still-air root and unit eigenvector at 0.5 m/s upward in steps of `step`
+    m/s by the MAC of its eigenvector."""
     out = []
     for i in range(sys_.m):
         wi = sys_.omega[i]
         zeta = sys_.dg[i, i] / (2 * sys_.mg[i, i] * wi)
         mu = complex(-zeta * wi, wi * math.sqrt(1 - zeta**2))
+        shape = np.eye(sys_.m)[i]
         u, rows = 0.5, []
         for target in sorted(speeds):
             while u < target:
                 u = min(u + step, target)
-                mu = in_wind_branch(sys_, u, mu)
+                mu, shape = in_wind_branch(sys_, u, mu, shape)
             rows.append(
                 {
                     "velocity_m_s": float(target),
