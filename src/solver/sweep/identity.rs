@@ -97,9 +97,32 @@ pub(super) fn own_first_roots(
     }
     for mode in lost {
         if let Some(r) = assigned_root(&mut eig, sys, u, mode) {
+            let r = to_36_bits(r);
             results[mode] = solver.solve(sys, u, mode, r, r * (1.0 + 1e-7));
         }
     }
+}
+
+/// `p` with each part rounded to 36 significant bits (1.5e-11 relative),
+/// far finer than the pK-F iteration needs of a starting value: the eigen
+/// solver's Schur form and SVD take absolute values through the
+/// platform's `hypot`, so its root can differ in the last bits between the
+/// native build and the WebAssembly one (measured on IABSE step 2a, mode 10:
+/// 1e-15 relative), and the pK-F point solved from it would then differ
+/// too; from the rounded start both builds give the same bits (the
+/// package's CSV is the program's, byte for byte: tests/js/).
+fn to_36_bits(p: Complex64) -> Complex64 {
+    let round = |x: f64| {
+        const DROPPED: u32 = 52 - 36;
+        let bits = x.to_bits().wrapping_add(1 << (DROPPED - 1)) & !((1u64 << DROPPED) - 1);
+        let y = f64::from_bits(bits);
+        if y.is_finite() {
+            y
+        } else {
+            x
+        }
+    };
+    Complex64::new(round(p.re), round(p.im))
 }
 
 /// The eigen solver's root of `mode` at speed `u` by assignment: at a
