@@ -41,6 +41,23 @@ use crate::aero::system::{AeroMatrices, FlutterSystem};
 use crate::aero::AeroDamping;
 use num_complex::Complex64;
 
+/// The next K of the iteration K ← Im p at fixed U (docs/method.md §8):
+/// Im p itself, or, when the fixed point contracts slowly (or not at all:
+/// |g| > |g₀|/2 for g = Im p − K), a secant step on g(K) = Im p(K) − K from
+/// the previous (K₀, g₀) towards the same root.
+pub(crate) fn next_k(k: f64, im_p: f64, prev: Option<(f64, f64)>) -> f64 {
+    let g = im_p - k;
+    if let Some((k0, g0)) = prev {
+        if g.abs() > 0.5 * g0.abs() && g != g0 {
+            let ks = k - g * (k - k0) / (g - g0);
+            if ks.is_finite() && ks > 0.0 {
+                return ks;
+            }
+        }
+    }
+    im_p
+}
+
 /// Eigenvalue solver for one mode at one wind speed (see the module notes).
 #[derive(Debug, Clone)]
 pub struct EigenSolver {
@@ -393,17 +410,7 @@ impl PointSolver for EigenSolver {
             if x.is_some() {
                 estimate = x;
             }
-            // fixed point K ← Im p; when that contracts slowly (or not at
-            // all), a secant step on g(K) = Im p(K) − K towards the same root
-            let mut k_next = p.im;
-            if let Some((k0, g0)) = prev {
-                if g.abs() > 0.5 * g0.abs() && g != g0 {
-                    let ks = k - g * (k - k0) / (g - g0);
-                    if ks.is_finite() && ks > 0.0 {
-                        k_next = ks;
-                    }
-                }
-            }
+            let k_next = next_k(k, p.im, prev);
             prev = Some((k, g));
             k = k_next;
             target = p;

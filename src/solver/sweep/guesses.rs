@@ -16,33 +16,6 @@ pub fn initial_guesses(sys: &FlutterSystem, mode: usize, u: f64) -> (Complex64, 
     (Complex64::new(-0.015 * s, s), Complex64::new(0.0, s))
 }
 
-/// Other starting values at the lowest speed, tried when those of eqs. 22-23
-/// converge to a root that another mode already holds (equal natural
-/// frequencies): the Strouhal number shifted by a few per cent and other
-/// damping levels.
-pub fn alternative_guesses(
-    sys: &FlutterSystem,
-    mode: usize,
-    u: f64,
-) -> impl Iterator<Item = (Complex64, Complex64)> {
-    let s = sys.modes[mode].omega() * sys.b / u;
-    [
-        (1.03, -0.015),
-        (0.97, -0.015),
-        (1.0, -0.2),
-        (1.0, 0.1),
-        (1.1, -0.05),
-        (0.9, -0.05),
-        (1.25, -0.015),
-        (0.8, -0.015),
-    ]
-    .into_iter()
-    .map(move |(f, d)| {
-        let p1 = Complex64::new(d * s * f, s * f);
-        (p1, Complex64::new(0.0, s * f * 1.01))
-    })
-}
-
 /// Starting values at the next speed by prorating (eqs. 20-21):
 /// p1 = p_c·U_cur/U_next, p2 = 1.01·p1.
 pub fn prorated_guesses(p_c: Complex64, u_cur: f64, u_next: f64) -> (Complex64, Complex64) {

@@ -9,7 +9,7 @@
 
 use super::curves::ModeCurve;
 use crate::aero::FlutterSystem;
-use crate::solver::eigen::EigenSolver;
+use crate::solver::eigen::{next_k, EigenSolver};
 use crate::solver::{PointFailure, PointSolver};
 use num_complex::Complex64;
 
@@ -148,15 +148,7 @@ pub fn assigned_root(
         if g.abs() <= 1e-12 * p.im {
             return Some(p);
         }
-        let mut next = p.im;
-        if let Some((k0, g0)) = prev {
-            if g.abs() > 0.5 * g0.abs() && g != g0 {
-                let ks = k - g * (k - k0) / (g - g0);
-                if ks.is_finite() && ks > 0.0 {
-                    next = ks;
-                }
-            }
-        }
+        let next = next_k(k, p.im, prev);
         if !(next.is_finite() && next > 0.0) {
             return None;
         }

@@ -26,7 +26,7 @@ mod step;
 mod threads;
 
 pub use curves::{Failure, ModeCurve, Sweep};
-pub use guesses::{alternative_guesses, extrapolated_guesses, initial_guesses, prorated_guesses};
+pub use guesses::{extrapolated_guesses, initial_guesses, prorated_guesses};
 
 use super::PointSolver;
 use crate::aero::FlutterSystem;
