@@ -426,3 +426,53 @@ fn generated_close_modes_pkf_is_the_eigen_method_and_no_mode_is_lost() {
     // the cases exercise the assignment: without it, these would lose a mode
     assert!(naive.get() >= 100, "{} of {GENERATED}", naive.get());
 }
+
+/// Every pK-F point of a coarse sweep is the root of the same mode on a
+/// sweep 20 times finer by the eigen method, to [`SAME`], at the common
+/// speeds: followed speed to speed by its eigenvector (docs/method.md §4
+/// step 8), a mode keeps its own branch even where a step of a fifth or a
+/// tenth of the range takes the starting values (eqs. 20-23) nearer another
+/// mode's root. Without the eigenvector check 11 of the 500 cases at 4
+/// steps lost a mode (measured with the check taken out).
+#[test]
+fn generated_close_modes_on_coarse_steps_keep_their_branches() {
+    for (steps, seed) in [(4.0, 4u8), (8.0, 8u8)] {
+        let config = Config {
+            cases: 500,
+            failure_persistence: None,
+            max_shrink_iters: 20,
+            ..Config::default()
+        };
+        let mut runner = TestRunner::new_with_rng(
+            config,
+            TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]),
+        );
+        let result = runner.run(&gen(), |g| {
+            let v = generated_case(&g);
+            let c = parse_case(&v).map_err(|e| TestCaseError::fail(format!("{e}")))?;
+            let sys = c.system(&c.structure, None);
+            let (lo, hi) = (c.wind.u_min, c.wind.u_max);
+            let coarse = sweep::speeds(lo, hi, (hi - lo) / steps);
+            let fine = sweep::speeds(lo, hi, (hi - lo) / (20.0 * steps));
+            let pkf = sweep::run(&sys, &coarse, &mut PkfSolver::new(sys.m()));
+            let eigen = sweep::run(&sys, &fine, &mut EigenSolver::new(sys.m()));
+            for (mode, (a, b)) in pkf.curves.iter().zip(&eigen.curves).enumerate() {
+                for (&u, &p) in a.velocity.iter().zip(&a.p) {
+                    let Some(j) = b.velocity.iter().position(|&w| (w - u).abs() <= 1e-9 * u) else {
+                        continue;
+                    };
+                    let off = (p - b.p[j]).norm() / b.p[j].norm();
+                    prop_assert!(
+                        off <= SAME,
+                        "{steps} steps, mode {mode} at {u} m/s: pK-F {p} vs eigen {} ({off:e})",
+                        b.p[j]
+                    );
+                }
+            }
+            Ok(())
+        });
+        if let Err(e) = result {
+            panic!("{e}");
+        }
+    }
+}

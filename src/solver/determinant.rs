@@ -22,6 +22,9 @@ pub struct Workspace {
     coef: Vec<f64>,
     /// 1/Kg_i of each row.
     inv: Vec<f64>,
+    /// Whether `re`, `im` hold the LU of the matrix last filled (its
+    /// determinant taken with no zero pivot column): [`Self::null_vector`].
+    factored: bool,
 }
 
 impl Workspace {
@@ -33,13 +36,84 @@ impl Workspace {
             stride,
             coef: vec![0.0; 6 * stride],
             inv: Vec::with_capacity(m),
+            factored: false,
         }
     }
 
     /// The determinant of the m×m matrix last filled (by [`fill_matrix`] or
     /// [`fill_families`]), by the LU of [`determinant_split`] in place.
     pub fn determinant(&mut self, m: usize) -> Complex64 {
-        determinant_split(&mut self.re, &mut self.im, m, self.stride)
+        let det = determinant_split(&mut self.re, &mut self.im, m, self.stride);
+        self.factored = det != Complex64::new(0.0, 0.0);
+        det
+    }
+
+    /// A null vector of the m×m matrix whose determinant was taken last,
+    /// from its LU left in place ([`determinant_split`]): P·A = L·U, so
+    /// A x = 0 where U x = 0. At a root of eq. 15 one pivot u_kk of U is at
+    /// round-off; x_k = 1, x_j = 0 below k and back substitution above give
+    /// U x = u_kk·e_k. O(m²) on the split arrays, no new factorisation and
+    /// not normalised (a MAC does not need it), with an estimate of the
+    /// relative residual, |u_kk|/(max(1, max_j |u_jj|)·‖x‖), which is
+    /// at round-off where the matrix is singular: the sweep takes the
+    /// eigenvector of every pK-F root this way to follow its mode
+    /// (`sweep/follow.rs`). `None` when no LU is held or a value is not
+    /// finite.
+    pub fn null_vector(&self, m: usize) -> Option<(Vec<Complex64>, f64)> {
+        if !self.factored || m == 0 {
+            return None;
+        }
+        let n = self.stride;
+        let (re, im) = (&self.re, &self.im);
+        let pivot = |r: usize| re[r * n + r] * re[r * n + r] + im[r * n + r] * im[r * n + r];
+        let k = (0..m).min_by(|&a, &b| pivot(a).total_cmp(&pivot(b)))?;
+        // x past k (and x_j itself while it is computed) is zero, so each
+        // row's sum may run over whole pairs of columns to the stride
+        let (mut xr, mut xi) = (vec![0.0; n], vec![0.0; n]);
+        xr[k] = 1.0;
+        for j in (0..k).rev() {
+            let from = (j + 1) & !1;
+            let row = j * n + from..(j + 1) * n;
+            let (ar, ai) = (
+                re[row.clone()].as_chunks::<2>().0,
+                im[row].as_chunks::<2>().0,
+            );
+            let (cr, ci) = (xr[from..].as_chunks::<2>().0, xi[from..].as_chunks::<2>().0);
+            let (mut sr, mut si) = (Lanes::splat(0.0), Lanes::splat(0.0));
+            for (((a, b), c), d) in ar.iter().zip(ai).zip(cr).zip(ci) {
+                let (a, b, c, d) = (
+                    Lanes::load(a),
+                    Lanes::load(b),
+                    Lanes::load(c),
+                    Lanes::load(d),
+                );
+                sr = sr + (a * c - b * d);
+                si = si + (a * d + b * c);
+            }
+            let (mut tr, mut ti) = ([0.0; 2], [0.0; 2]);
+            sr.store(&mut tr);
+            si.store(&mut ti);
+            let (sr, si) = (tr[0] + tr[1], ti[0] + ti[1]);
+            // x_j = −s / u_jj
+            let (ur, ui) = (re[j * n + j], im[j * n + j]);
+            let den = ur * ur + ui * ui;
+            xr[j] = -(sr * ur + si * ui) / den;
+            xi[j] = -(si * ur - sr * ui) / den;
+        }
+        xr.truncate(m);
+        let x: Vec<Complex64> = xr
+            .into_iter()
+            .zip(xi)
+            .map(|(a, b)| Complex64::new(a, b))
+            .collect();
+        // ‖A x‖ = |u_kk|·‖L e_k‖ (the factors of L at most 1 in size), and
+        // the terms of A are of the size of U's largest pivot, and at least
+        // 1 (each row holds Kg_i/Kg_i on the diagonal): the relative
+        // residual, at round-off for a root
+        let big = (0..m).map(pivot).fold(1.0, f64::max).sqrt();
+        let norm = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        let residual = pivot(k).sqrt() / (big * norm);
+        (x.iter().all(|z| z.is_finite()) && residual.is_finite()).then_some((x, residual))
     }
 }
 
@@ -55,6 +129,7 @@ impl Workspace {
 /// general form; [`flutter_determinant`] uses [`fill_by_families`] when the
 /// modes allow it.
 pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut Workspace) {
+    ws.factored = false;
     let m = sys.m();
     let s = u / sys.b;
     let q = 0.5 * sys.rho * u * u;
@@ -115,6 +190,7 @@ pub fn fill_families(
     k: f64,
     ws: &mut Workspace,
 ) -> bool {
+    ws.factored = false;
     let Some(first) = sys.groups.first().and_then(|g| g.integrals.family_blocks()) else {
         return false;
     };

@@ -254,7 +254,7 @@ impl EigenSolver {
     /// The unit eigenvector x (modal coordinates) of a root `p` of eq. 15 at
     /// speed `u`: the null vector of the flutter matrix P(p) at K = Im p
     /// (§8), which tells whose mode the root is (docs/method.md §4 step 8),
-    /// with the residual ‖P(p)x‖/‖P(p)‖ (Frobenius), which is at round-off
+    /// with its backward error ([`Self::backward_error`]), which is at round-off
     /// for a root and not for a point that is none.
     pub fn vector_at(
         &mut self,
@@ -267,26 +267,65 @@ impl EigenSolver {
         self.fill(sys, u, p.im);
         let a = super::qep::quadratic_matrix(&self.a2, &self.a1, &self.a0, m, p);
         let x = super::qep::null_vector(&a, m)?;
-        let norm = a.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
-        let residual = (0..m)
+        let r = self.backward_error(&a, &x, p);
+        Ok((x, r))
+    }
+
+    /// [`Self::vector_at`] by one step of inverse iteration from `start`
+    /// (the mode's eigenvector at the previous speed:
+    /// [`super::qep::null_vector_from`]), one LU instead of an SVD; by the
+    /// SVD when that step leaves a residual above `tolerance`.
+    pub fn vector_near(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        p: Complex64,
+        start: &[Complex64],
+        tolerance: f64,
+    ) -> Result<(Vec<Complex64>, f64), super::qep::QepError> {
+        let m = sys.m();
+        self.ensure_size(m);
+        self.fill(sys, u, p.im);
+        let a = super::qep::quadratic_matrix(&self.a2, &self.a1, &self.a0, m, p);
+        if let Ok(x) = super::qep::null_vector_from(&a, m, start) {
+            let r = self.backward_error(&a, &x, p);
+            if r <= tolerance {
+                return Ok((x, r));
+            }
+        }
+        let x = super::qep::null_vector(&a, m)?;
+        let r = self.backward_error(&a, &x, p);
+        Ok((x, r))
+    }
+}
+
+impl EigenSolver {
+    /// The backward error of the eigenpair (`p`, unit `x`) of the quadratic
+    /// last filled, whose matrix at `p` is `a`:
+    /// ‖P(p)x‖/(|p|²‖A2‖ + |p|‖A1‖ + ‖A0‖) (Frobenius norms; Tisseur 2000),
+    /// at round-off for a root and not for a point that is none, for any
+    /// number of modes (‖P(p)x‖/‖P(p)‖ would be 1 for one mode).
+    fn backward_error(&self, a: &[Complex64], x: &[Complex64], p: Complex64) -> f64 {
+        let m = x.len();
+        let norm = |b: &[Complex64]| b.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        let scale = p.norm_sqr() * norm(&self.a2) + p.norm() * norm(&self.a1) + norm(&self.a0);
+        let px = (0..m)
             .map(|i| {
                 let row = &a[i * m..(i + 1) * m];
                 row.iter()
-                    .zip(&x)
+                    .zip(x)
                     .map(|(b, y)| b * y)
                     .sum::<Complex64>()
                     .norm_sqr()
             })
             .sum::<f64>()
             .sqrt();
-        Ok((
-            x,
-            if norm > 0.0 {
-                residual / norm
-            } else {
-                residual
-            },
-        ))
+        let xn = norm(x);
+        if scale > 0.0 && xn > 0.0 {
+            px / (scale * xn)
+        } else {
+            px
+        }
     }
 }
 
@@ -351,6 +390,11 @@ impl EigenSolver {
 }
 
 impl PointSolver for EigenSolver {
+    /// The eigenvector of the eigenpair the last solve for `mode` converged to.
+    fn root_vector(&self, _sys: &FlutterSystem, mode: usize) -> Option<(Vec<Complex64>, f64)> {
+        self.vector(mode).map(|x| (x.to_vec(), 0.0))
+    }
+
     /// Root p = K(δ + i) of eq. 15 for `mode` at speed `u`, starting from
     /// `p1` (`p2` is not needed: the eigenproblem yields every root at once).
     /// δ = Re p / Im p (eq. 16) and ω = (U/B) Im p (eq. 17) follow from it.

@@ -66,6 +66,14 @@ pub trait PointSolver {
         self.solve(sys, u, mode, p1, p2)
     }
 
+    /// The eigenvector (modal coordinates, any scale) of the root that
+    /// the last [`Self::solve`] for `mode` gave, where the solver has it at
+    /// no cost (the pK-F solver from its last LU, the eigen solver from its
+    /// eigenpair); `None` (the default) otherwise. The sweep follows each
+    /// mode by it (`sweep/follow.rs`).
+    fn root_vector(&self, _sys: &FlutterSystem, _mode: usize) -> Option<(Vec<Complex64>, f64)> {
+        None
+    }
     /// The sweep kept root `p` for `mode` at speed `u` (after the first
     /// points were shared out between modes): a solver that remembers roots
     /// keeps only those on the mode's curve. Nothing to do by default.

@@ -241,6 +241,12 @@ impl PointSolver for PkfSolver {
         root
     }
 
+    /// From the LU of the last evaluation, within the step tolerance of the
+    /// root ([`Workspace::null_vector`]).
+    fn root_vector(&self, sys: &FlutterSystem, _mode: usize) -> Option<(Vec<Complex64>, f64)> {
+        self.ws.null_vector(sys.m())
+    }
+
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {
         if let Some(m) = self.memory.get_mut(mode) {
             m.keep(u, p);

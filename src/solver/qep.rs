@@ -227,6 +227,34 @@ pub fn null_vector(a: &[Complex64], n: usize) -> Result<Vec<Complex64>, QepError
     Ok(x)
 }
 
+/// The null vector of the nearly singular n×n matrix `a` (row-major) by one
+/// step of inverse iteration from `start`: x = A⁻¹·start (nalgebra's LU,
+/// partial pivoting), normalised as by [`normalize`]. At a root of eq. 15
+/// A's smallest singular value is at round-off and the next ones are not,
+/// so one step leaves the null vector to about σ_min/σ₂ (the caller checks
+/// the residual). One LU where [`null_vector`] takes an SVD: the sweep
+/// computes it at every point to follow each mode (`sweep/follow.rs`).
+pub fn null_vector_from(
+    a: &[Complex64],
+    n: usize,
+    start: &[Complex64],
+) -> Result<Vec<Complex64>, QepError> {
+    assert!(a.len() == n * n && start.len() == n, "matrix must be n×n");
+    if !finite(a) || !finite(start) {
+        return Err(QepError::Singular);
+    }
+    let mut y = DMatrix::from_column_slice(n, 1, start);
+    if !DMatrix::from_row_slice(n, n, a).lu().solve_mut(&mut y) {
+        return Err(QepError::Singular);
+    }
+    let mut x: Vec<Complex64> = y.iter().copied().collect();
+    if !finite(&x) || x.iter().all(|z| z.norm_sqr() == 0.0) {
+        return Err(QepError::NoConvergence);
+    }
+    normalize(&mut x);
+    Ok(x)
+}
+
 /// Scale to unit 2-norm with the largest component real and positive (a
 /// deterministic phase, so vectors can be compared across calls).
 pub fn normalize(x: &mut [Complex64]) {

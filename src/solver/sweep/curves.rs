@@ -14,6 +14,10 @@ pub struct ModeCurve {
     pub p: Vec<Complex64>,
     /// Index into the speed list of each converged point, ascending.
     pub index: Vec<usize>,
+    /// The eigenvector (modal coordinates, any scale) of the root at the
+    /// last converged point, by which the mode is followed to the next
+    /// speed (`follow.rs`); empty before the first point.
+    pub vector: Vec<Complex64>,
 }
 
 /// A point where a mode did not converge.

@@ -155,6 +155,7 @@ mod tests {
             p: velocity.iter().map(|&u| p(u)).collect(),
             index: (0..=last).collect(),
             velocity,
+            ..ModeCurve::default()
         }
     }
 

@@ -50,12 +50,13 @@ pub fn dominant(sys: &FlutterSystem, x: &[Complex64]) -> usize {
 }
 
 /// A point is a root when the flutter matrix's null vector leaves a
-/// residual ‖P(p)x‖/‖P(p)‖ of at most this ([`EigenSolver::vector_at`]):
+/// backward error ‖P(p)x‖/(|p|²‖A2‖ + |p|‖A1‖ + ‖A0‖) of at most this
+/// ([`EigenSolver::vector_at`]):
 /// the curves' roots (1e-10 relative) leave about 1e-11 and less; an
 /// iteration that stopped on a point that is none (|F| = 1e-6 where the
 /// roots beside it have 1e-18, seen on a generated case of
 /// `tests/tracking.rs`) leaves far more.
-const ROOT: f64 = 1e-7;
+pub(super) const ROOT: f64 = 1e-7;
 
 /// A root is clearly a mode's when the mode's share of its eigenvector
 /// ([`shares`]) is more than all the others' together.
@@ -111,7 +112,7 @@ pub(super) fn own_first_roots(
 /// 1e-15 relative), and the pK-F point solved from it would then differ
 /// too; from the rounded start both builds give the same bits (the
 /// package's CSV is the program's, byte for byte: tests/js/).
-fn to_36_bits(p: Complex64) -> Complex64 {
+pub(super) fn to_36_bits(p: Complex64) -> Complex64 {
     let round = |x: f64| {
         const DROPPED: u32 = 52 - 36;
         let bits = x.to_bits().wrapping_add(1 << (DROPPED - 1)) & !((1u64 << DROPPED) - 1);
@@ -139,11 +140,25 @@ pub fn assigned_root(
     u: f64,
     mode: usize,
 ) -> Option<Complex64> {
-    let mut k = sys.modes[mode].omega() * sys.b / u;
+    let k = sys.modes[mode].omega() * sys.b / u;
+    settled_root(eig, sys, u, k, |roots| assign(sys, roots)[mode])
+}
+
+/// The root that `pick` chooses among every root of eq. 15 at speed `u`
+/// and a fixed K ([`EigenSolver::roots_at`]), K ← Im p repeated from `k`
+/// (with the eigen solver's secant safeguard, §8) until |ΔK| ≤ 1e-12·K.
+/// `None` when `pick` finds none or the iteration does not settle.
+pub(super) fn settled_root(
+    eig: &mut EigenSolver,
+    sys: &FlutterSystem,
+    u: f64,
+    mut k: f64,
+    pick: impl Fn(&[(Complex64, Vec<Complex64>)]) -> Option<Complex64>,
+) -> Option<Complex64> {
     let mut prev: Option<(f64, f64)> = None;
     for _ in 0..200 {
         let roots = eig.roots_at(sys, u, k).ok()?;
-        let p = assign(sys, &roots)[mode]?;
+        let p = pick(&roots)?;
         let g = p.im - k;
         if g.abs() <= 1e-12 * p.im {
             return Some(p);

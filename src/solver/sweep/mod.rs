@@ -7,6 +7,7 @@
 //!   (Lagrange's form, which both extrapolate with);
 //! - `step`: every mode at one speed and one mode across the speeds;
 //! - `identity`: each mode's own root at its first point, by eigenvector;
+//! - `follow`: each mode from speed to speed by its eigenvector (MAC);
 //! - `threads`: the modes and independent tasks on several threads (not on
 //!   wasm32), with `cpu_time` for its report.
 //!
@@ -17,6 +18,7 @@ mod across_knot;
 #[cfg(not(target_arch = "wasm32"))]
 mod cpu_time;
 mod curves;
+mod follow;
 mod guesses;
 pub mod identity;
 mod pieces;
@@ -26,6 +28,7 @@ mod step;
 mod threads;
 
 pub use curves::{Failure, ModeCurve, Sweep};
+pub use follow::mac;
 pub use guesses::{extrapolated_guesses, initial_guesses, prorated_guesses};
 
 use super::PointSolver;

@@ -3,6 +3,7 @@
 //! across the speeds on its own (for the threads, `threads.rs`).
 
 use super::curves::{Failure, ModeCurve, Sweep};
+use super::follow::follow;
 use super::guesses::starting_values;
 use super::identity::own_first_roots;
 use crate::aero::FlutterSystem;
@@ -26,7 +27,8 @@ pub(super) fn first_roots(
 }
 
 /// One speed (index `k`) for every mode, each mode at its first point
-/// given its own root ([`own_first_roots`], docs/method.md §4 step 8).
+/// given its own root ([`own_first_roots`]) and after it followed by its
+/// eigenvector ([`follow`]; docs/method.md §4 step 8).
 pub(super) fn step_all(
     sys: &FlutterSystem,
     speeds: &[f64],
@@ -36,12 +38,17 @@ pub(super) fn step_all(
 ) {
     let (m, u) = (sys.m(), speeds[k]);
     let mut results = Vec::with_capacity(m);
+    let mut vectors = Vec::with_capacity(m);
     for mode in 0..m {
         let (p1, p2) = starting_values(sys, &sweep.curves[mode], mode, k, u);
         results.push(solver.solve(sys, u, mode, p1, p2));
+        vectors.push(solver.root_vector(sys, mode));
     }
     own_first_roots(sys, u, solver, &sweep.curves, &mut results);
-    for (mode, result) in results.into_iter().enumerate() {
+    let mut eig = None;
+    for (mode, (result, cheap)) in results.into_iter().zip(vectors).enumerate() {
+        let c = &sweep.curves[mode];
+        let result = follow(&mut eig, sys, u, mode, solver, c, (result, cheap));
         record(
             solver,
             mode,
@@ -54,16 +61,18 @@ pub(super) fn step_all(
     }
 }
 
-/// The outcome of one point: on the mode's curve, or a failure.
+/// The outcome of one point: on the mode's curve, or a failure; with the
+/// eigenvector the mode is followed by from then on.
 fn record(
     solver: &mut dyn PointSolver,
     mode: usize,
     k: usize,
     u: f64,
-    result: Result<Complex64, PointFailure>,
+    (result, vector): (Result<Complex64, PointFailure>, Vec<Complex64>),
     c: &mut ModeCurve,
     failures: &mut Vec<Failure>,
 ) {
+    c.vector = vector;
     match result {
         Ok(p) => {
             solver.keep(mode, u, p);
@@ -90,9 +99,12 @@ pub(super) fn run_mode(
     c: &mut ModeCurve,
     failures: &mut Vec<Failure>,
 ) {
+    let mut eig = None;
     for (k, &u) in speeds.iter().enumerate().skip(from) {
         let (p1, p2) = starting_values(sys, c, mode, k, u);
         let result = solver.solve(sys, u, mode, p1, p2);
+        let cheap = solver.root_vector(sys, mode);
+        let result = follow(&mut eig, sys, u, mode, solver, c, (result, cheap));
         record(solver, mode, k, u, result, c, failures);
     }
 }
