@@ -222,11 +222,10 @@ fn term_rows<'a>(
 
 /// Modes from which [`fill_by_families`] is used. Its fixed cost per
 /// evaluation (the derivative sets' coefficient rows, the families' check)
-/// is larger than the general sum's for small systems: instructions
-/// (callgrind, release CLI) with it against without, 2 modes 15.5 M vs
-/// 13.7 M, 3 modes 23.6 M vs 21.3 M, 6 modes 57.7 M vs 56.5 M, 12 modes
-/// 437 M vs 462 M, 18 modes 573 M vs 718 M (benchmark cases `s-modes-*`,
-/// (c) and (b); "without" is the tree before this form and the SIMD LU).
+/// is larger than the general sum's for small systems: instructions with it
+/// against without, 57.7 M vs 56.5 M at 6 modes, 437 M vs 462 M at 12
+/// (docs/benchmarks/2026-12-18.md, "One core: a cheaper determinant
+/// evaluation").
 const FAMILIES_FROM: usize = 8;
 
 /// (Real coefficients, imaginary coefficients, integrals) of one group's

@@ -33,7 +33,8 @@
 //! that step computes the Schur form and selects from all roots as before,
 //! which also renews the mode's reference. A mode's first point always uses
 //! Schur forms. `tracking = false` gives the Schur form at every step, the
-//! comparison the tests use. See [`super::qep`] for what this saved.
+//! comparison the tests use; on the benchmark cases it takes 6-50× as long
+//! (docs/benchmarks/2026-12-18.md, "Eigen solver on nalgebra").
 
 use super::qep::{mac, quadratic_eigenvalues, quadratic_eigenvector, refine_quadratic_eigenpair};
 use super::{PointFailure, PointSolver};

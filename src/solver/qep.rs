@@ -17,35 +17,20 @@
 //! vector of the smallest singular value of the m×m matrix P(λ) (nalgebra's
 //! SVD, also with an iteration limit).
 //!
-//! The library replaced a hand-written balancing, Householder-Hessenberg and
-//! single-shift complex QR (and two LUs, a complete-pivoting null vector and
-//! inverse iteration). Flutter speeds and frequencies of the eigen solver
-//! moved by ≤ 1e-14 relative on every example and validation case, and
-//! both solvers agree with an independent numpy/scipy reference to 1e-8
-//! (tests/validation.rs). `Schur::try_new` (the only entry point with an
-//! iteration limit) always accumulates and forms Q, which the eigenvalues do
-//! not need, and does no balancing; the SVD eigenvector costs more than an
-//! LU null vector. Used as the hand-written QR was, once per K step, that
-//! made the eigen method 1.42× the instructions on benchmark case (a) and
-//! 2-2.6× the CPU time on (b)-(d) (BENCHMARKS.md, "eigen solver").
-//!
-//! What won it back is calling it less, not a faster Schur: the eigen solver
-//! follows its root between Schur forms by Newton steps on the m×m P(λ)
-//! ([`refine_quadratic_eigenpair`], one LU each, against a 2m×2m Schur form
-//! with Q) and takes a Schur form only where the last one's roots cannot
-//! show that the Newton root is the one its selection would pick
-//! ([`super::eigen::EigenSolver`]). Measured 2026-12-18 (release CLI,
-//! `method: "eigen"`, the hand-written version 1b99e0a → nalgebra as used
-//! first → now): instructions (callgrind) (a) 339 M → 482 M → 80 M,
-//! (d) 20.9 G → (not counted) → 1.58 G; CPU time (b) 6.7-7.8 → 21.7 →
-//! 0.43-0.53 s, (c) 3.8 → 8.0 → 0.17-0.25 s, (d) 2.0-2.3 → 4.5 →
-//! 0.15-0.19 s; flutter speeds and frequencies within 2e-13 relative of the
-//! Schur-at-every-step results. The Schur forms left are 5 % of (a)'s
-//! instructions and 38 % of (b)'s (157 of them; every K step at a mode's first
-//! point takes one), so a Q-free Schur from another crate (faer: a large addition to
-//! the .wasm, issue 15) would save at most a fifth of (b), and balancing
-//! before them is a round-off matter here (the parameter scaling of
-//! [`companion`] already evens the coefficients); neither was added.
+//! nalgebra replaced a hand-written balancing, Householder-Hessenberg and
+//! single-shift complex QR: the eigen solver's flutter speeds and frequencies
+//! moved by ≤ 1e-14 relative, and both solvers agree with an independent
+//! numpy/scipy reference to 1e-8 (tests/validation.rs). `Schur::try_new`, the
+//! only entry point with an iteration limit, always forms Q and does no
+//! balancing, so the eigen solver takes a Schur form only where Newton steps
+//! on the m×m P(λ) ([`refine_quadratic_eigenpair`], one LU each) cannot show
+//! that they follow the root its selection would pick
+//! ([`super::eigen::EigenSolver`]). The Schur forms left are 38 % of
+//! benchmark (b)'s instructions, so a Q-free Schur from another crate (a
+//! large addition to the .wasm) would save at most a fifth of (b), and
+//! balancing is a round-off matter after the parameter scaling of
+//! [`companion`]: neither was added (docs/benchmarks/2026-12-18.md, "Eigen
+//! solver on nalgebra").
 //! nalgebra also has no exceptional shifts: on an exact cyclic permutation
 //! matrix it can stall and report `NoConvergence` (see the tests), which
 //! flutter matrices have not shown.
