@@ -673,7 +673,7 @@ const UTF8 = new TextEncoder();
  * to the raw exports (callRaw here, the pool's workers in js/pool-serve.mjs).
  * Bytes because wasm-bindgen's glue copies a string into the module's memory
  * one character at a time in JS, and a Uint8Array in one memcpy
- * (BENCHMARKS.md, "the case text as bytes").
+ * (docs/benchmarks/2026-12-22.md, "wasm/native, round four: the case text as bytes").
  * @param {Record<string, Function>} raw
  * @param {string} exportName
  * @param {Array<string | undefined>} texts

@@ -18,7 +18,7 @@ Strings, booleans, array lengths and keys must be equal; lists of records
 are matched by their string fields (ties in a sorted list may swap). The exit status is
 1 when a `flutter` difference exceeds --tol (default 1e-9) or the structure
 differs, else 0. Used to check speed work against results saved before it
-(BENCHMARKS.md, "Round two").
+(BENCHMARKS.md, "Checking that results do not move").
 """
 
 import json

@@ -78,7 +78,8 @@ pub fn to_finite_value<T: Serialize + ?Sized>(value: &T) -> Result<Value, NotFin
 /// `null`. For documents already checked by [`to_finite_value`], so that
 /// the result types are serialized by one serializer only (with
 /// `serde_json::to_value` beside this one the .wasm grew by 11.4 KB gzip,
-/// with this one alone by 6.4 KB: measured, BENCHMARKS.md 2026-12-22);
+/// with this one alone by 6.4 KB: docs/benchmarks/2026-12-22.md, "Where
+/// round two stands: 2026-12-22");
 /// `null` for a value serde_json's value serializer refuses.
 pub fn to_value_lenient<T: Serialize + ?Sized>(value: &T) -> Value {
     value

@@ -2,13 +2,14 @@
 //!
 //! `slice::sort_by` is generic over the element type and the comparator, so
 //! every call site gets its own copy of std's driftsort: 5-8 KB of
-//! WebAssembly each, 56 KB raw for the crate's sorts (issue 15, BENCHMARKS.md
-//! ".wasm size"). None of them is on the hot path (the longest sorts a few
-//! thousand Monte Carlo speeds or deck nodes), so here the work is done once,
-//! on an index permutation through a `dyn` comparator: a bottom-up merge sort,
-//! O(n log n). It is stable, so for a comparator that is a total preorder
-//! (every caller's is: `f64::total_cmp`, then ties broken by name or index)
-//! the order is exactly the one `sort_by` gives.
+//! WebAssembly each, 56 KB raw for the crate's sorts
+//! (docs/benchmarks/2026-12-18.md, ".wasm size, round two"). None of them is
+//! on the hot path (the longest sorts a few thousand Monte Carlo speeds or
+//! deck nodes), so here the work is done once, on an index permutation
+//! through a `dyn` comparator: a bottom-up merge sort, O(n log n). It is
+//! stable, so for a comparator that is a total preorder (every caller's is:
+//! `f64::total_cmp`, then ties broken by name or index) the order is exactly
+//! the one `sort_by` gives.
 
 use std::cmp::Ordering;
 

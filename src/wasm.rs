@@ -13,8 +13,9 @@
 //!   the argument was `undefined`; scalars and options too, so that one rule
 //!   covers every parameter. Bytes rather than a JS string because
 //!   wasm-bindgen's glue copies a string into memory one character at a
-//!   time in a JS loop, while bytes are one `Uint8Array.set` (BENCHMARKS.md,
-//!   "round four"). Bytes that are not UTF-8 are an `invalid_input` at the
+//!   time in a JS loop, while bytes are one `Uint8Array.set`
+//!   (docs/benchmarks/2026-12-22.md, "wasm/native, round four: the case text
+//!   as bytes"). Bytes that are not UTF-8 are an `invalid_input` at the
 //!   argument's path (see [`utf8`]). The JS layer (`js/api.mjs`, `callExport`)
 //!   serialises objects strictly (refusing NaN, `undefined` in arrays,
 //!   Maps, ... with their path), passes a case, table or reduced-velocity
@@ -34,8 +35,9 @@
 //! `js-sys` is needed, and both were dropped: every value crosses as JSON
 //! text (the engine's `JSON.parse` reads a result faster than
 //! serde-wasm-bindgen built it value by value, ~35 ms of case (b)'s 0.86 MB
-//! result; BENCHMARKS.md, item 18), and the one JS function the binding
-//! calls, `console.error`, is declared by the `extern` block below.
+//! result; docs/benchmarks/2026-12-15.md, "Optimisations", item 18), and the
+//! one JS function the binding calls, `console.error`, is declared by the
+//! `extern` block below.
 
 use crate::api::text;
 use crate::error::{Error, ErrorCode};

@@ -8,8 +8,9 @@
 //! within 0.45 % in frequency of a vertical one near 110 m/s, where two roots
 //! nearly coincide. There a solve once took a step below the step test while
 //! the iteration had stopped contracting, and accepted a point 6e-8·|p| off
-//! its root (BENCHMARKS.md, "starting values that respect the table's
-//! knots"); a small step is now accepted only from a contracting iteration.
+//! its root (docs/benchmarks/2026-12-22.md, "One core: starting values that
+//! respect the table's knots"); a small step is now accepted only from a
+//! contracting iteration.
 
 #[path = "../benches/support/cases.rs"]
 mod cases;
@@ -23,7 +24,8 @@ use pkflutter::solver::sweep;
 /// relative to |p|: 1e-10 is the step test of a curve point
 /// (`PkfSolver::curve_tol`), a test on the step and not a bound on the
 /// error; the accepted roots of benchmarks (a)-(d) lie within 1.6e-10 of
-/// theirs (BENCHMARKS.md, "one evaluation for a smooth point"), so 1e-9
+/// theirs (docs/benchmarks/2026-12-18.md, "One core: one evaluation for a
+/// smooth point"), so 1e-9
 /// leaves a margin of six and fails by a factor of 60 on the point above.
 const WITHIN: f64 = 1e-9;
 

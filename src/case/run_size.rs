@@ -11,8 +11,9 @@ use crate::structure::model::Structure;
 /// solve, its share of the flutter refinement and Scanlan's criterion) for a
 /// structure of `m` modes and `portions` aerodynamic groups; fitted to
 /// release-build timings (within a factor of about 2). `pkf` refitted on
-/// 2026-12-15 to the native scaling series of BENCHMARKS.md (1.2-9.2 µs per
-/// point at 2-24 modes), 1.0-1.5× above it, about what wasm takes.
+/// 2026-12-15 to the native scaling series (1.2-9.2 µs per point at 2-24
+/// modes), 1.0-1.5× above it, about what wasm takes
+/// (docs/benchmarks/2026-12-15.md, "Optimisations", item 21).
 pub fn point_seconds(method: Method, m: usize, portions: usize) -> f64 {
     let (m, g) = (m as f64, portions as f64);
     let micro = match method {

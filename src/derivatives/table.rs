@@ -76,8 +76,8 @@ pub struct Table {
 /// Relative change of a column's slope, against its steepest slope, below
 /// which a knot is not a bend: the slopes of a column tabulated on one
 /// straight line differ only by the rounding of its values (the tables of
-/// benchmark (a) are such lines; BENCHMARKS.md, "starting values that
-/// respect the table's knots").
+/// benchmark (a) are such lines; docs/benchmarks/2026-12-22.md, "One core:
+/// starting values that respect the table's knots").
 const BEND: f64 = 1e-9;
 
 /// The interior knots x_i (0 < i < n − 1) where some column's slope changes

@@ -4,9 +4,9 @@
 //! Why not `str::parse::<f64>`: the .wasm already holds serde_json's exact
 //! decimal-to-binary conversion (feature `float_roundtrip`, for every case
 //! file); `str::parse` would add core's second one, with its 10 KB table of
-//! powers of five (issue 15, BENCHMARKS.md ".wasm size"). Both round
-//! correctly, so the value is the same bit for bit; the test below compares
-//! them on a few thousand strings.
+//! powers of five (docs/benchmarks/2026-12-18.md, ".wasm size, round two").
+//! Both round correctly, so the value is the same bit for bit; the test below
+//! compares them on a few thousand strings.
 //!
 //! Accepted, as `f64::from_str` accepts: an optional sign, digits with at most
 //! one decimal point (`1`, `1.`, `.5`, `1.5`), an optional exponent (`e`/`E`,

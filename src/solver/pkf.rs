@@ -33,11 +33,12 @@ pub struct PkfSolver {
     /// roots, included: a point that starts that close takes one
     /// evaluation). 1e-10: on benchmarks (a)-(d), every accepted root
     /// re-solved to 1e-15 lies within 1.6e-10·|p| of the root, for 0.8-11.8 %
-    /// fewer evaluations than tol = 1e-12 for every step (BENCHMARKS.md, "one
-    /// evaluation for a smooth point"). At 1e-12 the first step is rarely
-    /// small enough: the extrapolated starting value is itself 1e-12-1e-10
-    /// off on smooth curves (the cubic's truncation error and the roots' own
-    /// round-off), so F was evaluated once more only to confirm it.
+    /// fewer evaluations than tol = 1e-12 for every step
+    /// (docs/benchmarks/2026-12-18.md, "One core: one evaluation for a smooth
+    /// point"). At 1e-12 the first step is rarely small enough: the
+    /// extrapolated starting value is itself 1e-12-1e-10 off on smooth curves
+    /// (the cubic's truncation error and the roots' own round-off), so F was
+    /// evaluated once more only to confirm it.
     pub curve_tol: f64,
     pub max_iterations: usize,
     /// Determinant evaluations so far (benchmarks count them: `cargo bench
@@ -77,7 +78,8 @@ fn error_within(s2: f64, prev2: f64, tol2p2: f64) -> bool {
 /// [`error_within`]. On benchmark (b) (traced against the next step, which
 /// measures the true error of the accepted point), a factor of 1 accepted
 /// points up to 2e-10 from the root, 10 up to 1.4e-11, for 11 % and 8 % fewer
-/// determinant evaluations.
+/// determinant evaluations (docs/benchmarks/2026-12-18.md, "One core: fewer
+/// determinant evaluations").
 const ERROR_MARGIN: f64 = 10.0;
 
 impl PkfSolver {

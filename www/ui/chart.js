@@ -6,8 +6,8 @@
 // they mount: a case with two derivative sets mounts 36 derivative charts at
 // once, and drawing them in one animation frame held the main thread for one
 // task of 0.25-0.28 s, 0.45-0.8 s at load 2-4 (the 20 000-member case of
-// scripts/bench-page-large.mjs in headless chromium; BENCHMARKS.md, summary of
-// 2026-12-22 afternoon). Each frame draws charts until
+// scripts/bench-page-large.mjs in headless chromium; docs/benchmarks/2026-12-22.md,
+// "Where round two stands: 2026-12-22, afternoon"). Each frame draws charts until
 // FRAME_BUDGET_MS have passed (at least one), then leaves the rest to the
 // next frame, so the page answers input between them.
 

@@ -4,7 +4,8 @@
 //! `PrettyFormatter` writes `"\n"` and then the indentation `depth` times;
 //! in a result document every number of a curve sits six levels deep, so
 //! that was most of the text's writes (benchmark (b): 12.8 M instructions of
-//! serial work after the sweep, BENCHMARKS.md).
+//! serial work after the sweep; docs/benchmarks/2026-12-22.md, "Where round
+//! two stands: 2026-12-22").
 
 use serde::Serialize;
 use serde_json::ser::{Formatter, Serializer};

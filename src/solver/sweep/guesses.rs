@@ -61,15 +61,16 @@ fn guess_pair(
 /// How many converged points at consecutive speeds the next starting value
 /// is extrapolated from: a cubic through four. Determinant evaluations in
 /// benchmark (b) with 2, 3, 4, 5, 6 points: 20 871, 16 286, 13 736, 13 652,
-/// 14 508 (higher degrees amplify the roots' own round-off).
+/// 14 508 (higher degrees amplify the roots' own round-off;
+/// docs/benchmarks/2026-12-15.md, "Optimisations", item 14).
 const EXTRAPOLATION_POINTS: usize = 4;
 
 /// Up to how many points past a knot are extrapolated across it
 /// ([`q_across_knot`]); from the next on, the polynomial through the
 /// points past the knot alone. Determinant evaluations on benchmark (b)
 /// with 1, 2, 3: 11 448, 10 863, 10 834 (11 621 before); 2 is the one that
-/// raises none of (a)-(d) (BENCHMARKS.md, "starting values that respect the
-/// table's knots").
+/// raises none of (a)-(d) (docs/benchmarks/2026-12-22.md, "One core: starting
+/// values that respect the table's knots").
 const ACROSS_KNOT_POINTS: usize = 2;
 
 /// The points a starting value may look back on: the polynomial's, and

@@ -7,8 +7,9 @@
 //!
 //! Measured on the example bridge (100 elements, 12 modes): 6.6 ms native
 //! against 148 ms for the dense reduction of the whole problem, whose cost
-//! grows as n³ (BENCHMARKS.md); the eigenvalues agree to 2e-9
-//! (tests/suspension.rs, `subspace_matches_dense`).
+//! grows as n³ (docs/benchmarks/2026-12-15.md, "Suspension-bridge modes");
+//! the eigenvalues agree to 2e-9 (tests/suspension.rs,
+//! `subspace_matches_dense`).
 
 use super::eigen::{self, Failure, Pair};
 use super::line::Matrices;
