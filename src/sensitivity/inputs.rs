@@ -9,7 +9,7 @@
 //!   ends), every other row 0, times the factor from the case's cell to
 //!   `simiu-scanlan` in pkflutter's directions (the directions' sign, 2
 //!   for `namini1992`, the Polimi relation's sign and factor q(v));
-//! - a quasi-steady coefficient enters linearly (method-notes §6), so the
+//! - a quasi-steady coefficient enters linearly (docs/method.md §6), so the
 //!   set with that coefficient 1 and the others 0 is its partial; the
 //!   rotation lag m enters affinely: d(m = 1) − d(m = 0);
 //! - a mode's frequency fᵢ, damping ratio ζᵢ and generalized mass Mgᵢ enter

@@ -60,7 +60,7 @@ fn table_slope(t: &Table, k: f64) -> Values {
     Values(out)
 }
 
-/// Every quasi-steady derivative is a/K + b/K² (method-notes §6), so the
+/// Every quasi-steady derivative is a/K + b/K² (docs/method.md §6), so the
 /// values at K = 1 and K = 2 give a = 4d(2) − d(1), b = 2d(1) − 4d(2) and
 /// dd/dK = −a/K² − 2b/K³, without a second copy of the formulas.
 fn quasi_steady_slope(q: &QuasiSteady, k: f64) -> Values {
@@ -87,7 +87,7 @@ pub fn circulation_slope(k: f64) -> Complex64 {
 }
 
 /// The K-derivatives of the flat-plate formulas of
-/// [`crate::derivatives::theodorsen::derivatives`] (method-notes §6), with
+/// [`crate::derivatives::theodorsen::derivatives`] (docs/method.md §6), with
 /// F, G of C(K/2) and dF/dK = Re C′(K/2)/2, dG/dK = Im C′(K/2)/2.
 fn theodorsen_slope(big_k: f64) -> Values {
     let (f, g) = crate::derivatives::theodorsen::circulation(big_k / 2.0);
