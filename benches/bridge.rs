@@ -1,7 +1,8 @@
-//! Modes of a `suspension_bridge` (issue 13): `pkflutter::api::bridge_modes`
-//! on the example with 100 elements and 12 modes (4 per family), median CPU
-//! time of this thread over batches. `cargo bench --bench bridge`; the wasm
-//! figure is `node js/bench-bridge.mjs`. Not a test: it asserts nothing.
+//! Modes of a `suspension_bridge` (docs/method.md §9):
+//! `pkflutter::api::bridge_modes` on the example with 50, 100 and 200
+//! elements and 12 modes (4 per family), median wall time of 15 runs.
+//! `cargo bench --bench bridge`; the wasm figure is
+//! `node js/bench-bridge.mjs`. Not a test: it asserts nothing.
 
 use serde_json::{json, Value};
 use std::time::Instant;

@@ -7,8 +7,8 @@
 //! oracle on (a). Each whole run is `pkflutter::analysis::analyze_on(case, 1)` on the case
 //! JSON (parse, build, sweep, refine, Scanlan), as the wasm `analyze` does.
 //! The `sensitivity/` group runs `pkflutter::api::sensitivity` (the same
-//! analysis plus the exact derivatives of its flutter point, issue 12) on
-//! (a)-(d); the summary prints each over its case's `analyze`.
+//! analysis plus the exact derivatives of its flutter point) on (a)-(d); the
+//! summary prints each over its case's `analyze`.
 //!
 //! Extra modes (arguments after `--`):
 //! - `--write-cases`: only write target/bench-cases/*.json and exit;
@@ -151,7 +151,7 @@ fn benches(c: &mut Criterion<CpuTime>) {
     c.bench_function("b_modal_18/analyze", |bn| {
         bn.iter(|| analyze(black_box(&b)))
     });
-    // the flutter mechanism (issue 11) alone, at (b)'s flutter point: the
+    // the flutter mechanism alone, at (b)'s flutter point: the
     // part of "b_modal_18/analyze" that it adds
     let b_case = parsed(&b);
     let b_sys = b_case.system(&b_case.structure, None);
@@ -163,7 +163,7 @@ fn benches(c: &mut Criterion<CpuTime>) {
     c.bench_function("b_modal_18/mechanism", |bn| {
         bn.iter(|| pkflutter::mechanism::compute(black_box(&b_sys), &b_case.structure, bu, bk))
     });
-    // issue 12: Monte Carlo samples of (b) by the fast path, 20 per
+    // Monte Carlo samples of (b) by the fast path, 20 per
     // iteration (one chunk, as a worker computes it; the default CoVs);
     // per-sample cost = this / 20, target ≤ 0.5 × b_modal_18/analyze
     let mut b_unc = b.clone();
@@ -204,7 +204,7 @@ fn benches(c: &mut Criterion<CpuTime>) {
     c.bench_function("e_oracle_profile/lowest", |bn| {
         bn.iter(|| oracle_profile(black_box(&a_case)))
     });
-    // the sensitivity group (issue 12): `api::sensitivity` on (a)-(d), the
+    // the sensitivity group: `api::sensitivity` on (a)-(d), the
     // analysis and the exact derivatives of its flutter point; the summary
     // prints each over the case's "analyze"
     for (stem, v) in [
@@ -277,7 +277,7 @@ fn summary() {
         );
         out.insert("b_modal_18/mc_sample".into(), json!(per));
     }
-    println!("\nsensitivity / analysis (issue 12: at most 1.2):");
+    println!("\nsensitivity / analysis (target: at most 1.2):");
     for (sens, run) in SENSITIVITY_RATIOS {
         if let (Some(x), Some(y)) = (median_ms(sens), median_ms(run)) {
             println!("  {sens:<34} {:>10.3}", x / y);

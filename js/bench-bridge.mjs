@@ -1,9 +1,10 @@
-// WebAssembly benchmark of bridgeModes (issue 13): the package's
-// bridgeModes(case) in Node on examples/suspension-bridge-parameters.json
-// with 100 elements and 12 modes (4 per family), after `npm run build`.
-// Median and fastest of 30 runs after a warm-up, wall time (the machine may
-// be shared: the fastest run is the better estimate then). Not a test: it
-// asserts nothing. `node js/bench-bridge.mjs`; native: `cargo bench --bench bridge`.
+// WebAssembly benchmark of bridgeModes (BENCHMARKS.md, "Suspension-bridge
+// modes"): the package's bridgeModes(case) in Node on
+// examples/suspension-bridge-parameters.json with 100 elements and 12 modes
+// (4 per family), after `npm run build`. Median and fastest of 30 runs after
+// a warm-up, wall time (the machine may be shared: the fastest run is the
+// better estimate then). Not a test: it asserts nothing.
+// `node js/bench-bridge.mjs`; native: `cargo bench --bench bridge`.
 import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 

@@ -1,4 +1,4 @@
-// Monte Carlo timing in Node (issue 12): 1000 samples of
+// Monte Carlo timing in Node (BENCHMARKS.md, "Monte Carlo"): 1000 samples of
 // examples/flat-plate-section.json (default CoVs) through the built package
 // (pkg-node/): on this thread, then split over a pool of 1 and 2 workers
 // ("pkflutter/worker", worker_threads), each chunk one uncertaintySamples

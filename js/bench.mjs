@@ -212,7 +212,7 @@ for (const r of rows) {
   );
 }
 console.log(
-  `\n.wasm: ${bytes.length} bytes raw, ${gz} bytes gzip -9 (${(gz / 1024).toFixed(1)} KiB; target ≤ 200 KB, issue 15): ${gz <= 200_000 ? "met" : "not met"}`,
+  `\n.wasm: ${bytes.length} bytes raw, ${gz} bytes gzip -9 (${(gz / 1024).toFixed(1)} KiB; target ≤ 200 KB): ${gz <= 200_000 ? "met" : "not met"}`,
 );
 
 const out = {

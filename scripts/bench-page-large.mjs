@@ -1,16 +1,16 @@
-// A large case in the page (issue 15, "Large models"): the 20 000-member,
+// A large case in the page (BENCHMARKS.md, "Large model"): the 20 000-member,
 // 24-mode frame of tests/browser/large-case.mjs (the twin of
-// `cargo bench --bench flutter -- --large`, 17 MB of JSON) opened as a file
-// in headless chromium, each run in a fresh context. Measured in the page:
-// the time from the file's handler to the result shown, every chart drawn
-// (reading, checking, the analysis with sensitivities, all in workers), and the main thread's
-// long tasks (PerformanceObserver "longtask": every task over 50 ms) from
-// the file's arrival to the result: their count, the longest and their sum,
-// which is what the page spends frozen (the first example's flutter-mode
-// animation is paused first: its frames are not the case's). Median of 3
-// runs (RUNS=n to change). The clock starts at the file input's change
-// event, so a page served elsewhere (PKFLUTTER_PAGE_URL, e.g. an older www/
-// served with scripts/serve.mjs --root) is measured the same way.
+// `cargo bench --bench flutter -- --large`, 17 MB of JSON) opened as a file in
+// headless chromium, each run in a fresh context. Measured in the page: the time from
+// the file's handler to the result shown, every chart drawn (reading,
+// checking, the analysis with sensitivities, all in workers), and the main
+// thread's long tasks (PerformanceObserver "longtask": every task over 50 ms)
+// from the file's arrival to the result: their count, the longest and their
+// sum, which is what the page spends frozen (the first example's flutter-mode
+// animation is paused first: its frames are not the case's). Median of 3 runs
+// (RUNS=n to change). The clock starts at the file input's change event, so a
+// page served elsewhere (PKFLUTTER_PAGE_URL, e.g. an older www/ served with
+// scripts/serve.mjs --root) is measured the same way.
 //   npm run build && PKFLUTTER_SKIP_BUILD=1 node scripts/bench-page-large.mjs
 import os from "node:os";
 import { newPage, startPage } from "../tests/browser/harness.mjs";

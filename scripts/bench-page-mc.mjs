@@ -1,5 +1,5 @@
-// Monte Carlo timing in the page (issue 12, "Speed"): 1000 samples of
-// examples/flat-plate-section.json (default CoVs) run with the Uncertainty
+// Monte Carlo timing in the page (BENCHMARKS.md, "Monte Carlo"): 1000 samples
+// of examples/flat-plate-section.json (default CoVs) run with the Uncertainty
 // card's button in headless chromium, with the page's pool at 1 and at 2
 // workers (navigator.hardwareConcurrency set before the page starts). The
 // time is the card's own (mc-runner.js: from the click's handler to the

@@ -231,7 +231,8 @@ pub fn import_frame_text(text: Option<Vec<u8>>) -> Result<String, JsValue> {
     run(|| text::import_frame(utf8(&text, TEXT, "/text")?))
 }
 
-/// Samples start..start+count of a case's Monte Carlo run (issue 12).
+/// Samples start..start+count of a case's Monte Carlo run (docs/api.md,
+/// `uncertaintySamples`).
 #[wasm_bindgen(js_name = uncertaintySamplesText)]
 pub fn uncertainty_samples_text(
     case: Option<Vec<u8>>,

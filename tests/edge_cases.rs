@@ -553,12 +553,12 @@ fn theodorsen_over_the_widest_wind_range_is_finite() {
     assert!(a.main.flutter.is_some());
 }
 
-/// Issue 14, found by fuzzing: a positive but tiny `wind.u_min` (1e-308,
-/// subnormal) made K = Bω/U and the roots p = K(δ + i) overflow to infinity,
-/// and the run ended with `no_convergence ... non-finite number`. Speeds are
-/// now at least 0.001 (in `wind.unit`): below that the case is an
-/// `invalid_input` naming the field and the range, and at that bound, with
-/// the widest deck and the highest frequency accepted, the run is finite.
+/// Found by fuzzing: a positive but tiny `wind.u_min` (1e-308, subnormal)
+/// made K = Bω/U and the roots p = K(δ + i) overflow to infinity, and the run
+/// ended with `no_convergence ... non-finite number`. Speeds are now at least
+/// 0.001 (in `wind.unit`): below that the case is an `invalid_input` naming
+/// the field and the range, and at that bound, with the widest deck and the
+/// highest frequency accepted, the run is finite.
 #[test]
 fn tiny_wind_speeds_are_rejected_and_the_lowest_accepted_one_computes() {
     for f in [

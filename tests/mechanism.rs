@@ -1,5 +1,6 @@
-//! The flutter mechanism (issue 11): participation, energy per derivative
-//! term, dof shares and deck motion at the flutter point.
+//! The flutter mechanism (docs/results.md, "Why it flutters: the flutter
+//! mode"): participation, energy per derivative term, dof shares and deck
+//! motion at the flutter point.
 
 mod common;
 

@@ -1,8 +1,9 @@
-//! No two modules of the crate import each other (issue 14): neither two
-//! top-level modules (`case`, `structure`, `result`, …, and `lib.rs`) nor two
-//! files; and the top-level modules import each other in no loop at all. The layering in README.md ("Layout") and `src/lib.rs` is only a
-//! claim unless something checks it; this test reads `src/` as text, so it
-//! needs nothing but the standard library.
+//! No two modules of the crate import each other: neither two top-level
+//! modules (`case`, `structure`, `result`, …, and `lib.rs`) nor two files;
+//! and the top-level modules import each other in no loop at all. The
+//! layering in README.md ("Layout") and `src/lib.rs` is only a claim unless
+//! something checks it; this test reads `src/` as text, so it needs nothing
+//! but the standard library.
 //!
 //! What counts as an import of file A by file B: every path in B's code (not
 //! its comments or strings) that names something of the crate — `use`

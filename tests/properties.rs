@@ -815,9 +815,9 @@ fn same_flutter(a: &Analysis, b: &Analysis, tol: f64) -> Result<(), TestCaseErro
     Ok(())
 }
 
-/// The flutter mechanism (issue 11) agrees: participations matched by mode
-/// name (the eigenvector compared after scaling both on the same mode), the
-/// work of every (set, derivative) term, the dof shares.
+/// The flutter mechanism agrees: participations matched by mode name (the
+/// eigenvector compared after scaling both on the same mode), the work of
+/// every (set, derivative) term, the dof shares.
 fn same_mechanism(a: &Analysis, b: &Analysis, tol: f64) -> Result<(), TestCaseError> {
     use num_complex::Complex64;
     let (Some(fa), Some(fb)) = (&a.main.flutter, &b.main.flutter) else {

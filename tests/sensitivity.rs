@@ -1,5 +1,5 @@
-//! Sensitivities of the flutter speed (issue 12) against central finite
-//! differences of the program's own flutter speed.
+//! Sensitivities of the flutter speed (docs/results.md, `sensitivity`)
+//! against central finite differences of the program's own flutter speed.
 //!
 //! Every case of `examples/`, `tests/data/validation/` and
 //! `tests/data/sensitivity/` (the directories are listed, so a new case is

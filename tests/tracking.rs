@@ -1,11 +1,11 @@
-//! Issue 24, "never lose a mode": every mode starts at its own root, the
-//! one whose eigenvector is dominated by the mode (docs/method.md §4 step
-//! 8), and the pK-F curves are the eigen method's (§8), point by point, on
-//! the IABSE step 2a bridge (`tests/data/tracking/`, test data for mode
-//! tracking, not a validation), its variant with pairs 1 % apart, the
-//! suspension-bridge example at B = 31 m, every example, and 2 000
-//! generated cases with close modes; `modes_merged` still fires where two
-//! modes are truly indistinguishable.
+//! Never lose a mode: every mode starts at its own root, the one whose
+//! eigenvector is dominated by the mode (docs/method.md §4 step 8), and the
+//! pK-F curves are the eigen method's (§8), point by point, on the IABSE step
+//! 2a bridge (`tests/data/tracking/`, test data for mode tracking, not a
+//! validation), its variant with pairs 1 % apart, the suspension-bridge
+//! example at B = 31 m, every example, and 2 000 generated cases with close
+//! modes; `modes_merged` still fires where two modes are truly
+//! indistinguishable.
 
 mod common;
 use common::*;

@@ -1,6 +1,6 @@
-//! Uncertainty of the flutter speed (issue 12): the Monte Carlo run's
-//! fast path against the full analysis, reproducibility (seed, chunks),
-//! the summary against its definition, and the input checks.
+//! Uncertainty of the flutter speed (docs/case-format.md, "Uncertainty"): the
+//! Monte Carlo run's fast path against the full analysis, reproducibility
+//! (seed, chunks), the summary against its definition, and the input checks.
 //!
 //! Tolerances: the fast path and the analysis refine the same bracket to
 //! `flutter::SPEED_TOLERANCE` (1e-9 relative) each, from solvers whose

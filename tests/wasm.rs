@@ -545,13 +545,12 @@ fn same_bits(got: &Value, want: &Value, path: &str) -> Result<(), String> {
     }
 }
 
-/// Issue 12: the Monte Carlo samples of every case with an `uncertainty`
-/// block, computed here in three chunks through the raw exports and
-/// summarized, give the summary of this build's own `analyze` and the
-/// native result's `uncertainty.monte_carlo`, every number bit for bit: the
-/// random draws are the same bits on both targets (ChaCha20, pure-Rust
-/// `libm`), and so, on these cases, are the flutter speeds computed from
-/// them.
+/// The Monte Carlo samples of every case with an `uncertainty` block,
+/// computed here in three chunks through the raw exports and summarized, give
+/// the summary of this build's own `analyze` and the native result's
+/// `uncertainty.monte_carlo`, every number bit for bit: the random draws are
+/// the same bits on both targets (ChaCha20, pure-Rust `libm`), and so, on
+/// these cases, are the flutter speeds computed from them.
 #[wasm_bindgen_test]
 fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
     let mut checked = 0;

@@ -12,8 +12,8 @@
 //! - (d) `d-frame-2000`: space frame, 2000 members (a cambered deck spine of
 //!   2001 nodes), 12 modes, 400 speeds.
 //! - `p-peer-18-quasi-steady` (written only, for the command-line timing of
-//!   issue 15's peer comparison): 18 modes, 101 stations, quasi-steady
-//!   derivatives, 5-200 m/s by 0.5.
+//!   the comparison with FlutterBridge_FD): 18 modes, 101 stations,
+//!   quasi-steady derivatives, 5-200 m/s by 0.5.
 //!
 //! Interacting aerodynamics: every derivative set has all 18 derivatives
 //! (Theodorsen's H1-H4, A1-A4 plus illustrative sway and cross terms), and
@@ -246,12 +246,13 @@ pub fn headline() -> Vec<(&'static str, Value)> {
     ]
 }
 
-/// `p-peer-18-quasi-steady`: a case of the shape of issue 15's peer
-/// comparison (an 18-mode, 101-station bridge with quasi-steady derivatives,
-/// 5-200 m/s by 0.5: 391 speeds): [`modal`] with two quasi-steady sets (the
-/// static coefficients of examples/quasi-steady-box.json, the ends' 15 %
-/// larger) in place of the tables. Written by `--write-cases` for timing the
-/// command-line program; not a criterion case.
+/// `p-peer-18-quasi-steady`: a case of the shape of the FlutterBridge_FD
+/// comparison (BENCHMARKS.md; an 18-mode, 101-station bridge with
+/// quasi-steady derivatives, 5-200 m/s by 0.5: 391 speeds): [`modal`] with
+/// two quasi-steady sets (the static coefficients of
+/// examples/quasi-steady-box.json, the ends' 15 % larger) in place of the
+/// tables. Written by `--write-cases` for timing the command-line program;
+/// not a criterion case.
 pub fn peer_quasi_steady() -> Value {
     let qs = |k: f64| {
         json!({ "quasi_steady": {

@@ -1,8 +1,9 @@
-//! The Monte Carlo run split for a pool of workers (issue 12): each worker
-//! computes a chunk of samples ([`uncertainty_samples`]), the caller
-//! concatenates the chunks and summarizes them ([`uncertainty_summary`]).
-//! Sample i depends only on the case and i, so any split gives the summary
-//! that `analyze` puts in the result's `uncertainty.monte_carlo`, bit for bit.
+//! The Monte Carlo run split for a pool of workers (docs/api.md,
+//! `uncertaintySamples`, `uncertaintySummary`): each worker computes a chunk
+//! of samples ([`uncertainty_samples`]), the caller concatenates the chunks
+//! and summarizes them ([`uncertainty_summary`]). Sample i depends only on
+//! the case and i, so any split gives the summary that `analyze` puts in the
+//! result's `uncertainty.monte_carlo`, bit for bit.
 //!
 //! A sample is `{"outcome": "flutter", "velocity_m_s": U_f}`,
 //! `{"outcome": "no_flutter", "velocity_m_s": null}` (stable up to

@@ -17,12 +17,13 @@ pub const MAX_PORTIONS: usize = 256;
 /// analysed: main, each angle of incidence, each stage), in seconds on a
 /// reference machine (see [`super::run_size::estimated_run_seconds`]).
 pub const MAX_RUN_SECONDS: f64 = 60.0;
-/// Lowest wind speed accepted (`wind.u_min`, `design_speed`), in the
-/// case's `wind.unit`: 1 mm/s (0.001 km/h). No wind that matters to a
-/// bridge is slower, and it keeps the reduced frequency K = Bω/U of every
-/// accepted case (B ≤ 10⁴ m, f ≤ 1 000 Hz) below about 10¹¹; at speeds
-/// below about Bω/10³⁰⁸ (e.g. 1e-308) K and the roots p = K(δ + i)
-/// overflow to infinity (issue 14).
+/// Lowest wind speed accepted (`wind.u_min`, `design_speed`), in the case's
+/// `wind.unit`: 1 mm/s (0.001 km/h). No wind that matters to a bridge is
+/// slower, and it keeps the reduced frequency K = Bω/U of every accepted case
+/// (B ≤ 10⁴ m, f ≤ 1 000 Hz) below about 10¹¹; at speeds below about Bω/10³⁰⁸
+/// (e.g. 1e-308) K and the roots p = K(δ + i) overflow to infinity (found by
+/// fuzzing; tests/edge_cases.rs,
+/// `tiny_wind_speeds_are_rejected_and_the_lowest_accepted_one_computes`).
 pub const MIN_SPEED: f64 = 1e-3;
 /// Highest wind speed accepted (`wind.u_min`, `u_max`, `design_speed`),
 /// in the case's `wind.unit`.

@@ -80,7 +80,8 @@ pub struct Case {
     /// The computed modes when the main structure is a `suspension_bridge`
     /// (then `structure` is its equivalent modal model).
     pub structure_modes: Option<crate::structure::suspension::BridgeModes>,
-    /// The `uncertainty` block (issue 12), when the case has one.
+    /// The `uncertainty` block (docs/case-format.md, "Uncertainty"), when the
+    /// case has one.
     pub uncertainty: Option<UncertaintySpec>,
     /// The JSON the case was read from, kept only when it has an
     /// `uncertainty` block: the first-order estimate needs the

@@ -1,5 +1,5 @@
-//! The case's optional `uncertainty` block (issue 12): the coefficients of
-//! variation of the inputs and the Monte Carlo sample count and seed
+//! The case's optional `uncertainty` block: the coefficients of variation of
+//! the inputs and the Monte Carlo sample count and seed
 //! (`docs/case-format.md`, "Uncertainty"). What is perturbed and how is
 //! [`crate::uncertainty::perturbation`].
 

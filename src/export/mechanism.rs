@@ -1,6 +1,7 @@
-//! The flutter-mode CSV (issue 11): the mechanism of every flutter point of
-//! a result document (`flutter.participation`, `energy`, `dof_share`,
-//! `deck_motion`; docs/results.md), one row per value, in long form.
+//! The flutter-mode CSV (docs/results.md, "Flutter mode (`mechanismCsv`)"):
+//! the mechanism of every flutter point of a result document
+//! (`flutter.participation`, `energy`, `dof_share`, `deck_motion`;
+//! docs/results.md), one row per value, in long form.
 
 use super::csv::csv_field;
 use super::document::{elements, field, inconsistent, optional, At, Field};

@@ -1,5 +1,6 @@
 //! Why it flutters: the flutter mode, its composition, the energy each
-//! derivative term feeds into it, and the deck motion (issue 11).
+//! derivative term feeds into it, and the deck motion (docs/results.md, "Why
+//! it flutters: the flutter mode").
 //!
 //! Everything is evaluated once, at the flutter point (p = iK, δ = 0,
 //! Namini et al. 1992 eqs. 15-17), from the right null vector v of the

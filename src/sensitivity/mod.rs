@@ -1,7 +1,7 @@
-//! Sensitivities of the flutter speed (issue 12): exact derivatives of U_f
-//! and of the flutter frequency with respect to every input of a case, by
-//! implicit differentiation of the flutter determinant at the flutter point
-//! (Namini et al. 1992, eq. 15 with p = iK; [`point`]).
+//! Sensitivities of the flutter speed (docs/results.md, `sensitivity`): exact
+//! derivatives of U_f and of the flutter frequency with respect to every
+//! input of a case, by implicit differentiation of the flutter determinant at
+//! the flutter point (Namini et al. 1992, eq. 15 with p = iK; [`point`]).
 //!
 //! - [`point`]: the polished flutter point, the right and left null
 //!   vectors, g_U, g_K and the 2×2 solve;

@@ -1,4 +1,5 @@
-//! The sensitivity records of issue 12 (pinned field names).
+//! The sensitivity records of the result document (field names pinned by
+//! docs/results.md, `sensitivity`).
 use serde::Serialize;
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct InputSensitivity {

@@ -1,5 +1,6 @@
-//! The Monte Carlo fast path (issue 12): the flutter speed of a system from a
-//! sweep that stops at the first flutter crossing and keeps no curves.
+//! The Monte Carlo fast path (docs/case-format.md, "Uncertainty"): the
+//! flutter speed of a system from a sweep that stops at the first flutter
+//! crossing and keeps no curves.
 //!
 //! It calls the analysis's own building blocks: [`sweep::run`] (steps 3-15 of
 //! Namini et al. 1992) with the point solver wrapped in [`StopAtCrossing`],

@@ -1,7 +1,8 @@
 //! First-order second-moment (FOSM) estimate of the flutter speed's mean
-//! and standard deviation from the exact sensitivities (issue 12):
-//! U_f(θ(1 + ε)) ≈ U_f + Σ eᵢ·U_f·εᵢ with eᵢ the elasticity of input or
-//! curve i, so mean ≈ U_f and var ≈ Σ (eᵢ·U_f·σᵢ)², the εᵢ independent.
+//! and standard deviation from the exact sensitivities (docs/results.md,
+//! `uncertainty`): U_f(θ(1 + ε)) ≈ U_f + Σ eᵢ·U_f·εᵢ with eᵢ the elasticity
+//! of input or curve i, so mean ≈ U_f and var ≈ Σ (eᵢ·U_f·σᵢ)², the εᵢ
+//! independent.
 //!
 //! The inputs counted are those the Monte Carlo perturbation draws
 //! ([`super::perturbation`]), so that the two estimate the same thing:

@@ -1,10 +1,11 @@
-//! How sure is the flutter speed (issue 12, "Uncertainty"): the case's
-//! `uncertainty` block ([`crate::case::uncertainty`]) says how uncertain the
-//! inputs are; [`perturbation`] draws them ([`sampler`]: one counter-based
-//! stream per sample), [`monte_carlo`] computes each sample's flutter speed
-//! by the fast path ([`crate::solver::first_crossing`]), [`summary`] turns
-//! the samples into the result's `monte_carlo` object, and [`fosm`] gives
-//! the first-order estimate from the exact sensitivities.
+//! How sure is the flutter speed (docs/case-format.md, "Uncertainty";
+//! docs/results.md, `uncertainty`): the case's `uncertainty` block
+//! ([`crate::case::uncertainty`]) says how uncertain the inputs are;
+//! [`perturbation`] draws them ([`sampler`]: one counter-based stream per
+//! sample), [`monte_carlo`] computes each sample's flutter speed by the fast
+//! path ([`crate::solver::first_crossing`]), [`summary`] turns the samples
+//! into the result's `monte_carlo` object, and [`fosm`] gives the first-order
+//! estimate from the exact sensitivities.
 
 pub mod fosm;
 pub mod model;

@@ -1,6 +1,7 @@
-//! The perturbation model of issue 12: every uncertain input of the main
-//! structure multiplied by its own factor 1 + ε, ε normal with zero mean and
-//! the input's CoV, truncated at ±3σ ([`super::sampler`]).
+//! The Monte Carlo perturbation model (docs/case-format.md, "Uncertainty"):
+//! every uncertain input of the main structure multiplied by its own factor
+//! 1 + ε, ε normal with zero mean and the input's CoV, truncated at ±3σ
+//! ([`super::sampler`]).
 //!
 //! - A derivative **table**: each of its 18 curves (H1*…A6*, the whole
 //!   column) by its own factor; CoV `derivatives_cov`, or the curve's

@@ -1,4 +1,5 @@
-//! Random draws of one Monte Carlo sample (issue 12, "Reproducible").
+//! Random draws of one Monte Carlo sample, the same bits wherever it is
+//! computed (docs/case-format.md, "Uncertainty").
 //!
 //! Sample i draws from its own counter-based stream: ChaCha20 keyed by the
 //! case's `seed` (expanded to 32 bytes by `rand_core`'s documented PCG32

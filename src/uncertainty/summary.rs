@@ -1,5 +1,5 @@
-//! The Monte Carlo summary (issue 12, pinned fields) from a list of sample
-//! outcomes.
+//! The Monte Carlo summary (the fields pinned by docs/results.md,
+//! `uncertainty`) from a list of sample outcomes.
 //!
 //! - `mean_m_s`, `std_m_s` (sample standard deviation, n − 1) and the
 //!   histogram are over the samples that flutter in the wind range: the

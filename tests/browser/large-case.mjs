@@ -1,5 +1,5 @@
-// The large frame of issue 15 ("a frame of 20 000 members and 24 modes"),
-// generated here rather than committed: the JavaScript twin of
+// The large frame (20 000 members and 24 modes; BENCHMARKS.md, "Large
+// model"), generated here rather than committed: the JavaScript twin of
 // benches/support/cases.rs `frame(n_modes, n_members, n_speeds)`, which
 // `cargo bench --bench flutter -- --large` runs natively. A cambered deck
 // spine of `members` members over a 1000 m span (y = 8 sin(πx/L)), modes in

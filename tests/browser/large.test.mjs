@@ -1,6 +1,6 @@
-// Browser test of a large case in the page (issue 15: "a frame of 20 000
-// members and 24 modes ... loads in the page without freezing the main
-// thread"): the frame of tests/browser/large-case.mjs (the twin of
+// Browser test of a large case in the page (www/README.md, "Large cases": a
+// frame of 20 000 members and 24 modes loads in the page without freezing the
+// main thread): the frame of tests/browser/large-case.mjs (the twin of
 // `cargo bench --bench flutter -- --large`, generated here, 17 MB of JSON)
 // opened as a file. No timings: the analysis is held in flight by holding
 // the pool's message that starts it (an init script wraps

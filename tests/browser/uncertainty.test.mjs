@@ -1,5 +1,5 @@
 // Browser tests of the Uncertainty and Sensitivity cards (www/views/
-// uncertainty.js, views/tornado.js, www/mc-runner.js; issue 12): a Monte
+// uncertainty.js, views/tornado.js, www/mc-runner.js): a Monte
 // Carlo run of examples/flat-plate-section.json spread over the page's
 // workers shows its progress and gives, number for number, what the package
 // gives under Node for the same case and seed; Cancel stops it and leaves the

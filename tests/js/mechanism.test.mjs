@@ -1,6 +1,6 @@
-// The flutter mechanism through the package (issue 11): the result's
-// `flutter.participation`, `energy`, `dof_share`, `deck_motion`, and the
-// core's flutter-mode CSV (`mechanismCsv`).
+// The flutter mechanism through the package (docs/results.md, "Why it
+// flutters"): the result's `flutter.participation`, `energy`, `dof_share`,
+// `deck_motion`, and the core's flutter-mode CSV (`mechanismCsv`).
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { EXAMPLES, pk, readCase, throwsPk } from "./helpers.mjs";

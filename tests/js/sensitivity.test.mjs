@@ -1,7 +1,7 @@
-// sensitivity(case) through the package (issue 12): the result document
-// with `sensitivity` (exact dU_f and df_f per input, dU_f per derivative
-// curve), the same from a case object, its JSON text and a worker pool; null
-// with a warning when nothing flutters.
+// sensitivity(case) through the package (docs/results.md, `sensitivity`): the
+// result document with `sensitivity` (exact dU_f and df_f per input, dU_f per
+// derivative curve), the same from a case object, its JSON text and a worker
+// pool; null with a warning when nothing flutters.
 import assert from "node:assert/strict";
 import { after, test } from "node:test";
 import { createPool } from "pkflutter/worker";

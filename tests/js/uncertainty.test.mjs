@@ -1,6 +1,6 @@
-// uncertaintySamples / uncertaintySummary (issue 12): chunks computed on this
-// thread or in a pool of workers summarize to what analyze reports, bit for
-// bit; errors keep their code and path.
+// uncertaintySamples / uncertaintySummary (docs/api.md): chunks computed on
+// this thread or in a pool of workers summarize to what analyze reports, bit
+// for bit; errors keep their code and path.
 import assert from "node:assert/strict";
 import { after, test } from "node:test";
 import { createPool } from "pkflutter/worker";

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Make the mode-tracking test cases of tests/data/tracking/ (issue 24).
+"""Make the mode-tracking test cases of tests/data/tracking/ (tests/tracking.rs).
 
 Input: the IABSE TG3.1 step 2a model as encoded in the MIT-licensed test suite
 of wawi (K. A. Kvale, github.com/knutankv/wawi, tests/models/model_2a:
@@ -125,7 +125,7 @@ def main():
     model, csv_path, out = sys.argv[1:4]
     table = derivatives(csv_path)
     stations, ms = modes(model)
-    base = ("Test data for mode tracking (issue 24), not a validation: the IABSE TG3.1 step 2a "
+    base = ("Test data for mode tracking (docs/method.md §4 step 8), not a validation: the IABSE TG3.1 step 2a "
             "bridge (12 modes, the BB3 deck's Polimi derivatives converted to simiu-scanlan with "
             "heave down and sampled at 71 reduced velocities) as encoded in the wawi test suite, "
             "made by tests/data/tracking/make_iabse_2a.py.")
