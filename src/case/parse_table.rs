@@ -119,7 +119,7 @@ pub fn parse_table(
     let abscissa = match given.as_slice() {
         [] => {
             p.push(
-                ErrorCode::MissingField,
+                ErrorCode::InvalidInput,
                 join(path, "reduced_velocity"),
                 format!("table needs its abscissa: {ABSCISSAS_TEXT}"),
             );
