@@ -25,6 +25,8 @@ pub struct Workspace {
     /// Whether `re`, `im` hold the LU of the matrix last filled (its
     /// determinant taken with no zero pivot column): [`Self::null_vector`].
     factored: bool,
+    /// The real and imaginary parts of [`Self::null_vector`]'s vector.
+    scratch: Vec<f64>,
 }
 
 impl Workspace {
@@ -37,6 +39,7 @@ impl Workspace {
             coef: vec![0.0; 6 * stride],
             inv: Vec::with_capacity(m),
             factored: false,
+            scratch: Vec::new(),
         }
     }
 
@@ -48,7 +51,7 @@ impl Workspace {
         det
     }
 
-    /// A null vector of the m×m matrix whose determinant was taken last,
+    /// A null vector of the m×m matrix whose determinant was taken last, into `out`,
     /// from its LU left in place ([`determinant_split`]): P·A = L·U, so
     /// A x = 0 where U x = 0. At a root of eq. 15 one pivot u_kk of U is at
     /// round-off; x_k = 1, x_j = 0 below k and back substitution above give
@@ -59,17 +62,28 @@ impl Workspace {
     /// eigenvector of every pK-F root this way to follow its mode
     /// (`sweep/follow.rs`). `None` when no LU is held or a value is not
     /// finite.
-    pub fn null_vector(&self, m: usize) -> Option<(Vec<Complex64>, f64)> {
+    pub fn null_vector(&mut self, m: usize, out: &mut Vec<Complex64>) -> Option<f64> {
         if !self.factored || m == 0 {
             return None;
         }
         let n = self.stride;
         let (re, im) = (&self.re, &self.im);
         let pivot = |r: usize| re[r * n + r] * re[r * n + r] + im[r * n + r] * im[r * n + r];
-        let k = (0..m).min_by(|&a, &b| pivot(a).total_cmp(&pivot(b)))?;
+        // the smallest pivot (the first of equals) and the largest, at least 1
+        let (mut k, mut small, mut big) = (0, f64::INFINITY, 1.0f64);
+        for r in 0..m {
+            let v = pivot(r);
+            if v < small {
+                (k, small) = (r, v);
+            }
+            big = big.max(v);
+        }
+        let big = big.sqrt();
         // x past k (and x_j itself while it is computed) is zero, so each
         // row's sum may run over whole pairs of columns to the stride
-        let (mut xr, mut xi) = (vec![0.0; n], vec![0.0; n]);
+        self.scratch.clear();
+        self.scratch.resize(2 * n, 0.0);
+        let (xr, xi) = self.scratch.split_at_mut(n);
         xr[k] = 1.0;
         for j in (0..k).rev() {
             let from = (j + 1) & !1;
@@ -100,20 +114,21 @@ impl Workspace {
             xr[j] = -(sr * ur + si * ui) / den;
             xi[j] = -(si * ur - sr * ui) / den;
         }
-        xr.truncate(m);
-        let x: Vec<Complex64> = xr
-            .into_iter()
-            .zip(xi)
-            .map(|(a, b)| Complex64::new(a, b))
-            .collect();
+        out.clear();
+        out.extend(
+            xr[..m]
+                .iter()
+                .zip(&xi[..m])
+                .map(|(&a, &b)| Complex64::new(a, b)),
+        );
+        let x = &out[..];
         // ‖A x‖ = |u_kk|·‖L e_k‖ (the factors of L at most 1 in size), and
         // the terms of A are of the size of U's largest pivot, and at least
         // 1 (each row holds Kg_i/Kg_i on the diagonal): the relative
         // residual, at round-off for a root
-        let big = (0..m).map(pivot).fold(1.0, f64::max).sqrt();
         let norm = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
-        let residual = pivot(k).sqrt() / (big * norm);
-        (x.iter().all(|z| z.is_finite()) && residual.is_finite()).then_some((x, residual))
+        let residual = small.sqrt() / (big * norm);
+        (x.iter().all(|z| z.is_finite()) && residual.is_finite()).then_some(residual)
     }
 }
 

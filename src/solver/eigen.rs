@@ -392,8 +392,16 @@ impl EigenSolver {
 
 impl PointSolver for EigenSolver {
     /// The eigenvector of the eigenpair the last solve for `mode` converged to.
-    fn root_vector(&self, _sys: &FlutterSystem, mode: usize) -> Option<(Vec<Complex64>, f64)> {
-        self.vector(mode).map(|x| (x.to_vec(), 0.0))
+    fn root_vector(
+        &mut self,
+        _sys: &FlutterSystem,
+        mode: usize,
+        out: &mut Vec<Complex64>,
+    ) -> Option<f64> {
+        let x = self.vector(mode)?;
+        out.clear();
+        out.extend_from_slice(x);
+        Some(0.0)
     }
 
     /// Root p = K(δ + i) of eq. 15 for `mode` at speed `u`, starting from

@@ -66,12 +66,18 @@ pub trait PointSolver {
         self.solve(sys, u, mode, p1, p2)
     }
 
-    /// The eigenvector (modal coordinates, any scale) of the root that
-    /// the last [`Self::solve`] for `mode` gave, where the solver has it at
-    /// no cost (the pK-F solver from its last LU, the eigen solver from its
-    /// eigenpair); `None` (the default) otherwise. The sweep follows each
+    /// The eigenvector (modal coordinates, any scale) of the root that the
+    /// last [`Self::solve`] for `mode` gave, written into `out`, where the
+    /// solver has it at no cost (the pK-F solver from its last LU, the eigen
+    /// solver from its eigenpair), with an estimate of its relative
+    /// residual; `None` (the default) otherwise. The sweep follows each
     /// mode by it (`sweep/follow.rs`).
-    fn root_vector(&self, _sys: &FlutterSystem, _mode: usize) -> Option<(Vec<Complex64>, f64)> {
+    fn root_vector(
+        &mut self,
+        _sys: &FlutterSystem,
+        _mode: usize,
+        _out: &mut Vec<Complex64>,
+    ) -> Option<f64> {
         None
     }
     /// The sweep kept root `p` for `mode` at speed `u` (after the first

@@ -245,8 +245,13 @@ impl PointSolver for PkfSolver {
 
     /// From the LU of the last evaluation, within the step tolerance of the
     /// root ([`Workspace::null_vector`]).
-    fn root_vector(&self, sys: &FlutterSystem, _mode: usize) -> Option<(Vec<Complex64>, f64)> {
-        self.ws.null_vector(sys.m())
+    fn root_vector(
+        &mut self,
+        sys: &FlutterSystem,
+        _mode: usize,
+        out: &mut Vec<Complex64>,
+    ) -> Option<f64> {
+        self.ws.null_vector(sys.m(), out)
     }
 
     fn keep(&mut self, mode: usize, u: f64, p: Complex64) {

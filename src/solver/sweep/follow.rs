@@ -20,10 +20,6 @@ use num_complex::Complex64;
 /// modes that swap roots have eigenvectors each dominated by the other mode.
 const FOLLOWS: f64 = 0.9;
 
-/// An eigenvector in modal coordinates with the relative residual it
-/// leaves ([`PointSolver::root_vector`]).
-pub type RootVector = (Vec<Complex64>, f64);
-
 /// The solver's own residual estimate below which its vector is trusted
 /// without computing the exact one: the pK-F roots of every example and
 /// benchmark case estimate at most 1.4e-5 (most 1e-10 and less; the LU is
@@ -52,85 +48,104 @@ pub fn mac(sys: &FlutterSystem, a: &[Complex64], b: &[Complex64]) -> f64 {
     }
 }
 
-/// The outcome of one point of `mode` at speed `u`, checked against the
-/// mode's eigenvector at its last point (`c.vector`), with the eigenvector
-/// of the root kept (empty when there is none).
-///
-/// - At the mode's first point (no vector yet) the root is its own already
-///   (`identity::own_first_roots`); only its eigenvector is computed.
-/// - Otherwise `cheap`, the vector the solver had at no cost with its
-///   residual estimate ([`PointSolver::root_vector`], taken right after the
-///   solve), settles it when that estimate is at most [`SURE`] and its MAC
-///   with the last vector at least [`FOLLOWS`]: the root is kept bit for
-///   bit, as on nearly every point.
-/// - Else the exact null vector and its residual are computed
-///   ([`EigenSolver::vector_near`]). A root whose MAC is below [`FOLLOWS`],
-///   or a point that is no root (residual above `identity::ROOT`: an
-///   iteration that stopped where the determinant is not zero), is solved
-///   again from the root of eq. 15 whose eigenvector is most like the last
-///   one ([`followed_root`]); the new root is taken if it is a root with
-///   the larger MAC. A point that is no root and cannot be solved again is
-///   reported as not converged.
-///
-/// A failed point is left as it is.
-pub(super) fn follow(
-    eig: &mut Option<EigenSolver>,
-    sys: &FlutterSystem,
-    u: f64,
-    mode: usize,
-    solver: &mut dyn PointSolver,
-    c: &ModeCurve,
-    (result, cheap): (Result<Complex64, PointFailure>, Option<RootVector>),
-) -> (Result<Complex64, PointFailure>, Vec<Complex64>) {
-    let Ok(p) = result else {
-        return (result, c.vector.clone());
-    };
-    let m = sys.m();
-    let last = &c.vector;
-    if last.is_empty() {
-        let mut e = vec![Complex64::new(0.0, 0.0); m];
-        e[mode] = Complex64::new(1.0, 0.0);
-        let x = made(eig, m).vector_near(sys, u, p, &e, ROOT).ok();
-        return (result, x.map(|(x, _)| x).unwrap_or_default());
+/// What the sweep keeps to follow its modes, per thread: the eigen
+/// solver's buffers, made on first use (most sweeps never need them), and
+/// the spare vector that the solver's eigenvector of each new root is
+/// written into ([`PointSolver::root_vector`]) and swapped with the mode's
+/// last one when kept: no allocation per point.
+#[derive(Default)]
+pub(super) struct Follower {
+    eig: Option<EigenSolver>,
+    /// The solver's vector of the point being checked.
+    pub(super) spare: Vec<Complex64>,
+}
+
+impl Follower {
+    fn eig(&mut self, m: usize) -> &mut EigenSolver {
+        self.eig.get_or_insert_with(|| EigenSolver::new(m))
     }
-    if let Some((x, residual)) = cheap {
-        if residual <= SURE && mac(sys, last, &x) >= FOLLOWS {
-            return (result, x);
+
+    /// The outcome of one point of `mode` at speed `u`, checked against the
+    /// mode's eigenvector at its last point (`c.vector`, updated to the
+    /// eigenvector of the root kept).
+    ///
+    /// - At the mode's first point (no vector yet) the root is its own
+    ///   already (`identity::own_first_roots`); only its eigenvector is
+    ///   computed.
+    /// - Otherwise the solver's vector (in [`Self::spare`], with the
+    ///   residual estimate `cheap`; `None`: the solver has none) settles it
+    ///   when that estimate is at most [`SURE`] and its MAC with the last
+    ///   vector at least [`FOLLOWS`]: the root is kept bit for bit, as on
+    ///   nearly every point.
+    /// - Else the exact null vector and its residual are computed
+    ///   ([`EigenSolver::vector_near`]). A root whose MAC is below
+    ///   [`FOLLOWS`], or a point that is no root (residual above
+    ///   `identity::ROOT`: an iteration that stopped where the determinant
+    ///   is not zero), is solved again from the root of eq. 15 whose
+    ///   eigenvector is most like the last one ([`followed_root`]); the new
+    ///   root is taken if it is a root with the larger MAC. A point that is
+    ///   no root and cannot be solved again is reported as not converged.
+    ///
+    /// A failed point is left as it is.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn point(
+        &mut self,
+        sys: &FlutterSystem,
+        u: f64,
+        mode: usize,
+        solver: &mut dyn PointSolver,
+        c: &mut ModeCurve,
+        result: Result<Complex64, PointFailure>,
+        cheap: Option<f64>,
+    ) -> Result<Complex64, PointFailure> {
+        let Ok(p) = result else {
+            return result;
+        };
+        let m = sys.m();
+        if c.vector.is_empty() {
+            let mut e = vec![Complex64::new(0.0, 0.0); m];
+            e[mode] = Complex64::new(1.0, 0.0);
+            if let Ok((x, _)) = self.eig(m).vector_near(sys, u, p, &e, ROOT) {
+                c.vector = x;
+            }
+            return result;
         }
-    }
-    let Ok((x, residual)) = made(eig, m).vector_near(sys, u, p, last, ROOT) else {
-        return (result, last.clone());
-    };
-    let root = residual <= ROOT;
-    let kept = if root { mac(sys, last, &x) } else { 0.0 };
-    if kept >= FOLLOWS {
-        return (result, x);
-    }
-    let k =
-        c.p.last()
-            .map_or(p.im, |q| q.im * c.velocity.last().copied().unwrap_or(u) / u);
-    if let Some(r) = followed_root(made(eig, m), sys, u, last, k) {
-        let r = to_36_bits(r);
-        if let Ok(q) = solver.solve(sys, u, mode, r, r * (1.0 + 1e-7)) {
-            if let Ok((y, res)) = made(eig, m).vector_near(sys, u, q, last, ROOT) {
-                if res <= ROOT && mac(sys, last, &y) > kept {
-                    return (Ok(q), y);
+        if cheap.is_some_and(|r| r <= SURE) && mac(sys, &c.vector, &self.spare) >= FOLLOWS {
+            std::mem::swap(&mut c.vector, &mut self.spare);
+            return result;
+        }
+        let last = &c.vector;
+        let Ok((x, residual)) = self.eig(m).vector_near(sys, u, p, last, ROOT) else {
+            return result;
+        };
+        let root = residual <= ROOT;
+        let kept = if root { mac(sys, last, &x) } else { 0.0 };
+        if kept >= FOLLOWS {
+            c.vector = x;
+            return result;
+        }
+        let k =
+            c.p.last()
+                .map_or(p.im, |q| q.im * c.velocity.last().copied().unwrap_or(u) / u);
+        if let Some(r) = followed_root(self.eig(m), sys, u, &c.vector, k) {
+            let r = to_36_bits(r);
+            if let Ok(q) = solver.solve(sys, u, mode, r, r * (1.0 + 1e-7)) {
+                let near = self.eig(m).vector_near(sys, u, q, &c.vector, ROOT);
+                if let Ok((y, res)) = near {
+                    if res <= ROOT && mac(sys, &c.vector, &y) > kept {
+                        c.vector = y;
+                        return Ok(q);
+                    }
                 }
             }
         }
+        if root {
+            c.vector = x;
+            result
+        } else {
+            Err(PointFailure::NoConvergence { iterations: 0 })
+        }
     }
-    if root {
-        (result, x)
-    } else {
-        let failed = Err(PointFailure::NoConvergence { iterations: 0 });
-        (failed, last.clone())
-    }
-}
-
-/// The eigen solver's buffers, made on first use (most points never need
-/// them).
-fn made(eig: &mut Option<EigenSolver>, m: usize) -> &mut EigenSolver {
-    eig.get_or_insert_with(|| EigenSolver::new(m))
 }
 
 /// The root of eq. 15 at speed `u` whose eigenvector is most like `last`

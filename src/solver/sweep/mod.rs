@@ -109,9 +109,10 @@ pub fn run_threads_beside<T: Send>(
     }
     #[cfg(target_arch = "wasm32")]
     let _ = threads; // no threads in wasm32-unknown-unknown
-    let from = first_roots(sys, speeds, solver, &mut sweep);
+    let mut follower = follow::Follower::default();
+    let from = first_roots(sys, speeds, solver, &mut sweep, &mut follower);
     for k in from..speeds.len() {
-        step_all(sys, speeds, k, solver, &mut sweep);
+        step_all(sys, speeds, k, solver, &mut sweep, &mut follower);
     }
     (sweep, (0..tasks).map(task).collect())
 }

@@ -5,6 +5,7 @@
 
 use super::cpu_time::thread_cpu_ns;
 use super::curves::{Failure, ModeCurve, Sweep};
+use super::follow::Follower;
 use super::step::{first_roots, run_mode, step_all};
 use crate::aero::FlutterSystem;
 use crate::solver::PointSolver;
@@ -200,7 +201,8 @@ pub(super) fn on_threads<T: Send>(
             .map(|_| scope.spawn(move || queue.work(None)))
             .collect();
         let unwind = SetOnUnwind(queue);
-        let from = first_roots(sys, speeds, solver, sweep);
+        let mut follower = Follower::default();
+        let from = first_roots(sys, speeds, solver, sweep, &mut follower);
         if let Some((t0, log)) = &queue.report {
             let at = t0.elapsed().as_secs_f64() * 1e3;
             let line = format!("first speeds ({from}) done at {at:.2} ms");
@@ -219,7 +221,7 @@ pub(super) fn on_threads<T: Send>(
             None => {
                 queue.set_modes(from, Vec::new(), Vec::new());
                 for k in from..speeds.len() {
-                    step_all(sys, speeds, k, solver, sweep);
+                    step_all(sys, speeds, k, solver, sweep, &mut follower);
                 }
                 queue.work(None)
             }
