@@ -95,7 +95,7 @@ test("convertTable errors name the argument or the column", () => {
   throwsPk(() => pk.convertTable([t], "namini1992", "simiu-scanlan"), { code: "invalid_input", path: "" });
   throwsPk(() => pk.convertTable("{", "namini1992", "simiu-scanlan"), { code: "invalid_json", path: "" });
   throwsPk(() => pk.convertTable({ H1: [-1, -2] }, "namini1992", "simiu-scanlan"), {
-    code: "missing_field",
+    code: "invalid_input",
     path: "/reduced_velocity",
   });
   throwsPk(() => pk.convertTable({ ...t, H1: [-1] }, "namini1992", "simiu-scanlan"), {
