@@ -142,3 +142,60 @@ fn a_reader_that_stops_early_ends_the_output_quietly() {
         assert!(err.is_empty(), "{option:?}: {err}");
     }
 }
+
+/// `--threads` and PKFLUTTER_THREADS govern the `--sensitivity` run as they
+/// do the plain one (before, `--sensitivity` swept on every core whatever
+/// they said). Seen through `PKFLUTTER_THREAD_REPORT`, which makes each
+/// threaded sweep say on standard error how many threads it ran on: on one
+/// thread there is no threaded sweep and no report; on three, "sweep on 3
+/// threads" (the flat plate's 2 modes and Scanlan's criterion per mode are
+/// 4 pieces of work, so all three are used). The two cases together fail on
+/// any machine of two or more cores if the option is ignored. The output is
+/// the same bytes on 1, 2 and 3 threads.
+#[test]
+fn threads_govern_the_sensitivity_run() {
+    let file = common::root().join("examples/flat-plate-section.json");
+    let run = |args: &[&str], env: Option<&str>| {
+        let mut c = bin();
+        c.arg("--sensitivity")
+            .args(args)
+            .arg(&file)
+            .env("PKFLUTTER_THREAD_REPORT", "1")
+            .env_remove("PKFLUTTER_THREADS");
+        if let Some(v) = env {
+            c.env("PKFLUTTER_THREADS", v);
+        }
+        let out = c.output().unwrap();
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(out.status.success(), "{args:?} {env:?}: {err}");
+        let reports: Vec<String> = err
+            .lines()
+            .filter(|l| l.starts_with("pkflutter: sweep on "))
+            .map(String::from)
+            .collect();
+        (out.stdout, reports)
+    };
+    let (one, reports) = run(&["--threads", "1"], None);
+    assert!(reports.is_empty(), "--threads 1: {reports:?}");
+    let v: serde_json::Value = serde_json::from_slice(&one).unwrap();
+    assert!(v["sensitivity"]["inputs"].as_array().unwrap().len() > 5);
+    let (out, reports) = run(&[], Some("1"));
+    assert!(reports.is_empty(), "PKFLUTTER_THREADS=1: {reports:?}");
+    assert!(out == one, "PKFLUTTER_THREADS=1");
+    for (args, env) in [
+        (&["--threads", "3"][..], None),
+        (&["--threads=3"][..], Some("1")),
+        (&[][..], Some("3")),
+    ] {
+        let (out, reports) = run(args, env);
+        assert_eq!(
+            reports,
+            ["pkflutter: sweep on 3 threads"],
+            "{args:?} {env:?}"
+        );
+        assert!(out == one, "{args:?} {env:?}: not the one-thread output");
+    }
+    let (out, reports) = run(&["--threads", "2"], None);
+    assert_eq!(reports, ["pkflutter: sweep on 2 threads"]);
+    assert!(out == one, "--threads 2: not the one-thread output");
+}

@@ -2,7 +2,8 @@
 //! `PKFLUTTER_THREADS`): the result document is the same text, byte for
 //! byte, on 1, 2 and 3 threads, for every example and both methods (the
 //! eigen solver does not fork: its sweep runs on the calling thread while
-//! the other threads take Scanlan's criterion per mode). The work beside
+//! the other threads take Scanlan's criterion per mode), and so is the
+//! result with its sensitivities. The work beside
 //! the sweep (`sweep::run_threads_beside`) comes back complete and in order.
 
 mod common;
@@ -44,6 +45,36 @@ fn every_example_gives_the_same_text_on_one_two_and_three_threads() {
             }
         }
     }
+}
+
+/// The sensitivities (`analysis::sensitivity_of_case_on`) are the same
+/// text, byte for byte, on 1, 2 and 3 threads, for every example and both
+/// methods: only the analysis before them runs on several threads.
+#[test]
+fn every_example_gives_the_same_sensitivities_on_one_two_and_three_threads() {
+    let mut differentiated = 0;
+    for name in examples() {
+        let v = common::load(&format!("examples/{name}"));
+        for method in ["pkf", "eigen"] {
+            let case = common::case_with_method(&v, method);
+            let mut input = v.clone();
+            input["method"] = serde_json::json!(method);
+            let text = |threads| {
+                let (doc, s) = pkflutter::analysis::sensitivity_of_case_on(&case, &input, threads)
+                    .expect("analysis runs");
+                (serde_json::to_string_pretty(&doc).unwrap(), s.is_some())
+            };
+            let (one, some) = text(1);
+            differentiated += usize::from(some);
+            for threads in [2, 3] {
+                assert!(
+                    text(threads).0 == one,
+                    "{name} ({method}) differs on {threads} threads"
+                );
+            }
+        }
+    }
+    assert!(differentiated >= 10, "{differentiated}");
 }
 
 fn bin() -> Command {

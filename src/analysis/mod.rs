@@ -5,8 +5,9 @@
 //! This module is *the* route to an analysis: [`analyze`] (JSON in, result
 //! JSON out) and [`analyze_case`] (a parsed case in, the typed result out),
 //! each also on a chosen number of threads; [`sensitivity`] and
-//! [`sensitivity_of_case`] are the analysis with the sensitivities of its
-//! flutter point ([`crate::sensitivity::at_flutter`]). `pkflutter::analyze`,
+//! [`sensitivity_of_case`] (on a chosen number of threads:
+//! [`sensitivity_of_case_on`]) are the analysis with the sensitivities of
+//! its flutter point ([`crate::sensitivity::at_flutter`]). `pkflutter::analyze`,
 //! `pkflutter::analyze_case` and `pkflutter::api::analyze` are re-exports of
 //! these same functions; `api::text::analyze` is [`analyze`] on JSON text.
 //!
@@ -80,12 +81,24 @@ pub fn sensitivity(input: &Value) -> Result<Value, Error> {
 /// read from: which widths and masses are given there, rather than taken
 /// by default, decides what the deck width and the masses per length move,
 /// and the values are reported as written). Returns the result document
-/// (with `sensitivity`) and the sensitivities themselves.
+/// (with `sensitivity`) and the sensitivities themselves. Natively on every
+/// core, as [`sensitivity_of_case_on`].
 pub fn sensitivity_of_case(
     case: &Case,
     input: &Value,
 ) -> Result<(Value, Option<Sensitivity>), Error> {
-    let mut analysis = analyze_case(case)?;
+    sensitivity_of_case_on(case, input, available_threads())
+}
+
+/// [`sensitivity_of_case`] with the analysis on up to `threads` threads
+/// (the differentiation at the flutter point runs on the calling thread):
+/// the same result, bit for bit, for any number of threads.
+pub fn sensitivity_of_case_on(
+    case: &Case,
+    input: &Value,
+    threads: usize,
+) -> Result<(Value, Option<Sensitivity>), Error> {
+    let mut analysis = analyze_case_on(case, threads)?;
     let outcome = match &analysis.main.flutter {
         None => Err(warnings::NO_FLUTTER_TO_DIFFERENTIATE.to_string()),
         Some(f) => at_flutter(case, input, f.velocity_m_s, f.reduced_frequency),

@@ -3,7 +3,8 @@
 //! the summary per structure and mode, `--mechanism-csv` the flutter
 //! mechanism (all three: `src/export`); `--sensitivity` adds to the result
 //! JSON the derivatives of the flutter speed with respect to every input
-//! (`src/sensitivity`).
+//! (`src/sensitivity`); `--threads` (or PKFLUTTER_THREADS) sets the threads
+//! of the analysis in every mode but `--modes`.
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
@@ -150,7 +151,7 @@ fn main() -> ExitCode {
     if output == Output::Sensitivity {
         // the text was read as a case, so it is JSON
         let input: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
-        return match pkflutter::analysis::sensitivity_of_case(&case, &input) {
+        return match pkflutter::analysis::sensitivity_of_case_on(&case, &input, threads) {
             Ok((doc, _)) => print_json(&doc),
             Err(e) => {
                 eprintln!("pkflutter: {e}");
