@@ -531,26 +531,82 @@ fn flutter_beyond_the_table_is_flagged_as_extrapolated() {
     }
 }
 
+/// The flutter point of `v`, analysed with its wind range replaced by
+/// `wind`, is the exact oracle's over that range (the λ = 1/U eigenproblem
+/// swept in K: no wind-speed steps, tests/validation.rs) to 1e-8 relative,
+/// in speed and frequency, and of the kind and mode given, for both
+/// methods; every number of the result is finite ([`analyse`]) and the
+/// curves span the whole range. The result, for more checks.
+fn flutter_as_the_oracle_over(v: &Value, wind: Value, kind: &str, mode: &str) -> Vec<Analysis> {
+    let mut v = v.clone();
+    v["wind"] = wind;
+    let (u_min, u_max) = (
+        v["wind"]["u_min"].as_f64().unwrap(),
+        v["wind"]["u_max"].as_f64().unwrap(),
+    );
+    both_methods(&v)
+        .into_iter()
+        .map(|(method, v)| {
+            let exact = oracle::lowest(&system(&parse_case(&v).unwrap()), u_min, u_max)
+                .unwrap_or_else(|| panic!("{method}: the oracle finds no flutter"));
+            let a = analyse(&v);
+            let f = a
+                .main
+                .flutter
+                .as_ref()
+                .unwrap_or_else(|| panic!("{method}: no flutter"));
+            assert!(
+                rel_err(f.velocity_m_s, exact.velocity) < 1e-8,
+                "{method}: U = {} vs the oracle's {}",
+                f.velocity_m_s,
+                exact.velocity
+            );
+            assert!(
+                rel_err(f.frequency_hz, exact.frequency_hz) < 1e-8,
+                "{method}: f = {} vs the oracle's {}",
+                f.frequency_hz,
+                exact.frequency_hz
+            );
+            assert_eq!((f.kind, f.mode.as_str()), (kind, mode), "{method}");
+            for m in &a.main.modes {
+                let u = &m.curve.velocity_m_s;
+                assert!(
+                    u.first() == Some(&u_min) && u.last() == Some(&u_max),
+                    "{method} {}: {:?} to {:?}",
+                    m.name,
+                    u.first(),
+                    u.last()
+                );
+            }
+            a
+        })
+        .collect()
+}
+
 #[test]
 fn very_small_and_very_large_reduced_velocities_give_finite_numbers() {
     // U/(NB) from about 3e-4 (u_min = 0.01 m/s) to well beyond the table's 6
-    let mut v = load("tests/data/validation/single-torsion.json");
-    v["wind"] = json!({"u_min": 0.01, "u_max": 3000, "u_step": 1});
-    for (method, v) in both_methods(&v) {
-        let a = analyse(&v);
+    let v = load("tests/data/validation/single-torsion.json");
+    let wind = json!({"u_min": 0.01, "u_max": 3000, "u_step": 1});
+    for a in flutter_as_the_oracle_over(&v, wind, "damping-driven", "torsion") {
         let w = warnings(&a, "curve_extrapolated");
-        assert_eq!(w.len(), 1, "{method}: {:?}", codes(&a));
+        assert_eq!(w.len(), 1, "{:?}", codes(&a));
         assert!(w[0].message.contains("0.01"), "{}", w[0].message);
-        assert!(a.main.flutter.is_some(), "{method}");
     }
 }
 
 #[test]
 fn theodorsen_over_the_widest_wind_range_is_finite() {
-    let mut v = flat_plate();
-    v["wind"] = json!({"u_min": 0.001, "u_max": 100000, "u_step": 10});
-    let a = analyse(&v);
-    assert!(a.main.flutter.is_some());
+    let wind = json!({"u_min": 0.001, "u_max": 100000, "u_step": 10});
+    for a in flutter_as_the_oracle_over(&flat_plate(), wind, "stiffness-driven", "torsion") {
+        // the example's own range (1 to 80 m/s by 0.5) finds the same point
+        let f = a.main.flutter.unwrap();
+        assert!(
+            rel_err(f.velocity_m_s, 76.687523) < 1e-6,
+            "{}",
+            f.velocity_m_s
+        );
+    }
 }
 
 /// Issue 14, found by fuzzing: a positive but tiny `wind.u_min` (1e-308,
