@@ -6,6 +6,7 @@
 
 mod common;
 use common::*;
+use serde_json::Value;
 
 fn flutter_km_h(rel: &str) -> f64 {
     run(&case(rel))
@@ -19,6 +20,27 @@ fn close(rel: &str, got: f64, want: f64) {
     assert!(rel_err(got, want) < 1e-6, "{rel}: {got} vs {want}");
 }
 
+/// The JSON pointer of the first node where `a` and `b` differ (in value,
+/// type, keys or length), None when they are equal.
+fn first_difference(a: &Value, b: &Value, at: String) -> Option<String> {
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            if x.keys().ne(y.keys()) {
+                return Some(at);
+            }
+            x.iter()
+                .zip(y.values())
+                .find_map(|((k, u), v)| first_difference(u, v, format!("{at}/{k}")))
+        }
+        (Value::Array(x), Value::Array(y)) if x.len() == y.len() => x
+            .iter()
+            .zip(y)
+            .enumerate()
+            .find_map(|(i, (u, v))| first_difference(u, v, format!("{at}/{i}"))),
+        _ => (a != b).then_some(at),
+    }
+}
+
 #[test]
 fn every_example_runs_without_error() {
     let dir = root().join("examples");
@@ -28,10 +50,17 @@ fn every_example_runs_without_error() {
         if p.extension().is_some_and(|x| x == "json") {
             let rel = format!("examples/{}", p.file_name().unwrap().to_string_lossy());
             let a = run(&case(&rel));
-            // the checked document is serde_json's own, node for node
+            // the checked document (finite_value, the crate's own
+            // serializer, which to_json shares) is serde_json's, node for
+            // node: serde_json::to_value is the independent reference
+            let own = serde_json::to_value(&a).unwrap();
             let checked = pkflutter::finite_value::to_finite_value(&a)
                 .unwrap_or_else(|e| panic!("{rel}: {e}"));
-            assert_eq!(checked, a.to_json(), "{rel}");
+            for (what, doc) in [("to_finite_value", checked), ("to_json", a.to_json())] {
+                if let Some(at) = first_difference(&doc, &own, String::new()) {
+                    panic!("{rel}: {what} differs from serde_json::to_value at {at:?}");
+                }
+            }
             n += 1;
         }
     }
