@@ -75,31 +75,194 @@ fn corrupted_shape_text_and_frame_files() {
     assert!(text::parse_shapes(Some(&serde_json::to_string(shapes).unwrap()), None).is_ok());
 }
 
+/// The columns of the data rows of table text `text` (src/io/table_text.rs,
+/// "Format"), read with the delimiter and decimal separator the reader
+/// reported: lines split at `\n`, `\r\n` or `\r`; blank lines, lines of
+/// delimiters only and comment lines (`#`, `//`, `%`) skipped; the first
+/// line left is the header, the others are rows; cells split at the
+/// delimiter (runs of spaces for `' '`), outside double quotes, trimmed and
+/// unquoted, empty cells at the end of the header and past its columns in
+/// a row dropped; a Unicode minus read as `-`, a decimal comma as a point.
+/// Written from the format's description, not from the reader, for texts
+/// the reader accepted.
+fn columns_as_written(text: &str, delimiter: char, decimal_comma: bool) -> Vec<Vec<f64>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let split = |line: &str| -> Vec<String> {
+        if delimiter == ' ' {
+            return line.split_whitespace().map(String::from).collect();
+        }
+        let (mut cells, mut cell, mut quoted) = (Vec::new(), String::new(), false);
+        let mut chars = line.chars().peekable();
+        while let Some(c) = chars.next() {
+            match c {
+                '"' if quoted && chars.peek() == Some(&'"') => {
+                    chars.next();
+                    cell.push('"');
+                }
+                '"' => quoted = !quoted,
+                c if c == delimiter && !quoted => cells.push(std::mem::take(&mut cell)),
+                c => cell.push(c),
+            }
+        }
+        cells.push(cell);
+        cells.iter().map(|c| c.trim().to_string()).collect()
+    };
+    let mut lines = text
+        .split("\r\n")
+        .flat_map(|l| l.split(['\r', '\n']))
+        .filter(|l| {
+            let t = l.trim();
+            !(t.starts_with('#') || t.starts_with("//") || t.starts_with('%'))
+                && split(l).iter().any(|c| !c.is_empty())
+        });
+    let mut header = split(lines.next().expect("a header"));
+    while header.last().is_some_and(String::is_empty) {
+        header.pop();
+    }
+    let mut columns = vec![Vec::new(); header.len()];
+    for line in lines {
+        let cells = split(line);
+        assert!(
+            cells.len() >= header.len() && cells[header.len()..].iter().all(String::is_empty),
+            "{line:?} of {text:?}: not as many cells as the header {header:?}"
+        );
+        for (column, cell) in columns.iter_mut().zip(&cells) {
+            let mut number = cell.replace('\u{2212}', "-");
+            if decimal_comma {
+                number = number.replace(',', ".");
+            }
+            let x: f64 = number
+                .parse()
+                .unwrap_or_else(|e| panic!("{cell:?} in {text:?}: {e}"));
+            column.push(x);
+        }
+    }
+    columns
+}
+
+/// The five [`TABLES`] as they are, under every option: read as written (the abscissa's key, every
+/// column under its name in the form asked for, the delimiter, the decimal
+/// separator), or refused where the option contradicts the text (a decimal
+/// comma asked of a text with decimal points or comma-separated columns, a
+/// decimal point of one with decimal commas).
+#[test]
+fn table_text_as_labs_send_it_reads_as_written() {
+    let tables = [
+        (
+            TABLES[0],
+            json!({"reduced_frequency": [1.2, 0.6, 0.2], "H1": [-0.5, -1.6, -2.9],
+                   "H4": [0.1, 0.2, 0.4], "A2": [-0.1, -0.2, -0.3]}),
+            "\t",
+            false,
+        ),
+        (
+            TABLES[1],
+            json!({"reduced_velocity_omega": [0.5, 1.5, 3.0], "H1": [-0.1, -0.3, -0.9],
+                   "A2": [0.01, 0.02, 0.05]}),
+            ";",
+            true,
+        ),
+        (
+            TABLES[2],
+            json!({"reduced_velocity_omega": [8.0, 4.0, 2.0], "H1": [1.0, 4.0, 7.0],
+                   "A2": [2.0, 5.0, 8.0], "P1": [3.0, 6.0, 9.0]}),
+            ",",
+            false,
+        ),
+        (
+            TABLES[3],
+            json!({"reduced_velocity": [2.0, 4.0], "H1": [-1.0, -2.0], "A1": [0.1, 0.2]}),
+            " ",
+            false,
+        ),
+        (
+            TABLES[4],
+            json!({"reduced_velocity_omega": [12.0, 6.0], "A3": [1.0, 0.5]}),
+            "\t",
+            false,
+        ),
+    ];
+    for (text, table, delimiter, comma) in tables {
+        let arg = serde_json::to_string(text).unwrap();
+        for options in TABLE_OPTIONS {
+            let o: Value = options.map_or(json!({}), |o| serde_json::from_str(o).unwrap());
+            let r = text::parse_table(Some(&arg), options);
+            if o["decimalComma"]
+                .as_bool()
+                .is_some_and(|asked| asked != comma)
+            {
+                let e = r.expect_err(&format!("{text:?} {options:?}"));
+                assert!(
+                    e.problems
+                        .iter()
+                        .all(|p| p.code.as_str() == "invalid_table"),
+                    "{text:?} {options:?}: {e}"
+                );
+                continue;
+            }
+            let v: Value =
+                serde_json::from_str(&r.unwrap_or_else(|e| panic!("{text:?}: {e}"))).unwrap();
+            // the polimi form names its derivatives in lower case
+            let polimi = o["form"] == "polimi";
+            let want: serde_json::Map<String, Value> = table
+                .as_object()
+                .unwrap()
+                .iter()
+                .map(|(k, x)| {
+                    let name = if polimi && k.len() == 2 {
+                        k.to_lowercase()
+                    } else {
+                        k.clone()
+                    };
+                    (name, x.clone())
+                })
+                .collect();
+            let abscissa = table
+                .as_object()
+                .unwrap()
+                .keys()
+                .find(|k| k.len() > 2)
+                .unwrap();
+            assert_eq!(v["table"], Value::Object(want), "{text:?} {options:?}");
+            assert_eq!(v["abscissa"], json!(abscissa), "{text:?} {options:?}");
+            assert_eq!(v["delimiter"], json!(delimiter), "{text:?} {options:?}");
+            assert_eq!(v["decimalComma"], json!(comma), "{text:?} {options:?}");
+        }
+    }
+}
+
 /// Derivative tables as labs send them (every abscissa header, rows rising
-/// or falling, the polimi names), corrupted: a table or a structured error
-/// naming a row and column; a table read has one positive, strictly
+/// or falling, the polimi names).
+const TABLES: [&str; 5] = [
+    "K\tH1*\tH4*\tA2*\n1.2\t-0.5\t0.1\t-0.1\n0.6\t-1.6\t0.2\t-0.2\n0.2\t\u{2212}2.9\t0.4\t-0.3\n",
+    "U/(\u{3c9}B);H1;A2\n0,5;-0,1;0,01\n1,5;-0,3;0,02\n3;-0,9;0,05\n",
+    "1/K,h1*,a2*,p1*\n8,1,2,3\n4,4,5,6\n2,7,8,9\n",
+    "U/(fB) H1 A1\n2 -1 0.1\n4 -2 0.2\n",
+    "U/(wB)\tA3\n12\t1\n6\t0.5\n",
+];
+
+/// The options of [`text::parse_table`] the tables are read with.
+const TABLE_OPTIONS: [Option<&str>; 5] = [
+    None,
+    Some("{\"form\": \"polimi\"}"),
+    Some("{\"form\": \"namini1992\", \"decimalComma\": true}"),
+    Some("{\"form\": \"scanlan\", \"decimalComma\": false}"),
+    Some("{\"form\": null}"),
+];
+
+/// [`TABLES`] corrupted: a table or a structured error naming a row and
+/// column; a table read holds the numbers of the text's data rows, column
+/// for column ([`columns_as_written`]), and has one positive, strictly
 /// monotonic abscissa column under its key and columns as long.
 #[test]
 fn corrupted_table_text_of_every_abscissa() {
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
-    let tables = [
-        "K\tH1*\tH4*\tA2*\n1.2\t-0.5\t0.1\t-0.1\n0.6\t-1.6\t0.2\t-0.2\n0.2\t\u{2212}2.9\t0.4\t-0.3\n",
-        "U/(\u{3c9}B);H1;A2\n0,5;-0,1;0,01\n1,5;-0,3;0,02\n3;-0,9;0,05\n",
-        "1/K,h1*,a2*,p1*\n8,1,2,3\n4,4,5,6\n2,7,8,9\n",
-        "U/(fB) H1 A1\n2 -1 0.1\n4 -2 0.2\n",
-        "U/(wB)\tA3\n12\t1\n6\t0.5\n",
-    ];
+    let tables = TABLES;
     let junk = [
         "\t", "\n", ";", ",", ".", "-", "+", "\u{2212}", "e", "#", "\"", "/", "(", ")", "1", "0",
         "\r", " ", "K", "k", "\u{3c9}", "h", "H", "*",
     ];
-    let options = [
-        None,
-        Some("{\"form\": \"polimi\"}"),
-        Some("{\"form\": \"namini1992\", \"decimalComma\": true}"),
-        Some("{\"form\": \"scanlan\", \"decimalComma\": false}"),
-        Some("{\"form\": null}"),
-    ];
+    let options = TABLE_OPTIONS;
     let mut read = 0;
     for i in 0..3000 {
         let base = tables[i % tables.len()];
@@ -113,6 +276,17 @@ fn corrupted_table_text_of_every_abscissa() {
                 let v: Value = serde_json::from_str(out).unwrap();
                 let key = v["abscissa"].as_str().unwrap();
                 let t = v["table"].as_object().unwrap();
+                // the table holds the text's numbers, column for column
+                let delimiter = v["delimiter"].as_str().unwrap().chars().next().unwrap();
+                let comma = v["decimalComma"].as_bool().unwrap();
+                let mut got: Vec<Vec<f64>> = t
+                    .values()
+                    .map(|c| serde_json::from_value(c.clone()).unwrap())
+                    .collect();
+                let mut want = columns_as_written(&s, delimiter, comma);
+                got.sort_by(|a, b| a.partial_cmp(b).unwrap());
+                want.sort_by(|a, b| a.partial_cmp(b).unwrap());
+                assert_eq!(got, want, "{s:?}");
                 let x: Vec<f64> = serde_json::from_value(t[key].clone()).unwrap();
                 assert!(x.len() >= 2, "{s:?}");
                 let rising = x[1] > x[0];
