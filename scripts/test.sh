@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Every test of pkflutter, in the order a failure is cheapest to find:
-# format, lints (Rust and JS), native Rust tests, the wasm package (typecheck, JS tests,
-# wasm-bindgen tests under Node, packaging test), then the browser tests. Set-up first, so it works on a fresh machine.
+# format, lints (Rust and JS), native Rust tests (the quick ones in debug, then
+# all in release), the wasm package (typecheck, JS tests, wasm-bindgen tests
+# under Node, packaging test), then the browser tests. Set-up first, so it
+# works on a fresh machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -15,6 +17,20 @@ npm run -s lint
 npm run -s format:check
 step "cargo clippy -D warnings"
 cargo clippy --all-targets -- -D warnings
+step "Rust tests in debug (debug_assert and overflow checks on): the library's own and the integration tests that take seconds"
+# Release builds compile debug_assert and overflow checks out, so this is the
+# only run of them. The tests that take minutes in debug are left to the
+# release run below (every test in debug: about 19 min of running on two
+# cores). Measured: 7 min from an empty target/ with the two cores shared
+# (3 min building, 4 min of tests), 2.5 min of tests with them idle.
+cargo test --lib --test accepted_roots --test cli --test conventions \
+  --test derivative_curves --test edge_cases --test examples --test iabse \
+  --test invalid --test mechanism --test onsets --test physics --test schema \
+  --test sensitivity --test solver_steps --test suspension --test text_robustness \
+  --test tracking --test uncertainty --test validation -- \
+  --skip every_input_derivative_matches --skip table_curve_derivatives_match \
+  --skip fast_path_agrees --skip monte_carlo_agrees --skip generated_close_modes \
+  --skip step_2a_keeps_every_mode --skip step_2a_with_pairs
 step "Rust tests (native)"
 cargo test --release
 step "JS package: build, typecheck, JS, wasm-bindgen (Node), packaging tests"
