@@ -8,8 +8,6 @@
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
-mod pretty;
-
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
@@ -177,12 +175,11 @@ fn main() -> ExitCode {
     }
 }
 
-/// `doc` as pretty JSON ([`pretty`]) and a newline on standard output.
-/// Formatted into memory first: the formatter's many small writes are
-/// cheaper into a `Vec` than through `dyn Write` (+3 M instructions on
-/// benchmark (b), measured).
+/// `doc` as pretty JSON and a newline on standard output. Formatted into
+/// memory first: the formatter's many small writes are cheaper into a `Vec`
+/// than through `dyn Write` (+3 M instructions on benchmark (b), measured).
 fn print_json(doc: &serde_json::Value) -> ExitCode {
-    let text = pretty::to_vec_pretty(doc).expect("a Value serializes");
+    let text = serde_json::to_vec_pretty(doc).expect("a Value serializes");
     print_text(|w| {
         w.write_all(&text)?;
         w.write_all(b"\n")
