@@ -199,3 +199,56 @@ fn threads_govern_the_sensitivity_run() {
     assert_eq!(reports, ["pkflutter: sweep on 2 threads"]);
     assert!(out == one, "--threads 2: not the one-thread output");
 }
+
+/// The command line as the usage gives it (parsed by lexopt): help on
+/// standard output with status 0, the usage alone without a case, and a
+/// bad argument named, then the usage, with status 2; `--` ends the
+/// options.
+#[test]
+fn arguments_are_read_as_the_usage_says() {
+    let file = common::root().join("examples/flat-plate-section.json");
+    let run = |args: &[&str]| {
+        let out = bin()
+            .args(args)
+            .env_remove("PKFLUTTER_THREADS")
+            .output()
+            .unwrap();
+        let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
+        (out.status.code(), text(out.stdout), text(out.stderr))
+    };
+    let (code, usage, err) = run(&["--help"]);
+    assert_eq!((code, err.as_str()), (Some(0), ""));
+    assert!(
+        usage.starts_with("usage: pkflutter [--csv | --summary-csv"),
+        "{usage}"
+    );
+    assert_eq!(run(&["-h"]), (Some(0), usage.clone(), String::new()));
+    assert_eq!(run(&[]), (Some(2), String::new(), usage.clone()));
+    let (code, version, _) = run(&["--version"]);
+    assert_eq!(code, Some(0));
+    assert_eq!(
+        version,
+        format!("pkflutter {}\n", env!("CARGO_PKG_VERSION"))
+    );
+    let f = file.to_str().unwrap();
+    for (args, message) in [
+        (vec!["--bogus", f], "unknown option --bogus"),
+        (vec!["--csv=1", f], "unknown option --csv=1"),
+        (vec!["-x", f], "unknown option -x"),
+        (
+            vec![f, "second.json"],
+            "one case at a time (got a second argument second.json)",
+        ),
+        (
+            vec!["--threads"],
+            "--threads needs a number of threads (1 to 1024)",
+        ),
+    ] {
+        let (code, out, err) = run(&args);
+        assert_eq!((code, out.as_str()), (Some(2), ""), "{args:?}");
+        assert_eq!(err, format!("pkflutter: {message}\n{usage}"), "{args:?}");
+    }
+    let (code, out, _) = run(&["--summary-csv", "--", f]);
+    assert_eq!(code, Some(0));
+    assert!(out.starts_with("structure,angle_deg,"), "{out}");
+}

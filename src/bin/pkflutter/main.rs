@@ -8,6 +8,7 @@
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
+use std::ffi::OsString;
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
@@ -48,60 +49,110 @@ enum Output {
     Modes,
 }
 
-fn main() -> ExitCode {
+/// What the command line asks for.
+enum Command {
+    /// Analyse the case in `file` (`-`: standard input).
+    Run {
+        output: Output,
+        file: OsString,
+        threads: Option<usize>,
+    },
+    Help,
+    Version,
+}
+
+/// The command line's arguments (lexopt): the command, or the message of a
+/// bad one (`None`: no case given, the usage alone). `--threads N`,
+/// `--threads=N`; `-` is standard input, and after `--` every argument is
+/// a file name.
+fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
+    use lexopt::Arg::{Long, Short, Value};
     let mut output = Output::Json;
-    let mut file: Option<String> = None;
+    let mut file: Option<OsString> = None;
     let mut threads: Option<usize> = None;
-    let mut args = std::env::args().skip(1);
-    while let Some(arg) = args.next() {
-        match arg.as_str() {
-            "--threads" => match thread_count("--threads", args.next().as_deref()) {
-                Ok(n) => threads = Some(n),
-                Err(e) => return usage_error(&e),
+    // the arguments are taken one by one, each option's value with it, so
+    // `next` has no value left over to complain of
+    while let Some(arg) = args.next().map_err(|e| Some(e.to_string()))? {
+        let wanted = match arg {
+            Long("threads") => {
+                let value = args.value().ok();
+                let value = value.as_ref().map(|v| v.to_string_lossy());
+                threads = Some(thread_count("--threads", value.as_deref()).map_err(Some)?);
+                continue;
+            }
+            Long(name) => {
+                let name = name.to_string();
+                if let Some(v) = args.optional_value() {
+                    let v = v.to_string_lossy();
+                    return Err(Some(format!("unknown option --{name}={v}")));
+                }
+                match name.as_str() {
+                    "csv" => Output::CurvesCsv,
+                    "summary-csv" => Output::SummaryCsv,
+                    "mechanism-csv" => Output::MechanismCsv,
+                    "sensitivity" => Output::Sensitivity,
+                    "modes" => Output::Modes,
+                    "help" => return Ok(Command::Help),
+                    "version" => return Ok(Command::Version),
+                    _ => return Err(Some(format!("unknown option --{name}"))),
+                }
+            }
+            Short(c) => match args.optional_value() {
+                None if c == 'h' => return Ok(Command::Help),
+                rest => {
+                    let rest = rest.as_ref().map_or("".into(), |r| r.to_string_lossy());
+                    return Err(Some(format!("unknown option -{c}{rest}")));
+                }
             },
-            other if other.starts_with("--threads=") => {
-                match thread_count("--threads", Some(&other["--threads=".len()..])) {
-                    Ok(n) => threads = Some(n),
-                    Err(e) => return usage_error(&e),
-                }
+            Value(v) if file.is_none() => {
+                file = Some(v);
+                continue;
             }
-            "--csv" | "--summary-csv" | "--mechanism-csv" | "--sensitivity" | "--modes" => {
-                let wanted = match arg.as_str() {
-                    "--csv" => Output::CurvesCsv,
-                    "--summary-csv" => Output::SummaryCsv,
-                    "--mechanism-csv" => Output::MechanismCsv,
-                    "--sensitivity" => Output::Sensitivity,
-                    _ => Output::Modes,
-                };
-                if output != Output::Json && output != wanted {
-                    eprintln!("pkflutter: give one of --csv, --summary-csv, --mechanism-csv, --sensitivity and --modes\n{USAGE}");
-                    return ExitCode::from(2);
-                }
-                output = wanted;
+            Value(v) => {
+                let v = v.to_string_lossy();
+                return Err(Some(format!(
+                    "one case at a time (got a second argument {v})"
+                )));
             }
-            "-h" | "--help" => {
-                println!("{USAGE}");
-                return ExitCode::SUCCESS;
-            }
-            "--version" => {
-                println!("pkflutter {}", env!("CARGO_PKG_VERSION"));
-                return ExitCode::SUCCESS;
-            }
-            other if other.starts_with("--") => {
-                eprintln!("pkflutter: unknown option {other}\n{USAGE}");
-                return ExitCode::from(2);
-            }
-            other if file.is_none() => file = Some(other.to_string()),
-            other => {
-                eprintln!("pkflutter: one case at a time (got a second argument {other})\n{USAGE}");
-                return ExitCode::from(2);
-            }
+        };
+        if output != Output::Json && output != wanted {
+            return Err(Some(
+                "give one of --csv, --summary-csv, --mechanism-csv, --sensitivity and --modes"
+                    .into(),
+            ));
         }
+        output = wanted;
     }
-    let Some(file) = file else {
-        eprintln!("{USAGE}");
-        return ExitCode::from(2);
+    let file = file.ok_or(None)?;
+    Ok(Command::Run {
+        output,
+        file,
+        threads,
+    })
+}
+
+fn main() -> ExitCode {
+    let (output, file, threads) = match parse_args(lexopt::Parser::from_env()) {
+        Ok(Command::Run {
+            output,
+            file,
+            threads,
+        }) => (output, file, threads),
+        Ok(Command::Help) => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Ok(Command::Version) => {
+            println!("pkflutter {}", env!("CARGO_PKG_VERSION"));
+            return ExitCode::SUCCESS;
+        }
+        Err(Some(message)) => return usage_error(&message),
+        Err(None) => {
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
     };
+    let name = file.to_string_lossy();
     let text = if file == "-" {
         let mut s = String::new();
         if let Err(e) = std::io::stdin().read_to_string(&mut s) {
@@ -113,13 +164,13 @@ fn main() -> ExitCode {
         match std::fs::read_to_string(&file) {
             Ok(s) => s,
             Err(e) => {
-                eprintln!("pkflutter: cannot read {file}: {e}");
+                eprintln!("pkflutter: cannot read {name}: {e}");
                 return ExitCode::from(1);
             }
         }
     };
     if output == Output::Modes {
-        return print_modes(&text, &file);
+        return print_modes(&text, &name);
     }
     let threads = match threads {
         Some(n) => n,
@@ -139,7 +190,7 @@ fn main() -> ExitCode {
     let case = match pkflutter::case::parse_case_text(&text) {
         Ok(c) => c,
         Err(e) => {
-            eprintln!("pkflutter: invalid case {file}:");
+            eprintln!("pkflutter: invalid case {name}:");
             for p in &e.problems {
                 eprintln!("  {p}");
             }
