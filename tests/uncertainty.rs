@@ -538,3 +538,44 @@ fn monte_carlo_agrees_with_fosm_for_small_cov() {
         );
     }
 }
+
+/// `uncertainty_fosm` solves the main structure alone and gives what the
+/// whole analysis reports, bit for bit: the flutter speed, the design speed
+/// and `uncertainty.fosm`, on every example and validation case with a
+/// block (the profile case's main point too), and nulls without flutter.
+#[test]
+fn the_first_order_estimate_alone_is_analyze_s() {
+    let mut checked = 0;
+    for (file, v) in cases() {
+        let mut v = v.clone();
+        if v.get("uncertainty").is_none() {
+            // a small run: the estimate does not depend on the samples
+            v["uncertainty"] = json!({"samples": 2, "mass_cov": 0.05});
+        }
+        let analysed = pkflutter::analyze(&v).unwrap();
+        let got = pkflutter::api::uncertainty_fosm(&v).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let want = json!({
+            "flutter_velocity_m_s": analysed["flutter"]["velocity_m_s"],
+            "design_speed_m_s": analysed.get("design_speed_m_s").cloned().unwrap_or(Value::Null),
+            "fosm": analysed["uncertainty"]["fosm"],
+        });
+        assert_eq!(got.to_string(), want.to_string(), "{file}");
+        checked += usize::from(got["fosm"].is_object());
+    }
+    assert!(checked >= 8, "{checked} cases with an estimate");
+    // no flutter in the range: no estimate; no block: refused
+    let mut v = load("examples/flat-plate-section.json");
+    v["wind"] = json!({"u_min": 1, "u_max": 20, "u_step": 1});
+    v["design_speed"] = json!(18);
+    v["uncertainty"] = json!({});
+    assert_eq!(
+        pkflutter::api::uncertainty_fosm(&v).unwrap(),
+        json!({"flutter_velocity_m_s": null, "design_speed_m_s": 18.0, "fosm": null})
+    );
+    let e =
+        pkflutter::api::uncertainty_fosm(&load("examples/flat-plate-section.json")).unwrap_err();
+    assert_eq!(
+        (e.problems[0].code, e.problems[0].path.as_str()),
+        (ErrorCode::MissingField, "/uncertainty")
+    );
+}

@@ -70,6 +70,28 @@ pub fn analyze_case_with(case: &Case, make_solver: &MakeSolver) -> Result<Analys
     analyze_checked(case, make_solver, 1).map(|(a, _)| a)
 }
 
+/// The main structure's flutter point (U_f in m/s, K) alone: the point of
+/// [`analyze_case_on`]'s `flutter`, bit for bit, without the profile
+/// angles, stages and Monte Carlo samples of the whole analysis; `None`
+/// without one. The first-order uncertainty estimate is taken there
+/// ([`crate::uncertainty::fosm::of_case`], `api::uncertainty_fosm`).
+pub fn main_flutter_point_on(case: &Case, threads: usize) -> Option<(f64, f64)> {
+    let speeds = crate::solver::sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
+    let job = StructureJob {
+        case,
+        structure: &case.structure,
+        set_override: None,
+        speeds: &speeds,
+        make_solver: &|method, m| method.solver(m),
+        threads,
+        label: String::new(),
+    };
+    let solved = solve::solve(&job);
+    assemble::structure_result(&job, &solved)
+        .flutter
+        .map(|f| (f.velocity_m_s, f.reduced_frequency))
+}
+
 /// The result document of the case given as JSON, with its `sensitivity`
 /// (null, and a warning, when there is no flutter point to differentiate).
 pub fn sensitivity(input: &Value) -> Result<Value, Error> {

@@ -12,7 +12,7 @@
 //!   `options`): always JSON-encoded, so a string arrives as a JSON string
 //!   literal and anything else is reported with its type.
 
-use crate::case::reader::{show, type_name};
+pub use crate::case::reader::describe;
 use crate::error::{join, Error, ErrorCode};
 use serde_json::{Map, Value};
 
@@ -58,16 +58,6 @@ pub fn encoded(arg: Option<&str>, name: &str, path: &str) -> Result<Option<Value
             ),
         )
     })
-}
-
-/// A JSON value and its type, for messages: `5 (a number)`, `null`,
-/// `["U/NB"] (an array)`; `undefined` for an absent argument.
-pub fn describe(v: Option<&Value>) -> String {
-    match v {
-        None => "undefined".into(),
-        Some(Value::Null) => "null".into(),
-        Some(v) => format!("{} ({})", show(v), type_name(v)),
-    }
 }
 
 /// A string argument: `name is <describe>, expected <expected>` at `path`

@@ -26,7 +26,7 @@ use serde_json::{json, Map, Value};
 // route to an analysis is `crate::analysis`), under the names callers use.
 pub use crate::analysis::analyze;
 pub use crate::analysis::sensitivity;
-pub use uncertainty::{uncertainty_samples, uncertainty_summary};
+pub use uncertainty::{uncertainty_fosm, uncertainty_samples, uncertainty_summary};
 
 /// Every problem of a case; empty when it is valid.
 pub fn validate(v: &Value) -> Vec<Problem> {

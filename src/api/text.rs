@@ -191,6 +191,12 @@ pub fn uncertainty_summary(
     super::uncertainty_summary(&c, &s).map(|v| to_text(&v))
 }
 
+/// [`super::uncertainty_fosm`]: the first-order estimate with the
+/// deterministic flutter speed and the design speed.
+pub fn uncertainty_fosm(case_text: Option<&str>) -> Result<String, Error> {
+    super::uncertainty_fosm(&case(case_text)?).map(|v| to_text(&v))
+}
+
 /// The crate's version, e.g. `"0.1.0"`.
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()

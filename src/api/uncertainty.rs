@@ -8,13 +8,18 @@
 //! A sample is `{"outcome": "flutter", "velocity_m_s": U_f}`,
 //! `{"outcome": "no_flutter", "velocity_m_s": null}` (stable up to
 //! `wind.u_max`) or `{"outcome": "below_range", "velocity_m_s": null}`
-//! (already unstable at `wind.u_min`).
+//! (already unstable at `wind.u_min`): [`sample_json`].
+//!
+//! Beside the samples, [`uncertainty_fosm`] gives the first-order estimate
+//! that `analyze` puts in `uncertainty.fosm`, with the deterministic flutter
+//! speed and the design speed it is compared with, without the whole
+//! analysis or any sample.
 
 use super::args::describe;
 use crate::case::parse_case;
-use crate::error::{join, Error, ErrorCode};
-use crate::solver::first_crossing::FirstCrossing;
-use crate::uncertainty::{self, monte_carlo};
+use crate::error::{Error, ErrorCode};
+use crate::uncertainty::{self, fosm, monte_carlo, sample_json};
+use serde::Serialize;
 use serde_json::{json, Value};
 
 /// Samples `start` .. `start + count` of the case's Monte Carlo run:
@@ -30,7 +35,7 @@ pub fn uncertainty_samples(case: &Value, start: &Value, count: &Value) -> Result
         "start": start,
         "count": count,
         "seed": spec.seed,
-        "samples": list.iter().map(sample_json).collect::<Vec<_>>(),
+        "samples": list.iter().map(sample_json::to_json).collect::<Vec<_>>(),
     }))
 }
 
@@ -39,17 +44,38 @@ pub fn uncertainty_samples(case: &Value, start: &Value, count: &Value) -> Result
 pub fn uncertainty_summary(case: &Value, samples: &Value) -> Result<Value, Error> {
     let c = parse_case(case)?;
     let spec = monte_carlo::spec_of(&c)?;
-    let list = read_samples(samples, spec.samples)?;
+    let list = sample_json::read(samples, "/samples", Some(spec.samples))?;
     let s = uncertainty::summarize(&c, &list)?;
     crate::finite_value::finite_document(&s, "")
 }
 
-fn sample_json(s: &FirstCrossing) -> Value {
-    match s {
-        FirstCrossing::Flutter(u) => json!({"outcome": "flutter", "velocity_m_s": u}),
-        FirstCrossing::Stable => json!({"outcome": "no_flutter", "velocity_m_s": null}),
-        FirstCrossing::BelowRange => json!({"outcome": "below_range", "velocity_m_s": null}),
-    }
+/// What [`uncertainty_fosm`] gives.
+#[derive(Serialize)]
+struct FosmEstimate {
+    /// The main structure's flutter speed (the result's `flutter.velocity_m_s`).
+    flutter_velocity_m_s: Option<f64>,
+    /// The case's `design_speed` in m/s (the result's `design_speed_m_s`).
+    design_speed_m_s: Option<f64>,
+    /// The result's `uncertainty.fosm`.
+    fosm: Option<fosm::Fosm>,
+}
+
+/// The first-order estimate of a case with an `uncertainty` block:
+/// `{"flutter_velocity_m_s", "design_speed_m_s", "fosm": {"mean_m_s",
+/// "std_m_s"}}`, each null where `analyze` has none, the same numbers as
+/// `analyze`'s `flutter.velocity_m_s`, `design_speed_m_s` and
+/// `uncertainty.fosm`; only the main structure's flutter point is solved
+/// (no profile angle, stage or sample).
+pub fn uncertainty_fosm(case: &Value) -> Result<Value, Error> {
+    let c = parse_case(case)?;
+    monte_carlo::spec_of(&c)?;
+    let point = crate::analysis::main_flutter_point_on(&c, crate::analysis::available_threads());
+    let estimate = FosmEstimate {
+        flutter_velocity_m_s: point.map(|(u, _)| u),
+        design_speed_m_s: c.design_speed,
+        fosm: fosm::of_case(&c, point),
+    };
+    crate::finite_value::finite_document(&estimate, "")
 }
 
 /// A whole number in [lo, hi] at `path`.
@@ -64,59 +90,5 @@ fn index(v: &Value, name: &str, path: &str, lo: u64, hi: u64) -> Result<u64, Err
                 describe(Some(v))
             ),
         )),
-    }
-}
-
-/// At most `most` sample objects, as [`sample_json`] writes them.
-fn read_samples(v: &Value, most: usize) -> Result<Vec<FirstCrossing>, Error> {
-    let Some(list) = v.as_array() else {
-        return Err(Error::one(
-            ErrorCode::InvalidInput,
-            "/samples",
-            format!(
-                "samples is {}, expected an array of samples as uncertaintySamples returns them",
-                describe(Some(v))
-            ),
-        ));
-    };
-    if list.is_empty() || list.len() > most {
-        return Err(Error::one(
-            ErrorCode::InvalidInput,
-            "/samples",
-            format!(
-                "{} samples given, expected 1 to {most} (the case's uncertainty.samples)",
-                list.len()
-            ),
-        ));
-    }
-    let mut out = Vec::with_capacity(list.len());
-    let mut problems = Vec::new();
-    for (i, s) in list.iter().enumerate() {
-        let path = join("/samples", i);
-        let outcome = s.get("outcome").and_then(Value::as_str);
-        let speed = s.get("velocity_m_s").and_then(Value::as_f64);
-        let keys_ok = s
-            .as_object()
-            .is_some_and(|o| o.keys().all(|k| k == "outcome" || k == "velocity_m_s"));
-        match (outcome, speed) {
-            (Some("flutter"), Some(u)) if keys_ok && u.is_finite() && u > 0.0 => {
-                out.push(FirstCrossing::Flutter(u))
-            }
-            (Some("no_flutter"), None) if keys_ok => out.push(FirstCrossing::Stable),
-            (Some("below_range"), None) if keys_ok => out.push(FirstCrossing::BelowRange),
-            _ => problems.push(crate::error::Problem::new(
-                ErrorCode::InvalidInput,
-                path,
-                format!(
-                    "sample is {}, expected {{\"outcome\": \"flutter\", \"velocity_m_s\": a positive speed}}, or \"no_flutter\" or \"below_range\" with \"velocity_m_s\": null",
-                    describe(Some(s))
-                ),
-            )),
-        }
-    }
-    if problems.is_empty() {
-        Ok(out)
-    } else {
-        Err(Error { problems })
     }
 }

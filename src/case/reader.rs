@@ -23,6 +23,16 @@ pub fn show(v: &Value) -> String {
     }
 }
 
+/// A JSON value and its type, for messages: `5 (a number)`, `null`,
+/// `["U/NB"] (an array)`; `undefined` for an absent argument.
+pub fn describe(v: Option<&Value>) -> String {
+    match v {
+        None => "undefined".into(),
+        Some(Value::Null) => "null".into(),
+        Some(v) => format!("{} ({})", show(v), type_name(v)),
+    }
+}
+
 /// Name of the JSON type of a value, for messages.
 pub fn type_name(v: &Value) -> &'static str {
     match v {

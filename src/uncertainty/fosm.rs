@@ -23,6 +23,7 @@
 //! cov·√(1 − 6φ(3)/(2Φ(3) − 1)) = 0.98658·cov for truncation at ±3σ.
 
 use super::model::UncertaintyModel;
+use crate::case::Case;
 use crate::sensitivity::Sensitivity;
 use serde::Serialize;
 
@@ -36,6 +37,20 @@ pub const TRUNCATED_STD: f64 = 0.986_578_392_558_108_6;
 pub struct Fosm {
     pub mean_m_s: f64,
     pub std_m_s: f64,
+}
+
+/// The estimate of a case with an `uncertainty` block at its main
+/// structure's flutter point `flutter` = (U_f in m/s, K) of the
+/// deterministic analysis: the result's `uncertainty.fosm`. `None` without
+/// a flutter point, without the block, or when the sensitivities are not
+/// defined there (a stability boundary tangent to the speed axis).
+pub fn of_case(case: &Case, flutter: Option<(f64, f64)>) -> Option<Fosm> {
+    let (u, k) = flutter?;
+    let source = case.source.as_deref()?;
+    let model = UncertaintyModel::of(case)?;
+    crate::sensitivity::at_flutter(case, source, u, k)
+        .ok()
+        .map(|s| fosm(&s, &model, u))
 }
 
 /// FOSM mean and standard deviation at flutter speed `u_f` (m/s).

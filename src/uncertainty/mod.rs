@@ -11,6 +11,7 @@ pub mod fosm;
 pub mod model;
 pub mod monte_carlo;
 pub mod perturbation;
+pub mod sample_json;
 pub mod sampler;
 pub mod summary;
 
@@ -58,16 +59,8 @@ pub fn summarize(
 pub fn for_case(case: &Case, flutter: Option<(f64, f64)>) -> Option<UncertaintyResult> {
     let spec = case.uncertainty.as_ref()?;
     let samples = monte_carlo::samples(case, 0, spec.samples).ok()?;
-    let fosm = match (flutter, case.source.as_deref(), UncertaintyModel::of(case)) {
-        (Some((u, k)), Some(source), Some(model)) => {
-            crate::sensitivity::at_flutter(case, source, u, k)
-                .ok()
-                .map(|s| fosm::fosm(&s, &model, u))
-        }
-        _ => None,
-    };
     Some(UncertaintyResult {
-        fosm,
+        fosm: fosm::of_case(case, flutter),
         monte_carlo: summary::summarize(&samples, range_of(case, spec)),
     })
 }
