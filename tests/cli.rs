@@ -85,9 +85,23 @@ fn prints_the_summary_csv_and_refuses_two_formats() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr)
-        .contains("one of --csv, --summary-csv, --mechanism-csv, --sensitivity and --modes"));
+        .contains("one of --csv, --summary-csv, --mechanism-csv, --sensitivity, --sensitivity-csv, --samples-csv, --histogram-csv and --modes"));
+    let out = bin()
+        .args(["--sensitivity", "--samples-csv"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
     let help = bin().arg("--help").output().unwrap();
-    assert!(String::from_utf8_lossy(&help.stdout).contains("--summary-csv"));
+    let help = String::from_utf8_lossy(&help.stdout).into_owned();
+    for flag in [
+        "--summary-csv",
+        "--sensitivity-csv",
+        "--samples-csv",
+        "--histogram-csv",
+    ] {
+        assert!(help.contains(flag), "{flag} in the usage");
+    }
 }
 
 #[test]

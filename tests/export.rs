@@ -220,3 +220,149 @@ fn invalid_result_documents_name_the_field() {
         ErrorCode::InvalidInput
     );
 }
+
+/// The number in CSV cell `cell`, read back.
+fn number(cell: &str) -> f64 {
+    cell.parse()
+        .unwrap_or_else(|_| panic!("{cell:?} is not a number"))
+}
+
+#[test]
+fn sensitivity_csv_from_the_result_json_equals_the_cli_byte_for_byte() {
+    for file in examples() {
+        let result = cli(Some("--sensitivity"), &file);
+        let csv = cli(Some("--sensitivity-csv"), &file);
+        assert_eq!(
+            text::sensitivity_csv(Some(&result)).unwrap(),
+            csv,
+            "{file:?}"
+        );
+        let r: Value = serde_json::from_str(&result).unwrap();
+        let mut lines = csv.lines();
+        assert_eq!(
+            lines.next(),
+            Some("kind,path,set,derivative,value,d_velocity_m_s,d_frequency_hz,elasticity")
+        );
+        let s = &r["sensitivity"];
+        let (inputs, curves) = (
+            s["inputs"].as_array().unwrap(),
+            s["curves"].as_array().unwrap(),
+        );
+        assert_eq!(
+            csv.lines().count(),
+            1 + inputs.len() + curves.len(),
+            "{file:?}"
+        );
+        // the first input's row and the first curve's, read back exactly
+        let row = cells(lines.next().unwrap());
+        let x = &inputs[0];
+        assert_eq!(&row[..4], ["input", x["path"].as_str().unwrap(), "", ""]);
+        for (cell, key) in row[4..]
+            .iter()
+            .zip(["value", "d_velocity", "d_frequency", "elasticity"])
+        {
+            assert_eq!(number(cell), x[key].as_f64().unwrap(), "{file:?} {key}");
+        }
+        if let Some(c) = curves.first() {
+            let line = csv.lines().nth(1 + inputs.len()).unwrap();
+            let row = cells(line);
+            assert_eq!(
+                [row[0], row[1], row[2], row[3], row[4], row[6]],
+                [
+                    "curve",
+                    "",
+                    c["set"].as_str().unwrap(),
+                    c["derivative"].as_str().unwrap(),
+                    "",
+                    ""
+                ],
+                "{file:?}"
+            );
+            assert_eq!(number(row[5]), c["d_velocity"].as_f64().unwrap());
+            assert_eq!(number(row[7]), c["elasticity"].as_f64().unwrap());
+        }
+    }
+    // no flutter in the range: no sensitivities, the header alone
+    let mut v = common::load("examples/flat-plate-section.json");
+    v["wind"] = json!({"u_min": 1, "u_max": 20, "u_step": 1});
+    let doc = pkflutter::analysis::sensitivity(&v).unwrap();
+    assert_eq!(doc["sensitivity"], Value::Null);
+    assert_eq!(
+        text::sensitivity_csv(Some(&doc.to_string())).unwrap(),
+        "kind,path,set,derivative,value,d_velocity_m_s,d_frequency_hz,elasticity\n"
+    );
+    // analyze's document has none to write
+    let plain = cli(None, &examples()[0]);
+    let e = text::sensitivity_csv(Some(&plain)).unwrap_err();
+    assert_eq!(
+        (e.problems[0].code, e.problems[0].path.as_str()),
+        (ErrorCode::MissingField, "/sensitivity")
+    );
+}
+
+#[test]
+fn monte_carlo_csvs_from_the_json_equal_the_cli_byte_for_byte() {
+    let file = common::root().join("examples/luling-like-uncertainty.json");
+    let v = common::load("examples/luling-like-uncertainty.json");
+    let n = v["uncertainty"]["samples"].as_u64().unwrap();
+    let samples =
+        pkflutter::api::uncertainty_samples(&v, &json!(0), &json!(n)).unwrap()["samples"].clone();
+    // samples: the package's chunks as JSON text, one row each
+    let csv = cli(Some("--samples-csv"), &file);
+    assert_eq!(
+        text::uncertainty_samples_csv(Some(&samples.to_string())).unwrap(),
+        csv
+    );
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("sample,outcome,velocity_m_s"));
+    assert_eq!(csv.lines().count() as u64, 1 + n);
+    let first = cells(lines.next().unwrap());
+    assert_eq!(first[..2], ["0", samples[0]["outcome"].as_str().unwrap()]);
+    assert_eq!(
+        number(first[2]),
+        samples[0]["velocity_m_s"].as_f64().unwrap()
+    );
+    // the histogram of analyze's own summary
+    let analysed: Value = serde_json::from_str(&cli(None, &file)).unwrap();
+    let summary = &analysed["uncertainty"]["monte_carlo"];
+    let csv = cli(Some("--histogram-csv"), &file);
+    assert_eq!(
+        text::uncertainty_histogram_csv(Some(&summary.to_string())).unwrap(),
+        csv
+    );
+    let h = &summary["histogram"];
+    let counts = h["counts"].as_array().unwrap();
+    assert_eq!(csv.lines().next(), Some("bin_low_m_s,bin_high_m_s,count"));
+    assert_eq!(csv.lines().count(), 1 + counts.len());
+    let row = cells(csv.lines().nth(2).unwrap());
+    assert_eq!(
+        [number(row[0]), number(row[1]), number(row[2])],
+        [
+            h["edges"][1].as_f64().unwrap(),
+            h["edges"][2].as_f64().unwrap(),
+            counts[1].as_f64().unwrap()
+        ]
+    );
+    let total: f64 = csv.lines().skip(1).map(|l| number(cells(l)[2])).sum();
+    let fluttered =
+        n - summary["no_flutter"].as_u64().unwrap() - summary["below_range"].as_u64().unwrap();
+    assert_eq!(
+        total as u64, fluttered,
+        "every sample that flutters in the range is in a bin"
+    );
+}
+
+#[test]
+fn monte_carlo_csvs_of_a_case_without_a_block_are_refused() {
+    let out = Command::new(env!("CARGO_BIN_EXE_pkflutter"))
+        .arg("--histogram-csv")
+        .arg(common::root().join("examples/flat-plate-section.json"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing_field at /uncertainty"));
+    let e = text::uncertainty_samples_csv(Some("{")).unwrap_err();
+    assert_eq!(e.problems[0].code, ErrorCode::InvalidJson);
+    let e = text::uncertainty_histogram_csv(None).unwrap_err();
+    assert_eq!(e.problems[0].code, ErrorCode::InvalidInput);
+}

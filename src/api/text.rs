@@ -240,6 +240,36 @@ pub fn mechanism_csv(result: Option<&str>) -> Result<String, Error> {
     crate::export::mechanism_csv(&result_document(result)?)
 }
 
+/// [`crate::export::sensitivity_csv`]: the sensitivity CSV text itself (as
+/// `pkflutter --sensitivity-csv`).
+pub fn sensitivity_csv(result: Option<&str>) -> Result<String, Error> {
+    crate::export::sensitivity_csv(&result_document(result)?)
+}
+
+/// [`crate::export::uncertainty_samples_csv`]: the samples CSV text itself
+/// (as `pkflutter --samples-csv`).
+pub fn uncertainty_samples_csv(samples: Option<&str>) -> Result<String, Error> {
+    let s = document(
+        samples,
+        "samples",
+        "",
+        "an array of samples as uncertaintySamples returns them, or its JSON text",
+    )?;
+    crate::export::uncertainty_samples_csv(&s)
+}
+
+/// [`crate::export::uncertainty_histogram_csv`]: the histogram CSV text
+/// itself (as `pkflutter --histogram-csv`).
+pub fn uncertainty_histogram_csv(summary: Option<&str>) -> Result<String, Error> {
+    let s = document(
+        summary,
+        "the summary",
+        "",
+        "the monte_carlo summary (an object as uncertaintySummary returns it) or its JSON text",
+    )?;
+    crate::export::uncertainty_histogram_csv(&s)
+}
+
 /// [`shapes_text::parse_shapes`]: `{stations, modes, delimiter,
 /// decimalComma, warnings}`.
 pub fn parse_shapes(text: Option<&str>, options: Option<&str>) -> Result<String, Error> {

@@ -1,26 +1,36 @@
 //! CSV exports of a result document (docs/results.md): the pre- and
 //! postflutter curves ([`curves_csv`], `pkflutter --csv`) and the summary
-//! per structure and mode ([`summary_csv`], `pkflutter --summary-csv`), and the
+//! per structure and mode ([`summary_csv`], `pkflutter --summary-csv`), the
 //! flutter mode of every flutter point ([`mechanism_csv`], `pkflutter
-//! --mechanism-csv`).
+//! --mechanism-csv`) and the sensitivities ([`sensitivity_csv`], `pkflutter
+//! --sensitivity-csv`); and of a Monte Carlo run: its samples
+//! ([`uncertainty_samples_csv`], `pkflutter --samples-csv`) and the histogram
+//! of its summary ([`uncertainty_histogram_csv`], `pkflutter
+//! --histogram-csv`).
 //!
-//! Both read the result *JSON*, so that the command-line program (which
-//! writes its own result through [`crate::result::Analysis::to_csv`]) and the
-//! page (which holds the result document) share one function and get the
-//! same bytes. Numbers are written by Rust's shortest round-trip formatting
-//! (`{}` of f64: `0.0000001`, never `1e-7`; integral values without a
-//! decimal point), strings quoted as RFC 4180 requires.
+//! Each reads the *JSON* (the result document, the samples as
+//! `uncertaintySamples` gives them, the `monte_carlo` summary), so that the
+//! command-line program (which writes its own result through
+//! [`crate::result::Analysis::to_csv`]) and the page (which holds the JSON)
+//! share one function and get the same bytes. Numbers are written by Rust's
+//! shortest round-trip formatting (`{}` of f64: `0.0000001`, never `1e-7`;
+//! integral values without a decimal point), strings quoted as RFC 4180
+//! requires.
 
 mod csv;
 mod curves;
 mod document;
 mod mechanism;
+mod sensitivity;
 mod summary;
+mod uncertainty;
 
 pub use csv::csv_field;
 pub use curves::curves_csv;
 pub use mechanism::mechanism_csv;
+pub use sensitivity::sensitivity_csv;
 pub use summary::summary_csv;
+pub use uncertainty::{uncertainty_histogram_csv, uncertainty_samples_csv};
 
 /// The CSV forms of a result the command-line program prints: each the
 /// export of the result's own document, so that they are the page's bytes.

@@ -3,8 +3,11 @@
 //! the summary per structure and mode, `--mechanism-csv` the flutter
 //! mechanism (all three: `src/export`); `--sensitivity` adds to the result
 //! JSON the derivatives of the flutter speed with respect to every input
-//! (`src/sensitivity`); `--threads` (or PKFLUTTER_THREADS) sets the threads
-//! of the analysis in every mode but `--modes`.
+//! (`src/sensitivity`), `--sensitivity-csv` prints them as CSV;
+//! `--samples-csv` and `--histogram-csv` print the case's Monte Carlo
+//! samples and their histogram (`src/uncertainty`, `src/export`);
+//! `--threads` (or PKFLUTTER_THREADS) sets the threads of the analysis in
+//! every mode but `--modes` and the Monte Carlo ones.
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
@@ -13,7 +16,9 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --sensitivity | --modes] [--threads N] CASE.json   (use - to read the case from standard input)
+    "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --sensitivity | --sensitivity-csv
+                 | --samples-csv | --histogram-csv | --modes] [--threads N] CASE.json
+                 (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -29,6 +34,14 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
                  per unit of every input (table cells, coefficients, modes,
                  masses, air density, deck width) and per derivative curve,
                  exact at the flutter point (docs/results.md)
+  --sensitivity-csv
+                 print those sensitivities as CSV instead, one row per input
+                 and per derivative curve
+  --samples-csv  print every sample of the case's Monte Carlo run (its
+                 \"uncertainty\" block) as CSV: number, outcome, flutter speed
+  --histogram-csv
+                 print the histogram of the Monte Carlo run's flutter speeds
+                 as CSV: bin edges (m/s) and counts
   --modes        print the case with its suspension_bridge structure replaced by
                  the equivalent modal structure (computed frequencies, masses
                  and shapes), to edit or store; no flutter analysis
@@ -46,6 +59,9 @@ enum Output {
     SummaryCsv,
     MechanismCsv,
     Sensitivity,
+    SensitivityCsv,
+    SamplesCsv,
+    HistogramCsv,
     Modes,
 }
 
@@ -91,6 +107,9 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
                     "summary-csv" => Output::SummaryCsv,
                     "mechanism-csv" => Output::MechanismCsv,
                     "sensitivity" => Output::Sensitivity,
+                    "sensitivity-csv" => Output::SensitivityCsv,
+                    "samples-csv" => Output::SamplesCsv,
+                    "histogram-csv" => Output::HistogramCsv,
                     "modes" => Output::Modes,
                     "help" => return Ok(Command::Help),
                     "version" => return Ok(Command::Version),
@@ -117,7 +136,8 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
         };
         if output != Output::Json && output != wanted {
             return Err(Some(
-                "give one of --csv, --summary-csv, --mechanism-csv, --sensitivity and --modes"
+                "give one of --csv, --summary-csv, --mechanism-csv, --sensitivity, \
+                 --sensitivity-csv, --samples-csv, --histogram-csv and --modes"
                     .into(),
             ));
         }
@@ -197,10 +217,16 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    if output == Output::Sensitivity {
+    if output == Output::SamplesCsv || output == Output::HistogramCsv {
+        return print_monte_carlo(&case, output, &name);
+    }
+    if output == Output::Sensitivity || output == Output::SensitivityCsv {
         // the text was read as a case, so it is JSON
         let input: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
         return match pkflutter::analysis::sensitivity_of_case_on(&case, &input, threads) {
+            Ok((doc, _)) if output == Output::SensitivityCsv => print_csv(
+                pkflutter::export::sensitivity_csv(&doc).expect("a result document is readable"),
+            ),
             Ok((doc, _)) => print_json(&doc),
             Err(e) => {
                 eprintln!("pkflutter: {e}");
@@ -235,6 +261,47 @@ fn print_json(doc: &serde_json::Value) -> ExitCode {
         w.write_all(&text)?;
         w.write_all(b"\n")
     })
+}
+
+/// CSV text on standard output.
+fn print_csv(text: String) -> ExitCode {
+    print_text(|w| w.write_all(text.as_bytes()))
+}
+
+/// `--samples-csv` and `--histogram-csv`: every sample of the case's Monte
+/// Carlo run, or their summary's histogram, as CSV, each written from the
+/// JSON the package's `uncertaintySamples` and `uncertaintySummary` give
+/// (the page's route); a case without an `uncertainty` block is invalid
+/// input (status 2).
+fn print_monte_carlo(case: &pkflutter::case::Case, output: Output, file: &str) -> ExitCode {
+    use pkflutter::uncertainty::{monte_carlo, sample_json, summarize};
+    let samples =
+        monte_carlo::spec_of(case).and_then(|spec| monte_carlo::samples(case, 0, spec.samples));
+    let samples = match samples {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("pkflutter: invalid case {file}:");
+            for p in &e.problems {
+                eprintln!("  {p}");
+            }
+            return ExitCode::from(2);
+        }
+    };
+    let csv = if output == Output::SamplesCsv {
+        let list = samples.iter().map(sample_json::to_json).collect();
+        pkflutter::export::uncertainty_samples_csv(&serde_json::Value::Array(list))
+    } else {
+        summarize(case, &samples)
+            .and_then(|s| pkflutter::finite_value::finite_document(&s, ""))
+            .and_then(|s| pkflutter::export::uncertainty_histogram_csv(&s))
+    };
+    match csv {
+        Ok(text) => print_csv(text),
+        Err(e) => {
+            eprintln!("pkflutter: {e}");
+            ExitCode::from(1)
+        }
+    }
 }
 
 /// Write to standard output through `write`. A reader that stops early
