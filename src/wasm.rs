@@ -211,6 +211,13 @@ pub fn mechanism_csv_text(result: Option<Vec<u8>>) -> Result<String, JsValue> {
     run(|| text::mechanism_csv(utf8(&result, RESULT, "")?))
 }
 
+/// The sensitivity CSV of a result document of `sensitivity` (as
+/// `pkflutter --sensitivity-csv`).
+#[wasm_bindgen(js_name = sensitivityCsvText)]
+pub fn sensitivity_csv_text(result: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::sensitivity_csv(utf8(&result, RESULT, "")?))
+}
+
 /// Mode shapes read from pasted text.
 #[wasm_bindgen(js_name = parseShapesText)]
 pub fn parse_shapes_text(
@@ -260,6 +267,28 @@ pub fn uncertainty_summary_text(
             utf8(&samples, "samples", "/samples")?,
         )
     })
+}
+
+/// The first-order estimate of a case's flutter speed, with the
+/// deterministic flutter speed and the design speed (docs/api.md,
+/// `uncertaintyFosm`).
+#[wasm_bindgen(js_name = uncertaintyFosmText)]
+pub fn uncertainty_fosm_text(case: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::uncertainty_fosm(utf8(&case, CASE, "")?))
+}
+
+/// The samples CSV of a Monte Carlo run's samples (as `pkflutter
+/// --samples-csv`).
+#[wasm_bindgen(js_name = uncertaintySamplesCsvText)]
+pub fn uncertainty_samples_csv_text(samples: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::uncertainty_samples_csv(utf8(&samples, "samples", "")?))
+}
+
+/// The histogram CSV of a Monte Carlo summary (as `pkflutter
+/// --histogram-csv`).
+#[wasm_bindgen(js_name = uncertaintyHistogramCsvText)]
+pub fn uncertainty_histogram_csv_text(summary: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::uncertainty_histogram_csv(utf8(&summary, "the summary", "")?))
 }
 
 /// The version of pkflutter (the crate's version), e.g. `"0.1.0"` (no
