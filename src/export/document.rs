@@ -46,10 +46,12 @@ impl<'a> At<'a, '_> {
             .ok_or_else(|| wrong(self.path, self.v, "an array"))
     }
 
+    /// A number, a zero read as `0` whatever its sign ([`unsigned_zero`]).
     pub fn number(&self) -> Result<f64, Error> {
         self.v
             .as_f64()
             .filter(|_| self.v.is_number())
+            .map(unsigned_zero)
             .ok_or_else(|| wrong(self.path, self.v, "a number"))
     }
 
@@ -59,7 +61,7 @@ impl<'a> At<'a, '_> {
             .ok_or_else(|| wrong(self.path, self.v, "a string"))
     }
 
-    /// An array of numbers.
+    /// An array of numbers (zeros as [`Self::number`] reads them).
     pub fn numbers(&self) -> Result<Vec<f64>, Error> {
         self.array()?
             .iter()
@@ -67,10 +69,21 @@ impl<'a> At<'a, '_> {
             .map(|(i, x)| {
                 x.as_f64()
                     .filter(|_| x.is_number())
+                    .map(unsigned_zero)
                     .ok_or_else(|| wrong(&join(self.path, i), x, "a number"))
             })
             .collect()
     }
+}
+
+/// `x` with a negative zero made `0`, every other value unchanged. A CSV
+/// must not depend on the sign of a zero: the page hands the core a
+/// document it holds as JS values, and the JS layer writes them back as JSON
+/// with `JSON.stringify`, which writes -0 as `0`; so the program's CSV of a
+/// document (where serde_json keeps `-0.0`) and the page's are the same
+/// bytes only when both write `0`.
+pub fn unsigned_zero(x: f64) -> f64 {
+    x + 0.0
 }
 
 /// An owned path with the value it names (for fields of fields).

@@ -76,6 +76,7 @@ mod tests {
 
     #[test]
     fn inputs_then_curves_numbers_as_the_other_csvs_write_them() {
+        // no exponent, and -0 as 0 (the JS route loses the sign of a zero)
         let doc = json!({"sensitivity": {
             "inputs": [
                 {"path": "/structure/section/modes/1/frequency_hz", "value": 0.278,
@@ -90,7 +91,7 @@ mod tests {
             format!(
                 "{HEADER}\
                  input,/structure/section/modes/1/frequency_hz,,,0.278,312.75,-0.0000000154,1.5\n\
-                 input,\"/derivatives/a,\"\"b\"\"/table/A2/3\",,,2000000000000000000000,-0,0,-0.25\n\
+                 input,\"/derivatives/a,\"\"b\"\"/table/A2/3\",,,2000000000000000000000,0,0,-0.25\n\
                  curve,,\"deck, west\",A2,,-23.5,,0.0000001\n"
             )
         );

@@ -3,6 +3,7 @@
 //! histogram of a run's summary ([`uncertainty_histogram_csv`]), speeds in
 //! m/s.
 
+use super::document::unsigned_zero;
 use crate::case::reader::describe;
 use crate::error::{Error, ErrorCode};
 use crate::solver::first_crossing::FirstCrossing;
@@ -116,6 +117,7 @@ fn numbers(v: &Value, path: &str, key: &str) -> Result<Vec<f64>, Error> {
         .enumerate()
         .map(|(i, x)| {
             x.as_f64()
+                .map(unsigned_zero)
                 .ok_or_else(|| wrong(&format!("{at}/{i}"), x, "a number"))
         })
         .collect()
