@@ -576,6 +576,7 @@ const FUNCTIONS = {
   curvesCsv: { raw: "curvesCsvText", args: [[DOC, ""]], out: TEXT_OUT },
   summaryCsv: { raw: "summaryCsvText", args: [[DOC, ""]], out: TEXT_OUT },
   mechanismCsv: { raw: "mechanismCsvText", args: [[DOC, ""]], out: TEXT_OUT },
+  sensitivityCsv: { raw: "sensitivityCsvText", args: [[DOC, ""]], out: TEXT_OUT },
   parseShapes: {
     raw: "parseShapesText",
     args: [
@@ -602,6 +603,9 @@ const FUNCTIONS = {
     ],
     out: JSON_OUT,
   },
+  uncertaintyFosm: { raw: "uncertaintyFosmText", args: [[DOC, ""]], out: JSON_OUT },
+  uncertaintySamplesCsv: { raw: "uncertaintySamplesCsvText", args: [[DOC, ""]], out: TEXT_OUT },
+  uncertaintyHistogramCsv: { raw: "uncertaintyHistogramCsvText", args: [[DOC, ""]], out: TEXT_OUT },
   version: { raw: "version", args: [], out: TEXT_OUT },
 };
 

@@ -14,12 +14,17 @@ import init, {
   summaryCsv,
   scanlanCriterion,
   sensitivity,
+  sensitivityCsv,
   theodorsenTable,
+  uncertaintyFosm,
+  uncertaintyHistogramCsv,
   uncertaintySamples,
+  uncertaintySamplesCsv,
   uncertaintySummary,
   validate,
   version,
   type AnalysisResult,
+  type FosmEstimate,
   type InputSensitivity,
   type MonteCarloSummary,
   type UncertaintySample,
@@ -131,11 +136,15 @@ export async function flutterSpeeds(): Promise<string[]> {
     lines.push(`${top?.derivative} ${share} ${phases} ${result.flutter.deck_motion.torsion.edge_amplitude_m.length}`);
     lines.push(mechanismCsv(result).split("\n")[0] ?? "");
   }
-  const sens = sensitivity(flatPlate).sensitivity;
+  const sensResult = sensitivity(flatPlate);
+  const sens = sensResult.sensitivity;
   if (sens) {
     const top: InputSensitivity | undefined = sens.inputs[0];
     lines.push(`${top?.path} ${top?.elasticity} ${sens.curves[0]?.derivative}`);
   }
+  lines.push(sensitivityCsv(sensResult).split("\n")[0] ?? "");
+  // @ts-expect-error the sensitivity CSV needs a result of sensitivity(), not analyze()
+  sensitivityCsv(result);
   const shapes: ParsedShapes = parseShapes("x\tT1 torsion\n0\t0\n100\t1\n200\t0\n", { decimalComma: false });
   lines.push(`${shapes.stations.length} stations, ${shapes.modes.map((m) => m.name)}`);
   const imported: ImportedFrame = importFrame(JSON.stringify({ nodes: [], members: [], modes: [] }));
@@ -170,6 +179,11 @@ export async function flutterSpeeds(): Promise<string[]> {
   ];
   const mc: MonteCarloSummary = uncertaintySummary(uncertain, chunks);
   lines.push(`${mc.mean_m_s} ${mc.quantiles.p95} ${analyze(uncertain).uncertainty?.monte_carlo.p_below_design}`);
+  const first: FosmEstimate = uncertaintyFosm(uncertain);
+  lines.push(`${first.flutter_velocity_m_s} ${first.design_speed_m_s} ${first.fosm?.std_m_s}`);
+  lines.push(uncertaintySamplesCsv(chunks) + uncertaintyHistogramCsv(mc));
+  // @ts-expect-error the histogram CSV is of a summary, not of samples
+  uncertaintyHistogramCsv(chunks);
 
   // The Node build has the same functions and types, without init.
   const sameResult: AnalysisResult = nodeBuild.analyze(flatPlate);

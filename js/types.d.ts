@@ -546,12 +546,27 @@ export interface MonteCarloSummary {
   p_below_design: number | null;
 }
 
+/** First-order second-moment estimate of the flutter speed from the exact
+ * sensitivities (docs/results.md, "uncertainty"), m/s. */
+export interface Fosm {
+  mean_m_s: number;
+  std_m_s: number;
+}
+
 /** The result's `uncertainty`. */
 export interface UncertaintyResult {
-  /** First-order estimate from the exact sensitivities (null until they are
-   * part of the result). */
-  fosm: { mean_m_s: number; std_m_s: number } | null;
+  /** Null without a flutter point in the range, or where the sensitivities
+   * are not defined (a stability boundary tangent to the speed axis). */
+  fosm: Fosm | null;
   monte_carlo: MonteCarloSummary;
+}
+
+/** uncertaintyFosm(): what analyze gives as `flutter.velocity_m_s`,
+ * `design_speed_m_s` and `uncertainty.fosm`, each null where it has none. */
+export interface FosmEstimate {
+  flutter_velocity_m_s: number | null;
+  design_speed_m_s: number | null;
+  fosm: Fosm | null;
 }
 
 /** The derivative of the flutter speed and frequency with respect to one
@@ -739,10 +754,14 @@ export type FunctionName =
   | "curvesCsv"
   | "summaryCsv"
   | "mechanismCsv"
+  | "sensitivityCsv"
   | "parseShapes"
   | "importFrame"
   | "uncertaintySamples"
   | "uncertaintySummary"
+  | "uncertaintyFosm"
+  | "uncertaintySamplesCsv"
+  | "uncertaintyHistogramCsv"
   | "version";
 
 /** A case object or its JSON text. */
@@ -797,6 +816,10 @@ export declare function summaryCsv(result: AnalysisResult | string): string;
 /** The flutter-mode CSV of a result document: participation, works, dof
  * shares and deck motion of every flutter point (docs/results.md). */
 export declare function mechanismCsv(result: AnalysisResult | string): string;
+/** The sensitivity CSV of a result document of `sensitivity`: a row per
+ * input, then per derivative curve (as `pkflutter --sensitivity-csv`; only
+ * the header when `sensitivity` is null). */
+export declare function sensitivityCsv(result: SensitivityResult | string): string;
 /** Mode shapes read from pasted text (stations and shape columns). */
 export declare function parseShapes(text: string, options?: ParseShapesOptions | null): ParsedShapes;
 /** A frame model (`{frame}`) from the text of a JSON file. */
@@ -809,6 +832,18 @@ export declare function uncertaintySamples(c: CaseInput, start: number, count: n
  * uncertaintySamples concatenated, in any order): the same as `analyze`
  * gives in `uncertainty.monte_carlo` when every sample is there. */
 export declare function uncertaintySummary(c: CaseInput, samples: UncertaintySample[] | string): MonteCarloSummary;
+/** The first-order estimate of a case with an `uncertainty` block, with the
+ * deterministic flutter speed and the design speed in m/s: analyze's
+ * numbers, from the main structure's flutter point alone (no sample, profile
+ * angle or stage). */
+export declare function uncertaintyFosm(c: CaseInput): FosmEstimate;
+/** The samples CSV of a run (the samples of uncertaintySamples from 0,
+ * concatenated in order): number, outcome, flutter speed in m/s (as
+ * `pkflutter --samples-csv`). */
+export declare function uncertaintySamplesCsv(samples: UncertaintySample[] | string): string;
+/** The histogram CSV of a Monte Carlo summary: bin edges in m/s and counts
+ * (as `pkflutter --histogram-csv`). */
+export declare function uncertaintyHistogramCsv(summary: MonteCarloSummary | string): string;
 /** The version of pkflutter (the package's and the crate's), e.g. "0.1.0". */
 export declare function version(): string;
 
@@ -826,9 +861,13 @@ export interface Functions {
   curvesCsv: typeof curvesCsv;
   summaryCsv: typeof summaryCsv;
   mechanismCsv: typeof mechanismCsv;
+  sensitivityCsv: typeof sensitivityCsv;
   parseShapes: typeof parseShapes;
   importFrame: typeof importFrame;
   uncertaintySamples: typeof uncertaintySamples;
   uncertaintySummary: typeof uncertaintySummary;
+  uncertaintyFosm: typeof uncertaintyFosm;
+  uncertaintySamplesCsv: typeof uncertaintySamplesCsv;
+  uncertaintyHistogramCsv: typeof uncertaintyHistogramCsv;
   version: typeof version;
 }

@@ -46,9 +46,13 @@ export const {
   curvesCsv,
   summaryCsv,
   mechanismCsv,
+  sensitivityCsv,
   parseShapes,
   importFrame,
   uncertaintySamples,
   uncertaintySummary,
+  uncertaintyFosm,
+  uncertaintySamplesCsv,
+  uncertaintyHistogramCsv,
   version,
 } = api;

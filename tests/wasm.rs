@@ -357,6 +357,10 @@ fn bytes_that_are_not_utf8_are_a_problem_of_their_argument() {
         ),
         (uncertainty_summary_text(bad(), None), "the case", ""),
         (uncertainty_summary_text(None, bad()), "samples", "/samples"),
+        (sensitivity_csv_text(bad()), "the result", ""),
+        (uncertainty_fosm_text(bad()), "the case", ""),
+        (uncertainty_samples_csv_text(bad()), "samples", ""),
+        (uncertainty_histogram_csv_text(bad()), "the summary", ""),
     ];
     let want = |name: &str, path: &str| {
         (
@@ -576,7 +580,7 @@ fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
         }
         let got = pkflutter::wasm::uncertainty_summary_text(
             Some(text.into()),
-            Some(Value::Array(samples).to_string().into_bytes()),
+            Some(Value::Array(samples.clone()).to_string().into_bytes()),
         )
         .unwrap_or_else(|err| panic!("{file}: {err:?}"));
         let got: Value = serde_json::from_str(&got).unwrap();
@@ -588,6 +592,48 @@ fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
             "{file}: chunks vs analyze"
         );
         if let Err(msg) = same_bits(&got, want, "") {
+            panic!("{file}: {msg}");
+        }
+        // the CSVs of those samples and of that summary: the native ones'
+        // bytes, since the numbers are the same bits
+        let csv =
+            |text: Result<String, JsValue>| text.unwrap_or_else(|err| panic!("{file}: {err:?}"));
+        let native_samples = pkflutter::api::text::uncertainty_samples_csv(Some(
+            &Value::Array(samples.clone()).to_string(),
+        ))
+        .unwrap();
+        assert_eq!(
+            csv(pkflutter::wasm::uncertainty_samples_csv_text(Some(
+                Value::Array(samples).to_string().into_bytes()
+            ))),
+            native_samples,
+            "{file}"
+        );
+        assert_eq!(
+            csv(pkflutter::wasm::uncertainty_histogram_csv_text(Some(
+                got.to_string().into_bytes()
+            ))),
+            pkflutter::api::text::uncertainty_histogram_csv(Some(&want.to_string())).unwrap(),
+            "{file}"
+        );
+        // the first-order estimate alone: this build's analyze's, and the
+        // native one's to the analysis's tolerance
+        let fosm: Value = serde_json::from_str(&csv(pkflutter::wasm::uncertainty_fosm_text(Some(
+            text.into(),
+        ))))
+        .unwrap();
+        assert_eq!(fosm["fosm"], own["uncertainty"]["fosm"], "{file}");
+        assert_eq!(
+            fosm["flutter_velocity_m_s"], own["flutter"]["velocity_m_s"],
+            "{file}"
+        );
+        let mut worst = 0.0;
+        if let Err(msg) = compare(
+            &fosm["fosm"],
+            &e["result"]["uncertainty"]["fosm"],
+            "/fosm",
+            &mut worst,
+        ) {
             panic!("{file}: {msg}");
         }
         checked += 1;

@@ -1,11 +1,13 @@
 // The functions the page needs so that it computes nothing itself:
-// derivativeCurves, curvesCsv, summaryCsv, parseShapes, importFrame, and the
-// per-mode onset in the result. CSVs are the CLI's byte for byte.
+// derivativeCurves, curvesCsv, summaryCsv, sensitivityCsv, the Monte Carlo
+// CSVs, parseShapes, importFrame, and the per-mode onset in the result. CSVs
+// are the CLI's byte for byte.
 import assert from "node:assert/strict";
-import { readFileSync } from "node:fs";
+import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { join } from "node:path";
 import { test } from "node:test";
 import { nativeCli } from "../../js/native-results.mjs";
-import { EXAMPLES, assertPlainJson, pk, readCase, smallCase, throwsPk } from "./helpers.mjs";
+import { EXAMPLES, assertPlainJson, pk, readCase, root, smallCase, throwsPk } from "./helpers.mjs";
 
 test("every mode has its onset; the critical mode's is the flutter point", () => {
   for (const file of EXAMPLES) {
@@ -39,6 +41,61 @@ test("curvesCsv and summaryCsv are the CLI's --csv and --summary-csv, byte for b
       assert.equal(f(JSON.stringify(r)), cli.stdout, `${flag} ${file} from JSON text`);
     }
   }
+});
+
+test("sensitivityCsv is the CLI's --sensitivity-csv, byte for byte", () => {
+  const run = nativeCli();
+  for (const file of EXAMPLES) {
+    const cli = run(file, ["--sensitivity-csv"]);
+    assert.equal(cli.status, 0, cli.stderr);
+    // of the program's own document (as an object and as its text); the
+    // package's own sensitivities may differ from the native ones in the last
+    // bits (libm), so only their rows are compared
+    const native = run(file, ["--sensitivity"]);
+    assert.equal(pk.sensitivityCsv(native.stdout), cli.stdout, file);
+    assert.equal(pk.sensitivityCsv(JSON.parse(native.stdout)), cli.stdout, `${file} as an object`);
+    const r = pk.sensitivity(readFileSync(file, "utf8"));
+    const rows = pk.sensitivityCsv(r).split("\n");
+    assert.equal(rows.length - 2, r.sensitivity.inputs.length + r.sensitivity.curves.length);
+    assert.deepEqual(
+      rows.map((l) => l.split(",").slice(0, 4).join(",")),
+      cli.stdout.split("\n").map((l) => l.split(",").slice(0, 4).join(",")),
+      `${file}: the same inputs and curves in the same order`,
+    );
+  }
+  throwsPk(() => pk.sensitivityCsv(pk.analyze(smallCase())), { code: "missing_field", path: "/sensitivity" });
+});
+
+test("uncertaintySamplesCsv and uncertaintyHistogramCsv are the CLI's --samples-csv and --histogram-csv", () => {
+  const run = nativeCli();
+  // the flat plate with a range ending just above its flutter speed: some samples do not flutter in it
+  const dir = join(root, "target", "js-cases");
+  mkdirSync(dir, { recursive: true });
+  const narrow = join(dir, "flat-plate-narrow-uncertainty.json");
+  const plate = readCase("examples/flat-plate-section.json");
+  const block = { frequency_cov: 0.05, samples: 60, seed: 3 };
+  writeFileSync(narrow, JSON.stringify({ ...plate, wind: { ...plate.wind, u_max: 78 }, uncertainty: block }));
+  const files = ["examples/luling-like-uncertainty.json", narrow];
+  for (const f of files) {
+    const c = readFileSync(f, "utf8");
+    const n = JSON.parse(c).uncertainty.samples;
+    const samples = [
+      ...pk.uncertaintySamples(c, 0, Math.floor(n / 2)).samples,
+      ...pk.uncertaintySamples(c, Math.floor(n / 2), n - Math.floor(n / 2)).samples,
+    ];
+    const rows = run(f, ["--samples-csv"]);
+    assert.equal(rows.status, 0, rows.stderr);
+    assert.equal(pk.uncertaintySamplesCsv(samples), rows.stdout, f);
+    assert.equal(pk.uncertaintySamplesCsv(JSON.stringify(samples)), rows.stdout, `${f} from JSON text`);
+    const summary = pk.uncertaintySummary(c, samples);
+    const hist = run(f, ["--histogram-csv"]);
+    assert.equal(hist.status, 0, hist.stderr);
+    assert.equal(pk.uncertaintyHistogramCsv(summary), hist.stdout, f);
+    assert.equal(hist.stdout.split("\n")[0], "bin_low_m_s,bin_high_m_s,count");
+    if (f === narrow) assert.ok(summary.no_flutter > 0 && summary.no_flutter < n, "some samples without flutter");
+  }
+  throwsPk(() => pk.uncertaintySamplesCsv([{ outcome: "flutter" }]), { code: "invalid_input", path: "/0" });
+  throwsPk(() => pk.uncertaintyHistogramCsv({}), { code: "missing_field", path: "/histogram" });
 });
 
 test("the CSV functions refuse what is not a result document", () => {

@@ -1,6 +1,7 @@
-// uncertaintySamples / uncertaintySummary (docs/api.md): chunks computed on
-// this thread or in a pool of workers summarize to what analyze reports, bit
-// for bit; errors keep their code and path.
+// uncertaintySamples / uncertaintySummary / uncertaintyFosm (docs/api.md):
+// chunks computed on this thread or in a pool of workers summarize to what
+// analyze reports, bit for bit, and the first-order estimate alone is
+// analyze's; errors keep their code and path.
 import assert from "node:assert/strict";
 import { after, test } from "node:test";
 import { createPool } from "pkflutter/worker";
@@ -40,6 +41,29 @@ test("chunks on this thread and in a pool of two give analyze's summary", async 
   const flutter = one.samples.filter((s) => s.outcome === "flutter").map((s) => s.velocity_m_s);
   const below = one.samples.filter((s) => s.outcome === "below_range").length;
   assert.equal(m.p_below_design, (flutter.filter((u) => u < 75).length + below) / 24);
+});
+
+test("uncertaintyFosm is analyze's first-order estimate, flutter speed and design speed", async () => {
+  const c = uncertain();
+  const r = pk.analyze(c);
+  const want = { flutter_velocity_m_s: r.flutter.velocity_m_s, design_speed_m_s: 75, fosm: r.uncertainty.fosm };
+  assert.deepEqual(pk.uncertaintyFosm(c), want);
+  assert.deepEqual(pk.uncertaintyFosm(JSON.stringify(c)), want);
+  const kmh = { ...c, wind: { u_min: 36, u_max: 360, u_step: 3.6, unit: "km/h" }, design_speed: 270 };
+  const got = pk.uncertaintyFosm(kmh);
+  assert.equal(got.design_speed_m_s, pk.analyze(kmh).design_speed_m_s, "m/s, as analyze gives it");
+  assert.deepEqual(got.fosm, pk.analyze(kmh).uncertainty.fosm);
+  const pool = createPool({ size: 1 });
+  pools.push(pool);
+  assert.deepEqual(await pool.call("uncertaintyFosm", [c]), want);
+  // no flutter in the range: nothing to estimate
+  const calm = { ...c, wind: { u_min: 1, u_max: 20, u_step: 1 } };
+  delete calm.design_speed;
+  assert.deepEqual(pk.uncertaintyFosm(calm), { flutter_velocity_m_s: null, design_speed_m_s: null, fosm: null });
+  throwsPk(() => pk.uncertaintyFosm(readCase("examples/flat-plate-section.json")), {
+    code: "missing_field",
+    path: "/uncertainty",
+  });
 });
 
 test("bad arguments are PkflutterErrors at their paths", () => {
