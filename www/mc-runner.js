@@ -3,11 +3,11 @@
 // `uncertaintySamples(case, start, count)`: sample i depends only on the case
 // and i, so the split changes nothing), collected in order and summarized by
 // the core (`uncertaintySummary`: what `analyze` gives in
-// `uncertainty.monte_carlo`). Beside it one analysis of the same case with
-// its block cut to a single sample gives the core's first-order estimate
-// (`uncertainty.fosm`), the deterministic flutter speed and the design speed
-// in m/s; its one Monte Carlo sample is not used. Cancel aborts every chunk
-// (the pool ends the busy workers and starts new ones).
+// `uncertainty.monte_carlo`). Beside it `uncertaintyFosm(case)` gives the
+// core's first-order estimate (analyze's `uncertainty.fosm`), the
+// deterministic flutter speed and the design speed in m/s, from the main
+// structure's flutter point alone. Cancel aborts every chunk (the pool ends
+// the busy workers and starts new ones).
 //
 // At most one chunk per worker is queued at a time (the next when one ends),
 // so a main Run started meanwhile (runner.js: the pool serves in order) waits
@@ -77,13 +77,9 @@ export function runUncertainty(store) {
   let done = 0;
   update(store, { running: true, done: 0, total, workers: n, error: null, cancelled: false });
   store.setStatus(`Monte Carlo: ${total} samples on ${n} worker${n === 1 ? "" : "s"}…`);
-  const texts = Promise.all([
-    fullText(JSON.stringify(c)),
-    fullText(JSON.stringify({ ...c, uncertainty: { ...spec, samples: 1 } })),
-  ]);
-  const work = texts.then(([whole, one]) => {
+  const work = fullText(JSON.stringify(c)).then((whole) => {
     if (mine.signal.aborted) throw new DOMException("This operation was aborted", "AbortError");
-    const point = callInWorker("analyze", [one], mine.signal);
+    const point = callInWorker("uncertaintyFosm", [whole], mine.signal);
     const samples = limited(
       list.map(
         ([start, count], i) =>
@@ -97,20 +93,19 @@ export function runUncertainty(store) {
       n,
     );
     // the core's summary, in a worker too: it reads the whole case
-    return Promise.all([point, samples]).then(([result]) => {
+    return Promise.all([point, samples]).then(([estimate]) => {
       const all = parts.flat();
       return callInWorker("uncertaintySummary", [whole, all], mine.signal).then((summary) => ({
-        result,
+        estimate,
         all,
         summary,
       }));
     });
   });
   work.then(
-    ({ result, all, summary }) => {
+    ({ estimate, all, summary }) => {
       if (controller !== mine) return;
       controller = null;
-      const r = /** @type {any} */ (result);
       const seconds = (performance.now() - t0) / 1000;
       update(store, {
         running: false,
@@ -118,9 +113,9 @@ export function runUncertainty(store) {
         unit,
         samples: all,
         summary,
-        fosm: r.uncertainty ? r.uncertainty.fosm : null,
-        flutterSpeed: r.flutter ? r.flutter.velocity_m_s : null,
-        designSpeed: r.design_speed_m_s === undefined ? null : r.design_speed_m_s,
+        fosm: estimate.fosm,
+        flutterSpeed: estimate.flutter_velocity_m_s,
+        designSpeed: estimate.design_speed_m_s,
         seconds,
       });
       store.setStatus(`Monte Carlo: ${total} samples in ${seconds.toFixed(2)} s on ${n} worker${n === 1 ? "" : "s"}.`);

@@ -4,7 +4,8 @@
 // workers shows its progress and gives, number for number, what the package
 // gives under Node for the same case and seed; Cancel stops it and leaves the
 // page usable; the tornado's links focus their fields; every export
-// downloads; the printed report holds both cards. Starts the page like
+// downloads, the CSVs byte for byte the package's (the core's writers);
+// the printed report holds both cards. Starts the page like
 // page.test.mjs (scripts/start.sh on a free port; PKFLUTTER_SKIP_BUILD=1
 // uses pkg/ as it is).
 
@@ -130,12 +131,18 @@ test(
     // exports
     const json = JSON.parse((await download(page, '[data-testid="export-mc-json"]')).data.toString());
     assert.deepEqual(json.uncertainty.monte_carlo, m);
-    const csv = (await download(page, '[data-testid="export-mc-samples"]')).data.toString().trim().split("\n");
+    const samplesText = (await download(page, '[data-testid="export-mc-samples"]')).data.toString();
+    const samplesCsv = node.uncertaintySamplesCsv(node.uncertaintySamples(withBlock, 0, SAMPLES).samples);
+    assert.equal(samplesText, samplesCsv, "the samples CSV is the package's, byte for byte");
+    const csv = samplesText.trim().split("\n");
     assert.equal(csv[0], "sample,outcome,velocity_m_s");
     assert.equal(csv.length, SAMPLES + 1);
     const first = mc.samples[0];
     assert.equal(csv[1], `0,${first.outcome},${first.velocity_m_s ?? ""}`);
-    const hist = (await download(page, '[data-testid="export-mc-histogram"]')).data.toString().trim().split("\n");
+    const histText = (await download(page, '[data-testid="export-mc-histogram"]')).data.toString();
+    assert.equal(histText, node.uncertaintyHistogramCsv(m), "the histogram CSV is the package's, byte for byte");
+    const hist = histText.trim().split("\n");
+    assert.equal(hist[0], "bin_low_m_s,bin_high_m_s,count");
     assert.equal(hist.length, m.histogram.counts.length + 1);
     const png = await download(page, '[data-testid="png-uncertainty-histogram"]');
     assert.equal(png.data.subarray(1, 4).toString(), "PNG");
@@ -227,7 +234,9 @@ test(
       assert.equal(focused, p, `the link of ${p} focuses its field`);
     }
     // exports
-    const csv = (await download(page, '[data-testid="export-sensitivity-csv"]')).data.toString().trim().split("\n");
+    const csvText = (await download(page, '[data-testid="export-sensitivity-csv"]')).data.toString();
+    assert.equal(csvText, node.sensitivityCsv(node.sensitivity(example)), "the package's CSV, byte for byte");
+    const csv = csvText.trim().split("\n");
     assert.equal(csv[0], "kind,path,set,derivative,value,d_velocity_m_s,d_frequency_hz,elasticity");
     assert.equal(csv.length, 1 + sens.inputs.length + sens.curves.length);
     const json = JSON.parse((await download(page, '[data-testid="export-sensitivity-json"]')).data.toString());

@@ -2,7 +2,8 @@
 // (the run's `sensitivity`: every input and every whole derivative curve,
 // each with its elasticity), the largest as a tornado chart and a table
 // whose input paths go to their fields (focusPath, as the error list's
-// links), and downloads of the whole lists.
+// links), and downloads of the whole lists (the CSV written by the core,
+// `sensitivityCsv`: byte for byte `pkflutter --sensitivity-csv`).
 
 import { html, useMemo, useState } from "../ui/html.js";
 import { useStore } from "../ui/fields.js";
@@ -10,6 +11,7 @@ import { download, sig, slug } from "../ui/dom.js";
 import { ptrJoin } from "../state/pointer.js";
 import { SvgFigure, Tornado } from "../ui/svg-charts.js";
 import { focusPath } from "./error-box.js";
+import { pk } from "../engine.js";
 
 /** How many of the largest elasticities the chart and table show. */
 const SHOWN = 12;
@@ -54,31 +56,19 @@ export function tornadoRows(sens, c) {
   return [...inputs, ...curves].sort((a, b) => Math.abs(b.elasticity) - Math.abs(a.elasticity));
 }
 
-/** Both lists as CSV: kind, what, value, dU_f (m/s per unit), df_f (Hz per unit), elasticity. @param {any} sens */
-export function sensitivityCsv(sens) {
-  const q = (/** @type {string} */ s) => (/[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
-  const n = (/** @type {number | null | undefined} */ x) => (x === null || x === undefined ? "" : String(x));
-  const rows = [
-    "kind,path,set,derivative,value,d_velocity_m_s,d_frequency_hz,elasticity",
-    ...(sens.inputs || []).map(
-      (/** @type {any} */ x) =>
-        `input,${q(x.path)},,,${n(x.value)},${n(x.d_velocity)},${n(x.d_frequency)},${n(x.elasticity)}`,
-    ),
-    ...(sens.curves || []).map(
-      (/** @type {any} */ x) => `curve,,${q(x.set)},${q(x.derivative)},,${n(x.d_velocity)},,${n(x.elasticity)}`,
-    ),
-  ];
-  return rows.join("\n") + "\n";
-}
-
 /** @param {any} store @param {'csv' | 'json'} what */
 function exportSensitivity(store, what) {
   const r = store.state.result;
   const sens = r && r.sensitivity;
   if (!sens) return store.setStatus("Run the analysis first (the sensitivities come with it).");
   const base = `${slug(store.state.case.name || "pkflutter-case")}-sensitivity`;
-  if (what === "csv") download(`${base}.csv`, sensitivityCsv(sens), "text/csv");
-  else {
+  if (what === "csv") {
+    try {
+      download(`${base}.csv`, pk.sensitivityCsv(r), "text/csv");
+    } catch (e) {
+      store.setStatus(`Export failed: ${e instanceof Error ? e.message : e}`);
+    }
+  } else {
     const doc = { name: r.name, flutter_velocity_m_s: r.flutter ? r.flutter.velocity_m_s : null, sensitivity: sens };
     download(`${base}.json`, JSON.stringify(doc, null, 2) + "\n", "application/json");
   }

@@ -3,7 +3,9 @@
 // autosave and messages as for every input), a Monte Carlo run over every
 // worker with progress and Cancel (mc-runner.js), and its result: the
 // core's summary (mean, std, quantiles, histogram, P(U_f < design speed)),
-// the core's first-order estimate beside it, and downloads. Speeds are
+// the core's first-order estimate beside it, and downloads (the CSVs
+// written by the core: `uncertaintySamplesCsv`, `uncertaintyHistogramCsv`,
+// byte for byte `pkflutter --samples-csv` and `--histogram-csv`). Speeds are
 // shown in the case's unit (a unit conversion); downloads are in m/s.
 
 import { html, useMemo } from "../ui/html.js";
@@ -12,6 +14,7 @@ import { download, fmt, sig, slug } from "../ui/dom.js";
 import { speedIn } from "../ui/units.js";
 import { Histogram, SvgFigure } from "../ui/svg-charts.js";
 import { DEFAULT_SAMPLES, cancelUncertainty, runUncertainty } from "../mc-runner.js";
+import { pk } from "../engine.js";
 
 /** The block's fields; the placeholders are the defaults of docs/case-format.md ("Uncertainty"). */
 const FIELDS = [
@@ -40,29 +43,19 @@ export function uncertaintyJson(store) {
   };
 }
 
-/** Every sample (index, outcome, U_f in m/s) as CSV. @param {any[]} samples */
-export function samplesCsv(samples) {
-  const rows = samples.map(
-    (s, i) => `${i},${s.outcome},${s.velocity_m_s === null || s.velocity_m_s === undefined ? "" : s.velocity_m_s}`,
-  );
-  return ["sample,outcome,velocity_m_s", ...rows].join("\n") + "\n";
-}
-
-/** The histogram as CSV (m/s). @param {{edges: number[], counts: number[]}} h */
-export function histogramCsv(h) {
-  const rows = h.counts.map((c, i) => `${h.edges[i]},${h.edges[i + 1]},${c}`);
-  return ["bin_low_m_s,bin_high_m_s,count", ...rows].join("\n") + "\n";
-}
-
 /** @param {any} store @param {'json' | 'samples' | 'histogram'} what */
 function exportMc(store, what) {
   const mc = store.state.mc;
   if (!mc || !mc.summary) return store.setStatus("Run the Monte Carlo samples first.");
   const base = fileBase(store.state.case.name);
-  if (what === "json")
-    download(`${base}.json`, JSON.stringify(uncertaintyJson(store), null, 2) + "\n", "application/json");
-  else if (what === "samples") download(`${base}-samples.csv`, samplesCsv(mc.samples), "text/csv");
-  else download(`${base}-histogram.csv`, histogramCsv(mc.summary.histogram), "text/csv");
+  try {
+    if (what === "json")
+      download(`${base}.json`, JSON.stringify(uncertaintyJson(store), null, 2) + "\n", "application/json");
+    else if (what === "samples") download(`${base}-samples.csv`, pk.uncertaintySamplesCsv(mc.samples), "text/csv");
+    else download(`${base}-histogram.csv`, pk.uncertaintyHistogramCsv(mc.summary), "text/csv");
+  } catch (e) {
+    store.setStatus(`Export failed: ${e instanceof Error ? e.message : e}`);
+  }
 }
 
 /** @param {{mc: any}} props */
