@@ -209,13 +209,7 @@ fn main() -> ExitCode {
     };
     let case = match pkflutter::case::parse_case_text(&text) {
         Ok(c) => c,
-        Err(e) => {
-            eprintln!("pkflutter: invalid case {name}:");
-            for p in &e.problems {
-                eprintln!("  {p}");
-            }
-            return ExitCode::from(2);
-        }
+        Err(e) => return invalid_case(&name, &e),
     };
     if output == Output::SamplesCsv || output == Output::HistogramCsv {
         return print_monte_carlo(&case, output, &name);
@@ -263,6 +257,15 @@ fn print_json(doc: &serde_json::Value) -> ExitCode {
     })
 }
 
+/// An invalid case: each problem on standard error, status 2.
+fn invalid_case(file: &str, e: &pkflutter::Error) -> ExitCode {
+    eprintln!("pkflutter: invalid case {file}:");
+    for p in &e.problems {
+        eprintln!("  {p}");
+    }
+    ExitCode::from(2)
+}
+
 /// CSV text on standard output.
 fn print_csv(text: String) -> ExitCode {
     print_text(|w| w.write_all(text.as_bytes()))
@@ -279,13 +282,7 @@ fn print_monte_carlo(case: &pkflutter::case::Case, output: Output, file: &str) -
         monte_carlo::spec_of(case).and_then(|spec| monte_carlo::samples(case, 0, spec.samples));
     let samples = match samples {
         Ok(s) => s,
-        Err(e) => {
-            eprintln!("pkflutter: invalid case {file}:");
-            for p in &e.problems {
-                eprintln!("  {p}");
-            }
-            return ExitCode::from(2);
-        }
+        Err(e) => return invalid_case(file, &e),
     };
     let csv = if output == Output::SamplesCsv {
         let list = samples.iter().map(sample_json::to_json).collect();
@@ -352,12 +349,6 @@ fn print_modes(text: &str, file: &str) -> ExitCode {
             let v: serde_json::Value = serde_json::from_str(&json).expect("the core's JSON");
             print_json(&v)
         }
-        Err(e) => {
-            eprintln!("pkflutter: invalid case {file}:");
-            for p in &e.problems {
-                eprintln!("  {p}");
-            }
-            ExitCode::from(2)
-        }
+        Err(e) => invalid_case(file, &e),
     }
 }
