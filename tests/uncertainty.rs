@@ -549,9 +549,10 @@ fn the_first_order_estimate_alone_is_analyze_s() {
     for (file, v) in cases() {
         let mut v = v.clone();
         if v.get("uncertainty").is_none() {
-            // a small run: the estimate does not depend on the samples
-            v["uncertainty"] = json!({"samples": 2, "mass_cov": 0.05});
+            v["uncertainty"] = json!({"mass_cov": 0.05});
         }
+        // a small run: the estimate does not depend on the samples
+        v["uncertainty"]["samples"] = json!(2);
         let analysed = pkflutter::analyze(&v).unwrap();
         let got = pkflutter::api::uncertainty_fosm(&v).unwrap_or_else(|e| panic!("{file}: {e}"));
         let want = json!({
