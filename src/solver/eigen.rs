@@ -263,13 +263,8 @@ impl EigenSolver {
         u: f64,
         p: Complex64,
     ) -> Result<(Vec<Complex64>, f64), super::qep::QepError> {
-        let m = sys.m();
-        self.ensure_size(m);
-        self.fill(sys, u, p.im);
-        let a = super::qep::quadratic_matrix(&self.a2, &self.a1, &self.a0, m, p);
-        let x = super::qep::null_vector(&a, m)?;
-        let r = self.backward_error(&a, &x, p);
-        Ok((x, r))
+        let a = self.matrix_at(sys, u, p);
+        self.svd_vector(&a, p)
     }
 
     /// [`Self::vector_at`] by one step of inverse iteration from `start`
@@ -284,18 +279,33 @@ impl EigenSolver {
         start: &[Complex64],
         tolerance: f64,
     ) -> Result<(Vec<Complex64>, f64), super::qep::QepError> {
-        let m = sys.m();
-        self.ensure_size(m);
-        self.fill(sys, u, p.im);
-        let a = super::qep::quadratic_matrix(&self.a2, &self.a1, &self.a0, m, p);
-        if let Ok(x) = super::qep::null_vector_from(&a, m, start) {
+        let a = self.matrix_at(sys, u, p);
+        if let Ok(x) = super::qep::null_vector_from(&a, sys.m(), start) {
             let r = self.backward_error(&a, &x, p);
             if r <= tolerance {
                 return Ok((x, r));
             }
         }
-        let x = super::qep::null_vector(&a, m)?;
-        let r = self.backward_error(&a, &x, p);
+        self.svd_vector(&a, p)
+    }
+
+    /// The matrix P(p) of eq. 15 at speed `u`, the quadratic's coefficients
+    /// filled at K = Im p.
+    fn matrix_at(&mut self, sys: &FlutterSystem, u: f64, p: Complex64) -> Vec<Complex64> {
+        let m = sys.m();
+        self.ensure_size(m);
+        self.fill(sys, u, p.im);
+        super::qep::quadratic_matrix(&self.a2, &self.a1, &self.a0, m, p)
+    }
+
+    /// The null vector of `a` = P(p) by the SVD, with its backward error.
+    fn svd_vector(
+        &self,
+        a: &[Complex64],
+        p: Complex64,
+    ) -> Result<(Vec<Complex64>, f64), super::qep::QepError> {
+        let x = super::qep::null_vector(a, self.vectors.len())?;
+        let r = self.backward_error(a, &x, p);
         Ok((x, r))
     }
 }
