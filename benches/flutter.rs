@@ -4,7 +4,7 @@
 //! WebAssembly benchmark js/bench.mjs and for profiling the CLI):
 //! (a) Luling-like profile, (b) 18-mode modal, (c) 12-mode modal,
 //! (d) 2000-member frame (assembly alone and the whole run), (e) the exact
-//! oracle on (a). Each whole run is `pkflutter::analysis::analyze_on(case, 1)` on the case
+//! oracle on (a). Each whole run is `pkflutter::api::analyze(case, {threads: 1})` on the case
 //! JSON (parse, build, sweep, refine, Scanlan), as the wasm `analyze` does.
 //! The `sensitivity/` group runs `pkflutter::api::sensitivity` (the same
 //! analysis plus the exact derivatives of its flutter point) on (a)-(d); the
@@ -37,7 +37,7 @@ use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::Criterion;
 use num_complex::Complex64;
 use pkflutter::aero::FlutterSystem;
-use pkflutter::analysis::analyze_case_with;
+use pkflutter::analysis::analyze_with_solvers;
 use pkflutter::case::{parse_case, parse_case_text, Case};
 use pkflutter::solver::pkf::PkfSolver;
 use pkflutter::solver::{oracle, Method, PointFailure, PointSolver};
@@ -137,7 +137,14 @@ fn oracle_profile(case: &Case) -> usize {
 /// On one thread: the times are the CPU time of this thread (and the
 /// one-core numbers are what is compared with wasm).
 fn analyze(v: &Value) -> Value {
-    pkflutter::analysis::analyze_on(v, 1).expect("analysis runs")
+    pkflutter::api::analyze(v, &on(1)).expect("analysis runs")
+}
+
+fn on(threads: usize) -> pkflutter::Options {
+    pkflutter::Options {
+        threads: Some(threads),
+        ..Default::default()
+    }
 }
 
 fn benches(c: &mut Criterion<CpuTime>) {
@@ -214,7 +221,10 @@ fn benches(c: &mut Criterion<CpuTime>) {
         ("d_frame_2000", &d),
     ] {
         c.bench_function(&format!("sensitivity/{stem}"), |bn| {
-            bn.iter(|| pkflutter::api::sensitivity(black_box(v)).expect("sensitivities run"))
+            bn.iter(|| {
+                pkflutter::api::sensitivity(black_box(v), &Default::default())
+                    .expect("sensitivities run")
+            })
         });
     }
 }
@@ -429,14 +439,14 @@ fn large() {
     let text_one = median3(&mut || {
         cpu(&mut || {
             let c = parse_case_text(&text).unwrap();
-            drop(black_box(pkflutter::analysis::analyze_case_on(&c, 1)))
+            drop(black_box(pkflutter::analyze(&c, &on(1))))
         })
     });
     let threads = pkflutter::analysis::available_threads();
     let all = median3(&mut || {
         wall(&mut || {
             let c = parse_case_text(&text).unwrap();
-            drop(black_box(pkflutter::analysis::analyze_case_on(&c, threads)))
+            drop(black_box(pkflutter::analyze(&c, &on(threads))))
         })
     });
     println!(
@@ -468,7 +478,7 @@ fn counts() {
                 other => other.solver(m),
             }
         };
-        analyze_case_with(&case, &make).expect("benchmark cases run");
+        analyze_with_solvers(&case, &make).expect("benchmark cases run");
         let (solves, evals) = totals.get();
         println!(
             "| {stem} | {solves} | {evals} | {:.2} |",

@@ -535,8 +535,22 @@ const TEXT_OUT = 1;
  * @type {Record<string, {raw: string, args: Array<[number, string]>, out: number}>}
  */
 const FUNCTIONS = {
-  analyze: { raw: "analyzeText", args: [[DOC, ""]], out: JSON_OUT },
-  sensitivity: { raw: "sensitivityText", args: [[DOC, ""]], out: JSON_OUT },
+  analyze: {
+    raw: "analyzeText",
+    args: [
+      [DOC, ""],
+      [ENC, "/options"],
+    ],
+    out: JSON_OUT,
+  },
+  sensitivity: {
+    raw: "sensitivityText",
+    args: [
+      [DOC, ""],
+      [ENC, "/options"],
+    ],
+    out: JSON_OUT,
+  },
   validate: { raw: "validateText", args: [[DOC, ""]], out: JSON_OUT },
   scanlanCriterion: { raw: "scanlanCriterionText", args: [[DOC, ""]], out: JSON_OUT },
   bridgeModes: { raw: "bridgeModesText", args: [[DOC, ""]], out: JSON_OUT },

@@ -767,16 +767,30 @@ export type FunctionName =
 /** A case object or its JSON text. */
 export type CaseInput = Case | string;
 
+/** The choices of one run besides the case (docs/api.md, "Run options");
+ * every field optional, `undefined` for all defaults. */
+export interface RunOptions {
+  /** Threads of the native library (1 to 1024); the WebAssembly module
+   * always runs on one (a pool runs several modules). */
+  threads?: number;
+  /** Solve with this method instead of the case's `method`. */
+  method?: "pkf" | "eigen";
+  /** Refuse the run (`too_large`, before it starts) when its estimated
+   * computing time is above this many seconds; no limit without it (the
+   * page sets 60). */
+  max_run_seconds?: number;
+}
+
 /** Analyse a case: the result document (the command-line program's JSON).
  * Throws a PkflutterError for an invalid case (every problem in
- * `error.problems`) or a failed computation. */
-export declare function analyze(c: CaseInput): AnalysisResult;
+ * `error.problems`, run options under `/options`) or a failed computation. */
+export declare function analyze(c: CaseInput, options?: RunOptions): AnalysisResult;
 /** Analyse a case and differentiate its flutter speed and frequency with
  * respect to every input (table cells, coefficients, modes, masses, air
  * density, deck width) and every derivative curve, exactly (implicit
  * differentiation of the flutter determinant): the result document with
  * `sensitivity` (as `pkflutter --sensitivity`). */
-export declare function sensitivity(c: CaseInput): SensitivityResult;
+export declare function sensitivity(c: CaseInput, options?: RunOptions): SensitivityResult;
 /** Every problem of a case, `[]` when it is valid. Never throws for a bad
  * case, not even for `undefined` or a value JSON cannot hold. */
 export declare function validate(c: CaseInput): Problem[];

@@ -17,6 +17,8 @@ npm run -s lint
 npm run -s format:check
 step "cargo clippy -D warnings"
 cargo clippy --all-targets -- -D warnings
+step "cargo doc -D warnings: the library's documentation builds with every link resolved"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib --quiet
 step "Rust tests in debug (debug_assert and overflow checks on): the library's own and the integration tests that take seconds"
 # Release builds compile debug_assert and overflow checks out, so this is the
 # only run of them. The tests that take minutes in debug are left to the
@@ -25,7 +27,7 @@ step "Rust tests in debug (debug_assert and overflow checks on): the library's o
 # (3 min building, 4 min of tests), 2.5 min of tests with them idle.
 cargo test --lib --test accepted_roots --test cli --test conventions \
   --test derivative_curves --test edge_cases --test examples --test iabse \
-  --test invalid --test mechanism --test onsets --test physics --test schema \
+  --test invalid --test mechanism --test onsets --test physics --test run_guard --test schema \
   --test sensitivity --test solver_steps --test suspension --test text_robustness \
   --test tracking --test uncertainty --test validation -- \
   --skip every_input_derivative_matches --skip table_curve_derivatives_match \

@@ -3,21 +3,31 @@
 //! Flutter velocity of cable-suspended bridges by the pK-F method of Namini,
 //! Albrecht & Bosch (1992), "Finite element-based flutter analysis of
 //! cable-suspended bridges", J. Struct. Eng. 118(6), 1509-1526, with
-//! Scanlan's single-mode criterion beside it.
+//! Scanlan's single-mode criterion beside it. The method as computed here is
+//! `docs/method.md`; the case format `docs/case-format.md`; the result
+//! `docs/results.md`.
 //!
-//! The crate is plain Rust: [`analysis::analyze`] takes a case (JSON, see
-//! `docs/case-format.md`) and returns the result JSON. The WebAssembly
-//! binding lives in one module, `wasm`, compiled only for `wasm32`.
+//! ## One route to an analysis
 //!
-//! **One route to an analysis: [`analysis`].** [`analysis::analyze`] (JSON
-//! in, result JSON out), [`analysis::analyze_case`] (a parsed case in, the
-//! typed [`result::Analysis`] out) and their `_on` forms with a thread count
-//! are the only implementation. [`analyze`] and [`analyze_case`] here, and
-//! [`api::analyze`], are re-exports of the same functions, kept because
-//! callers use those names; [`api::text::analyze`] is [`analysis::analyze`]
-//! on JSON text (the form the WebAssembly binding calls). The same holds for
-//! the sensitivities: [`analysis::sensitivity`] is the implementation,
-//! [`api::sensitivity`] its re-export.
+//! Read a case ([`case::parse_case_text`] or [`case::parse_case`]: reading
+//! and validating only, every problem with its JSON pointer), then run it
+//! with [`analyze`] and the run's [`Options`] (threads, method, an optional
+//! time guard):
+//!
+//! ```ignore
+//! let case = pkflutter::case::parse_case_text(&std::fs::read_to_string("examples/flat-plate-section.json")?)?;
+//! let run = pkflutter::analyze(&case, &pkflutter::Options::default())?;
+//! if let Some(f) = &run.analysis.main.flutter {
+//!     println!("flutter at {:.2} m/s", f.velocity_m_s);
+//! }
+//! println!("{}", run.document); // the result document, docs/results.md
+//! ```
+//!
+//! [`analysis::add_sensitivity`] differentiates the flutter point found
+//! ([`sensitivity`]); [`export`] writes results as CSV. [`api`] is the same
+//! on JSON values ([`api::text`] on JSON text), for the command-line program
+//! and the WebAssembly binding, which lives in one module, `wasm`, compiled
+//! only for `wasm32`. The core never imports a wasm type.
 //!
 //! Layout, from the bottom up: each module imports only modules before it
 //! (`tests/module_cycles.rs` fails on any loop). [`derivatives`] (tables,
@@ -57,5 +67,5 @@ pub mod uncertainty;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use analysis::{analyze, analyze_case};
+pub use analysis::{analyze, Analyzed, Options};
 pub use error::{Error, ErrorCode, Problem};

@@ -99,16 +99,21 @@ fn utf8<'a>(bytes: &'a Option<Vec<u8>>, name: &str, path: &str) -> Result<Option
     })
 }
 
-/// The result document of a case.
+/// The result document of a case, with the run options (JSON-encoded,
+/// undefined for the defaults).
 #[wasm_bindgen(js_name = analyzeText)]
-pub fn analyze_text(case: Option<Vec<u8>>) -> Result<String, JsValue> {
-    run(|| text::analyze(utf8(&case, CASE, "")?))
+pub fn analyze_text(case: Option<Vec<u8>>, options: Option<Vec<u8>>) -> Result<String, JsValue> {
+    run(|| text::analyze(utf8(&case, CASE, "")?, utf8(&options, OPTIONS, "/options")?))
 }
 
-/// The result document of a case with its sensitivities.
+/// The result document of a case with its sensitivities, with the run
+/// options.
 #[wasm_bindgen(js_name = sensitivityText)]
-pub fn sensitivity_text(case: Option<Vec<u8>>) -> Result<String, JsValue> {
-    run(|| text::sensitivity(utf8(&case, CASE, "")?))
+pub fn sensitivity_text(
+    case: Option<Vec<u8>>,
+    options: Option<Vec<u8>>,
+) -> Result<String, JsValue> {
+    run(|| text::sensitivity(utf8(&case, CASE, "")?, utf8(&options, OPTIONS, "/options")?))
 }
 
 /// Every problem of a case as a JSON array, `[]` when it is valid (bytes

@@ -111,9 +111,9 @@ fn prints_the_mechanism_csv_as_the_library_writes_it() {
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     let case = std::fs::read_to_string(&file).unwrap();
-    let result =
-        pkflutter::analyze_case(&pkflutter::case::parse_case_text(&case).unwrap()).unwrap();
-    assert_eq!(text, result.to_mechanism_csv());
+    let case = pkflutter::case::parse_case_text(&case).unwrap();
+    let result = pkflutter::analyze(&case, &Default::default()).unwrap();
+    assert_eq!(text, result.analysis.to_mechanism_csv());
     assert!(text.starts_with("structure,angle_deg,quantity,set,name,x_m,value,phase_deg,share"));
     // the torsion mode of the flat plate takes part in the flutter motion
     assert!(

@@ -123,12 +123,12 @@ fn names_are_the_objects_in_pkflutters_directions() {
     let mut v = base.clone();
     v["derivative_convention"] = json!({"form": "scanlan"});
     assert_eq!(flutter_speed(&v), u0);
-    let a = pkflutter::analyze(&v).unwrap();
+    let a = pkflutter::api::analyze(&v, &Default::default()).unwrap();
     assert_eq!(a["derivative_convention"], json!("simiu-scanlan"));
     v["derivative_convention"] = json!({"form": "scanlan", "heave": "up"});
     v["derivatives"]["deck"]["table"] =
         negate(&base["derivatives"]["deck"]["table"], &[&HEAVE_FLIPS]);
-    let a = pkflutter::analyze(&v).unwrap();
+    let a = pkflutter::api::analyze(&v, &Default::default()).unwrap();
     assert_eq!(
         a["derivative_convention"],
         json!({"form": "scanlan", "heave": "up", "sway": "downwind", "twist": "nose-up"})

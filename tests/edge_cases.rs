@@ -18,7 +18,9 @@ use serde_json::{json, Value};
 
 fn analyse(v: &Value) -> Analysis {
     let c = parse_case(v).unwrap_or_else(|e| panic!("{e}"));
-    let a = pkflutter::analyze_case(&c).unwrap_or_else(|e| panic!("{e}"));
+    let a = pkflutter::analyze(&c, &Default::default())
+        .map(|r| r.analysis)
+        .unwrap_or_else(|e| panic!("{e}"));
     assert_finite(&a);
     a
 }
@@ -469,7 +471,7 @@ fn non_convergence_warnings_name_speed_and_mode() {
             speed: 40.0,
         })
     };
-    let a = pkflutter::analysis::analyze_case_with(&c, &make).unwrap();
+    let a = pkflutter::analysis::analyze_with_solvers(&c, &make).unwrap();
     let w = warnings(&a, "no_convergence");
     assert_eq!(w.len(), 1, "{:?}", a.warnings);
     assert_eq!(w[0].velocity_m_s, Some(40.0));
@@ -492,7 +494,7 @@ fn a_sweep_where_nothing_converges_does_not_claim_stability() {
         s.max_iterations = 1;
         Box::new(s)
     };
-    let a = pkflutter::analysis::analyze_case_with(&c, &make).unwrap();
+    let a = pkflutter::analysis::analyze_with_solvers(&c, &make).unwrap();
     assert!(a.main.flutter.is_none());
     let n = warnings(&a, "no_convergence");
     assert!(!n.is_empty());

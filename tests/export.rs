@@ -285,7 +285,7 @@ fn sensitivity_csv_from_the_result_json_equals_the_cli_byte_for_byte() {
     // no flutter in the range: no sensitivities, the header alone
     let mut v = common::load("examples/flat-plate-section.json");
     v["wind"] = json!({"u_min": 1, "u_max": 20, "u_step": 1});
-    let doc = pkflutter::analysis::sensitivity(&v).unwrap();
+    let doc = pkflutter::api::sensitivity(&v, &Default::default()).unwrap();
     assert_eq!(doc["sensitivity"], Value::Null);
     assert_eq!(
         text::sensitivity_csv(Some(&doc.to_string())).unwrap(),

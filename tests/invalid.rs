@@ -137,7 +137,7 @@ fn catalogue_is_rejected_by_the_library_with_code_path_and_message() {
         if let Some(v) = &e.json {
             bad.extend(check(e, &api::validate(v), "api::validate"));
             // analyze goes through the same parser
-            match api::analyze(v) {
+            match api::analyze(v, &Default::default()) {
                 Ok(_) => bad.push(format!("{}: api::analyze accepted it", e.name)),
                 Err(err) => bad.extend(check(e, &err.problems, "api::analyze")),
             }
@@ -215,7 +215,6 @@ fn catalogue_covers_the_classes_of_bad_input() {
         "wind-reversed",
         "wind-step-zero",
         "wind-too-many-speeds",
-        "run-too-long",
         "text-not-json",
         "text-empty",
         "case-empty-object",

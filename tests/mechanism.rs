@@ -388,7 +388,11 @@ fn modal_deck_motion_is_the_shapes_times_the_participations() {
 
 #[test]
 fn result_document_carries_the_pinned_fields() {
-    let v = pkflutter::analyze(&load("examples/flat-plate-section.json")).unwrap();
+    let v = pkflutter::api::analyze(
+        &load("examples/flat-plate-section.json"),
+        &Default::default(),
+    )
+    .unwrap();
     let f = &v["flutter"];
     assert_eq!(f["participation"][0]["mode"], "heave");
     assert!(f["participation"][0]["amplitude"].is_number());
@@ -408,7 +412,11 @@ fn result_document_carries_the_pinned_fields() {
 
 #[test]
 fn mechanism_csv_holds_every_value_of_every_flutter_point() {
-    let v = pkflutter::analyze(&load("examples/frame-deck-stages.json")).unwrap();
+    let v = pkflutter::api::analyze(
+        &load("examples/frame-deck-stages.json"),
+        &Default::default(),
+    )
+    .unwrap();
     let csv = pkflutter::export::mechanism_csv(&v).unwrap();
     let mut lines = csv.lines();
     assert_eq!(

@@ -3,7 +3,10 @@
 //! point itself, the others do not depend on the sweep step.
 
 mod common;
-use pkflutter::api::analyze;
+/// The result document of a case given as JSON.
+fn analyze(v: &serde_json::Value) -> Result<serde_json::Value, pkflutter::Error> {
+    pkflutter::api::analyze(v, &Default::default())
+}
 use serde_json::Value;
 
 fn files() -> Vec<String> {

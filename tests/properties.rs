@@ -192,7 +192,7 @@ fn parse_and_analyse(v: &Value) -> Result<(), TestCaseError> {
                 return Ok(());
             }
             ANALYSED.fetch_add(1, Relaxed);
-            match pkflutter::analyze_case(&c) {
+            match pkflutter::analyze(&c, &Default::default()).map(|r| r.analysis) {
                 Ok(a) => check_analysis(&a),
                 Err(e) => {
                     // a valid case never ends in a non-finite number (issue
@@ -503,7 +503,7 @@ fn random_text_into_parse_case_text_never_panics() {
             Ok(c) => {
                 // a valid edit: analyse it when small
                 if work(&c) <= 3000 {
-                    match pkflutter::analyze_case(&c) {
+                    match pkflutter::analyze(&c, &Default::default()).map(|r| r.analysis) {
                         Ok(a) => check_analysis(&a)?,
                         Err(e) => check_error(&e, false)?,
                     }
@@ -886,7 +886,9 @@ fn results_do_not_depend_on_the_order_of_the_modes() {
         (generated(), any::<prop::sample::Index>()),
         |(g, rot)| {
             let c = parse_case(&g.case).map_err(|e| TestCaseError::fail(e.to_string()))?;
-            let a = pkflutter::analyze_case(&c).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let a = pkflutter::analyze(&c, &Default::default())
+                .map(|r| r.analysis)
+                .map_err(|e| TestCaseError::fail(e.to_string()))?;
             check_analysis(&a)?;
             let mut p = g.case.clone();
             let modes = modes_of(&mut p);
@@ -897,7 +899,9 @@ fn results_do_not_depend_on_the_order_of_the_modes() {
                 modes.reverse();
             }
             let cp = parse_case(&p).unwrap();
-            let b = pkflutter::analyze_case(&cp).unwrap();
+            let b = pkflutter::analyze(&cp, &Default::default())
+                .map(|r| r.analysis)
+                .unwrap();
             // past a point that failed (a frequency that collapsed: static
             // divergence), which root a mode restarts on is a matter of
             // rounding, and so of the order; compare only runs without
@@ -940,7 +944,9 @@ fn results_do_not_depend_on_the_derivative_convention() {
         let mut v = g.case.clone();
         v["derivatives"]["deck"] = json!({"table": table_set("namini1992")});
         v["derivative_convention"] = json!("namini1992");
-        let a = pkflutter::analyze_case(&parse_case(&v).unwrap()).unwrap();
+        let a = pkflutter::analyze(&parse_case(&v).unwrap(), &Default::default())
+            .unwrap()
+            .analysis;
         check_analysis(&a)?;
         let mut w = v.clone();
         let t = &v["derivatives"]["deck"]["table"];
@@ -963,7 +969,9 @@ fn results_do_not_depend_on_the_derivative_convention() {
             Value::Object(o)
         };
         w["derivative_convention"] = json!("simiu-scanlan");
-        let b = pkflutter::analyze_case(&parse_case(&w).unwrap()).unwrap();
+        let b = pkflutter::analyze(&parse_case(&w).unwrap(), &Default::default())
+            .unwrap()
+            .analysis;
         same_flutter(&a, &b, 1e-9)?;
         same_curves(&a, &b, 1e-9)?;
         same_mechanism(&a, &b, 1e-6)?;

@@ -142,7 +142,8 @@ fn every_case_validates_and_parses() {
 fn every_result_validates() {
     let schema = result_schema();
     for (name, case) in all_cases() {
-        let result = pkflutter::analyze(&case).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let result = pkflutter::api::analyze(&case, &Default::default())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_valid(&schema, &result, &format!("the result of {name}"));
         check_curves(&result, &name);
     }
@@ -154,7 +155,8 @@ fn every_result_validates() {
 fn every_sensitivity_document_validates() {
     let schema = result_schema();
     for (name, case) in examples() {
-        let doc = pkflutter::analysis::sensitivity(&case).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let doc = pkflutter::api::sensitivity(&case, &Default::default())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(doc["sensitivity"].is_object(), "{name}: no sensitivity");
         assert_valid(
             &schema,
@@ -164,7 +166,7 @@ fn every_sensitivity_document_validates() {
     }
     let mut none = examples()[0].1.clone();
     none["wind"]["u_max"] = json!(none["wind"]["u_min"].as_f64().unwrap() * 1.5);
-    let doc = pkflutter::analysis::sensitivity(&none).unwrap();
+    let doc = pkflutter::api::sensitivity(&none, &Default::default()).unwrap();
     assert!(doc["sensitivity"].is_null());
     assert_valid(&schema, &doc, "a sensitivity document without flutter");
 }
@@ -682,7 +684,7 @@ fn the_schema_accepts_what_the_parser_accepts() {
 fn the_result_schema_rejects_malformed_results() {
     let schema = result_schema();
     let case = set(base(), "/design_speed", json!(20));
-    let good = pkflutter::analyze(&case).expect("base case runs");
+    let good = pkflutter::api::analyze(&case, &Default::default()).expect("base case runs");
     assert_valid(&schema, &good, "the base result");
     assert!(good["flutter"].is_object(), "the base case flutters");
     for (what, bad) in [

@@ -30,7 +30,6 @@
 mod common;
 
 use common::*;
-use pkflutter::analysis::sensitivity_of_case;
 use pkflutter::case::parse_case;
 use pkflutter::mechanism::harmonic;
 use pkflutter::sensitivity::Sensitivity;
@@ -148,7 +147,7 @@ fn agrees(exact: f64, fd: f64, scale: f64, abs: f64) -> bool {
 
 fn sensitivity(v: &Value) -> (Value, Option<Sensitivity>) {
     let case = parse_case(v).unwrap();
-    sensitivity_of_case(&case, v).unwrap()
+    common::sensitivity_of(&case, v).unwrap()
 }
 
 #[test]

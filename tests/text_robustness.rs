@@ -396,7 +396,7 @@ fn corrupted_cases_and_results() {
         "examples/luling-like-profile.json",
     ]
     .iter()
-    .map(|f| pkflutter::api::analyze(&common::load(f)).unwrap())
+    .map(|f| pkflutter::api::analyze(&common::load(f), &Default::default()).unwrap())
     .collect();
     let options = [
         None,

@@ -26,8 +26,15 @@ fn examples() -> Vec<String> {
 
 /// The result document's text with the analysis on `threads` threads.
 fn result_text(case: &pkflutter::case::Case, threads: usize) -> String {
-    let a = pkflutter::analysis::analyze_case_on(case, threads).expect("analysis runs");
-    serde_json::to_string_pretty(&a.to_json()).unwrap()
+    let a = pkflutter::analyze(case, &on(threads)).expect("analysis runs");
+    serde_json::to_string_pretty(&a.analysis.to_json()).unwrap()
+}
+
+fn on(threads: usize) -> pkflutter::Options {
+    pkflutter::Options {
+        threads: Some(threads),
+        ..Default::default()
+    }
 }
 
 #[test]
@@ -47,7 +54,7 @@ fn every_example_gives_the_same_text_on_one_two_and_three_threads() {
     }
 }
 
-/// The sensitivities (`analysis::sensitivity_of_case_on`) are the same
+/// The sensitivities (`analysis::add_sensitivity` after the analysis) are the same
 /// text, byte for byte, on 1, 2 and 3 threads, for every example and both
 /// methods: only the analysis before them runs on several threads.
 #[test]
@@ -60,8 +67,9 @@ fn every_example_gives_the_same_sensitivities_on_one_two_and_three_threads() {
             let mut input = v.clone();
             input["method"] = serde_json::json!(method);
             let text = |threads| {
-                let (doc, s) = pkflutter::analysis::sensitivity_of_case_on(&case, &input, threads)
-                    .expect("analysis runs");
+                let run = pkflutter::analyze(&case, &on(threads)).expect("analysis runs");
+                let (doc, s) = pkflutter::analysis::add_sensitivity(&case, &input, run.analysis)
+                    .expect("sensitivities run");
                 (serde_json::to_string_pretty(&doc).unwrap(), s.is_some())
             };
             let (one, some) = text(1);

@@ -49,7 +49,8 @@ fn with_uncertainty(v: &Value, u: Value) -> Case {
 fn analysed_speed(c: &Case) -> Option<f64> {
     let mut c = c.clone();
     c.uncertainty = None;
-    pkflutter::analyze_case(&c)
+    pkflutter::analyze(&c, &Default::default())
+        .map(|r| r.analysis)
         .unwrap()
         .main
         .flutter
@@ -217,7 +218,7 @@ fn chunks_give_the_same_samples_and_summary_bit_for_bit() {
         list.extend(chunk["samples"].as_array().unwrap().iter().cloned());
     }
     let summary = uncertainty_summary(&v, &Value::Array(list)).unwrap();
-    let analysed = pkflutter::analyze(&v).unwrap();
+    let analysed = pkflutter::api::analyze(&v, &Default::default()).unwrap();
     assert_eq!(
         summary.to_string(),
         analysed["uncertainty"]["monte_carlo"].to_string()
@@ -406,22 +407,6 @@ fn invalid_uncertainty_blocks_name_the_field_value_and_range() {
 }
 
 #[test]
-fn a_run_too_large_is_refused_at_the_sample_count() {
-    let mut v = load("examples/luling-like-profile.json");
-    v["uncertainty"] = json!({"samples": 100000});
-    let p = problems(&v);
-    let (code, path, msg) = &p[0];
-    assert_eq!(
-        (*code, path.as_str()),
-        (ErrorCode::TooLarge, "/uncertainty/samples")
-    );
-    assert!(
-        msg.contains("100000 samples") && msg.contains("at most about"),
-        "{msg}"
-    );
-}
-
-#[test]
 fn the_api_checks_its_arguments() {
     let mut v = load("examples/flat-plate-section.json");
     let no_block = uncertainty_samples(&v, &json!(0), &json!(1)).unwrap_err();
@@ -480,7 +465,7 @@ fn sensitivity_of(case: &Case) -> Option<pkflutter::sensitivity::Sensitivity> {
     let source = case.source.as_deref()?;
     let mut c = case.clone();
     c.uncertainty = None;
-    pkflutter::analysis::sensitivity_of_case(&c, source).ok()?.1
+    common::sensitivity_of(&c, source).ok()?.1
 }
 
 #[test]
@@ -516,7 +501,9 @@ fn monte_carlo_agrees_with_fosm_for_small_cov() {
         // the analysis's own `uncertainty.fosm` is this estimate
         let mut small = c.clone();
         small.uncertainty.as_mut().unwrap().samples = 1;
-        let analysed = pkflutter::analyze_case(&small).unwrap();
+        let analysed = pkflutter::analyze(&small, &Default::default())
+            .map(|r| r.analysis)
+            .unwrap();
         assert_eq!(
             analysed.uncertainty.as_ref().and_then(|u| u.fosm.clone()),
             Some(f.clone()),
@@ -553,7 +540,7 @@ fn the_first_order_estimate_alone_is_analyze_s() {
         }
         // a small run: the estimate does not depend on the samples
         v["uncertainty"]["samples"] = json!(2);
-        let analysed = pkflutter::analyze(&v).unwrap();
+        let analysed = pkflutter::api::analyze(&v, &Default::default()).unwrap();
         let got = pkflutter::api::uncertainty_fosm(&v).unwrap_or_else(|e| panic!("{file}: {e}"));
         let want = json!({
             "flutter_velocity_m_s": analysed["flutter"]["velocity_m_s"],

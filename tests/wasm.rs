@@ -162,7 +162,7 @@ fn every_case_gives_the_native_result() {
             ("file text", text.to_string()),
             ("serialised object", compact),
         ] {
-            let got = pkflutter::wasm::analyze_text(Some(input.into_bytes()));
+            let got = pkflutter::wasm::analyze_text(Some(input.into_bytes()), None);
             match (&e["result"], &e["error"]) {
                 (want @ Value::Object(_), _) => {
                     let got =
@@ -214,8 +214,8 @@ fn bad_arguments_throw_structured_errors() {
         (Some("{\"deck_width\": 1}"), "missing_field", "/derivatives"),
     ];
     for (input, code, path) in cases {
-        let err =
-            pkflutter::wasm::analyze_text(input.map(Vec::from)).expect_err(&format!("{input:?}"));
+        let err = pkflutter::wasm::analyze_text(input.map(Vec::from), None)
+            .expect_err(&format!("{input:?}"));
         let all = problems(&err);
         assert_eq!(
             (all[0].0.as_str(), all[0].1.as_str()),
@@ -227,7 +227,7 @@ fn bad_arguments_throw_structured_errors() {
         let listed = problem_list(&pkflutter::wasm::validate_text(input.map(Vec::from)));
         assert_eq!(listed[0], all[0], "{input:?}");
     }
-    let err = pkflutter::wasm::analyze_text(Some("{\n \"a\": }".into())).unwrap_err();
+    let err = pkflutter::wasm::analyze_text(Some("{\n \"a\": }".into()), None).unwrap_err();
     assert!(
         problems(&err)[0].2.contains("line 2 column"),
         "{:?}",
@@ -313,8 +313,9 @@ fn bytes_that_are_not_utf8_are_a_problem_of_their_argument() {
     let s = |x: &str| Some(Vec::from(x));
     // (export's answer, name in the message, path)
     let calls: Vec<(Result<String, JsValue>, &str, &str)> = vec![
-        (analyze_text(bad()), "the case", ""),
-        (sensitivity_text(bad()), "the case", ""),
+        (analyze_text(bad(), None), "the case", ""),
+        (sensitivity_text(bad(), None), "the case", ""),
+        (analyze_text(s("{}"), bad()), "options", "/options"),
         (bridge_modes_text(bad()), "the case", ""),
         (scanlan_criterion_text(bad()), "the case", ""),
         (
@@ -380,7 +381,7 @@ fn bytes_that_are_not_utf8_are_a_problem_of_their_argument() {
     assert_eq!(problem_list(&validate_text(bad())), [want("the case", "")]);
     // the same text as UTF-8 is read (and is a case with problems of its own)
     let utf8 = "{\"name\": \"T\u{f3}rsion\"}";
-    let err = analyze_text(s(utf8)).unwrap_err();
+    let err = analyze_text(s(utf8), None).unwrap_err();
     assert_ne!(problems(&err)[0].2, want("the case", "").2);
 }
 
@@ -585,7 +586,7 @@ fn monte_carlo_samples_are_the_native_ones_bit_for_bit() {
         .unwrap_or_else(|err| panic!("{file}: {err:?}"));
         let got: Value = serde_json::from_str(&got).unwrap();
         let own: Value =
-            serde_json::from_str(&pkflutter::wasm::analyze_text(Some(text.into())).unwrap())
+            serde_json::from_str(&pkflutter::wasm::analyze_text(Some(text.into()), None).unwrap())
                 .unwrap();
         assert_eq!(
             got, own["uncertainty"]["monte_carlo"],

@@ -41,16 +41,6 @@ export function wasmModule() {
   return compiled;
 }
 
-/**
- * Analyse a case (its JSON text) in the worker pool; rejects with an
- * AbortError when `signal` aborts, with a PkflutterError for a bad case.
- * @param {string} caseText @param {AbortSignal} signal
- */
-export function analyzeInWorker(caseText, signal) {
-  if (!pool) throw new Error("the analysis worker is not started");
-  return pool.analyze(caseText, { signal });
-}
-
 /** The number of workers in the pool (0 before start). */
 export function workers() {
   return pool ? pool.size : 0;

@@ -15,7 +15,7 @@
 // results show a progress bar with it); the main thread only sends texts and
 // shows what comes back.
 
-import { analyzeInWorker, callInWorker } from "./engine.js";
+import { callInWorker } from "./engine.js";
 import { withoutUncertainty } from "./state/store.js";
 import { fullText } from "./state/large.js";
 
@@ -110,13 +110,20 @@ async function deterministic(caseText, signal, phase, monteCarlo) {
   return analysis(whole, signal);
 }
 
+/**
+ * The page's run options: a run the core estimates above 60 s of computation is refused before
+ * it starts (too_large, naming what to change), so that no tab is kept busy for minutes by a typo
+ * in the wind step. The library itself has no limit (docs/api.md, "Run options").
+ */
+const RUN_OPTIONS = Object.freeze({ max_run_seconds: 60 });
+
 /** @param {string} text @param {AbortSignal} signal @returns {Promise<{result: any, sensitivityError: string | null}>} */
 async function analysis(text, signal) {
   try {
-    return { result: await callInWorker("sensitivity", [text], signal), sensitivityError: null };
+    return { result: await callInWorker("sensitivity", [text, RUN_OPTIONS], signal), sensitivityError: null };
   } catch (e) {
     if (signal.aborted) throw e;
-    const result = await analyzeInWorker(text, signal);
+    const result = await callInWorker("analyze", [text, RUN_OPTIONS], signal);
     return { result, sensitivityError: String(e instanceof Error ? e.message : e) };
   }
 }

@@ -50,7 +50,7 @@ pub extern "C" fn bench_assembly() -> usize {
 /// of top-level result fields, or 0 on error.
 #[no_mangle]
 pub extern "C" fn bench_analyze() -> usize {
-    with(|v, _| pkflutter::api::analyze(v).map_or(0, |r| r.as_object().map_or(0, |o| o.len())))
+    with(|v, _| pkflutter::api::analyze(v, &Default::default()).map_or(0, |r| r.as_object().map_or(0, |o| o.len())))
 }
 
 /// The exact oracle (`pkflutter::solver::oracle::lowest`) on every angle of

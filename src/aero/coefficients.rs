@@ -12,7 +12,7 @@
 //!
 //! In the paper's `namini1992` convention (eqs. 1-3) the same entries carry an
 //! extra factor 2, which is how eqs. 5-6 arise: As(2,4) = −B L K² H3* is
-//! −(L/2)·Cs[h][α] with the namini H3*, h = −q2 (Namini et al. 1992, Fig. 1).
+//! `−(L/2)·Cs[h][α]` with the namini H3*, h = −q2 (Namini et al. 1992, Fig. 1).
 
 use crate::derivatives::Values;
 

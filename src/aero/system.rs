@@ -45,7 +45,7 @@ impl ModeProps {
 ///
 /// `support[a]` lists (increasing) the modes i that have a non-zero
 /// a-component at some point added with a non-zero weight; every entry
-/// `ab[a][b][i*m + j]` with i ∉ support[a] or j ∉ support[b] is exactly
+/// `ab[a][b][i*m + j]` with `i ∉ support[a]` or `j ∉ support[b]` is exactly
 /// +0.0. Pure heave, sway or torsion modes make each `ab[a][b]` a block of
 /// about (m/3)² entries, and [`FlutterSystem::aero_into`] only visits the
 /// block. Skipping the zeros is exact: a +0.0 entry adds ±0.0, which leaves

@@ -2,14 +2,13 @@
 //! wind speed with the chosen solver, locate and refine flutter, evaluate
 //! Scanlan's criterion, and collect warnings.
 //!
-//! This module is *the* route to an analysis: [`analyze`] (JSON in, result
-//! JSON out) and [`analyze_case`] (a parsed case in, the typed result out),
-//! each also on a chosen number of threads; [`sensitivity`] and
-//! [`sensitivity_of_case`] (on a chosen number of threads:
-//! [`sensitivity_of_case_on`]) are the analysis with the sensitivities of
-//! its flutter point ([`crate::sensitivity::at_flutter`]). `pkflutter::analyze`,
-//! `pkflutter::analyze_case` and `pkflutter::api::analyze` are re-exports of
-//! these same functions; `api::text::analyze` is [`analyze`] on JSON text.
+//! This module is *the* route to an analysis: [`analyze`] takes a parsed
+//! case and the run's [`Options`] (threads, method, time guard) and returns
+//! the typed result with its JSON document. [`add_sensitivity`] then
+//! differentiates the flutter point it found
+//! ([`crate::sensitivity::at_flutter`]). `pkflutter::api` holds the same on
+//! JSON ([`crate::api::analyze`], [`crate::api::sensitivity`]) for the
+//! command-line program and the WebAssembly binding.
 //!
 //! Each structure of a case (the main one, each angle of incidence, each
 //! stage) is a `solve::StructureJob`: `solve` solves it, `findings` and
@@ -18,64 +17,65 @@
 
 mod assemble;
 mod findings;
+mod options;
+pub mod run_size;
 mod solve;
 pub mod warnings;
 
-use crate::case::{parse_case, Case};
+use crate::case::Case;
 use crate::error::Error;
 use crate::result::{Analysis, StageResult};
 use crate::sensitivity::{at_flutter, Sensitivity};
 use serde_json::Value;
 use solve::StructureJob;
 
+pub use options::{Options, MAX_THREADS, PAGE_RUN_SECONDS};
 pub use solve::MakeSolver;
 
-/// Analyse a case given as JSON; the result document as JSON. Natively on
-/// every core ([`available_threads`]), as [`analyze_on`].
-pub fn analyze(v: &Value) -> Result<Value, Error> {
-    analyze_on(v, available_threads())
+/// A finished analysis: the typed result and its JSON document (built once:
+/// the analysis builds it anyway to check that every number is finite).
+#[derive(Debug, Clone)]
+pub struct Analyzed {
+    pub analysis: Analysis,
+    pub document: Value,
 }
 
-/// [`analyze`] on up to `threads` threads (the sweep's modes and Scanlan's
-/// criterion per mode run in parallel, [`crate::solver::sweep::run_threads_beside`]):
-/// the same result, bit for bit, for any number of threads. wasm32 always
-/// uses one.
-pub fn analyze_on(v: &Value, threads: usize) -> Result<Value, Error> {
-    let case = parse_case(v)?;
-    analyze_checked(&case, &|method, m| method.solver(m), threads).map(|(_, json)| json)
+/// Analyse a parsed case: the main structure, each angle of incidence, each
+/// stage and the Monte Carlo samples, on `options`' threads with its method
+/// (the case's by default), after its time guard. The same result, bit for
+/// bit, for any number of threads.
+pub fn analyze(case: &Case, options: &Options) -> Result<Analyzed, Error> {
+    if let Some(limit) = options.max_run_seconds {
+        run_size::check(case, limit)?;
+    }
+    let (analysis, document) = match options.method {
+        Some(method) if method != case.method => {
+            let case = Case {
+                method,
+                ..case.clone()
+            };
+            analyze_checked(&case, &|method, m| method.solver(m), options.thread_count())?
+        }
+        _ => analyze_checked(case, &|method, m| method.solver(m), options.thread_count())?,
+    };
+    Ok(Analyzed { analysis, document })
 }
 
-/// Analyse a parsed case, natively on every core.
-pub fn analyze_case(case: &Case) -> Result<Analysis, Error> {
-    analyze_case_on(case, available_threads())
-}
-
-/// [`analyze_case`] on up to `threads` threads (same result for any number).
-pub fn analyze_case_on(case: &Case, threads: usize) -> Result<Analysis, Error> {
-    analyze_checked(case, &|method, m| method.solver(m), threads).map(|(a, _)| a)
-}
-
-/// [`analyze_case_on`] and the result document
-/// ([`Analysis::to_json`](crate::result::Analysis::to_json)), built once:
-/// the analysis builds it anyway to check that every number is finite, so
-/// a caller that prints the JSON (the CLI) need not build it again.
-pub fn analyze_case_document_on(case: &Case, threads: usize) -> Result<(Analysis, Value), Error> {
-    analyze_checked(case, &|method, m| method.solver(m), threads)
-}
-
-/// Analyse a parsed case with point solvers made by `make_solver(method, m)`
-/// for a structure of m modes (tests use it to inject a failing solver), on
-/// one thread.
-pub fn analyze_case_with(case: &Case, make_solver: &MakeSolver) -> Result<Analysis, Error> {
+/// [`analyze`] with point solvers made by `make_solver(method, m)` for a
+/// structure of m modes, on one thread, without time guard: test support
+/// (tests inject a failing solver, benchmarks count instructions), built
+/// only with the `oracle` feature.
+#[cfg(feature = "oracle")]
+pub fn analyze_with_solvers(case: &Case, make_solver: &MakeSolver) -> Result<Analysis, Error> {
     analyze_checked(case, make_solver, 1).map(|(a, _)| a)
 }
 
 /// The main structure's flutter point (U_f in m/s, K) alone: the point of
-/// [`analyze_case_on`]'s `flutter`, bit for bit, without the profile
-/// angles, stages and Monte Carlo samples of the whole analysis; `None`
-/// without one. The first-order uncertainty estimate is taken there
+/// [`analyze`]'s `flutter`, bit for bit, without the profile angles, stages
+/// and Monte Carlo samples of the whole analysis; `None` without one. The
+/// first-order uncertainty estimate is taken there
 /// ([`crate::uncertainty::fosm::of_case`], `api::uncertainty_fosm`).
-pub fn main_flutter_point_on(case: &Case, threads: usize) -> Option<(f64, f64)> {
+pub(crate) fn main_flutter_point_on(case: &Case, threads: usize) -> Option<(f64, f64)> {
     let speeds = crate::solver::sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
     let job = StructureJob {
         case,
@@ -92,35 +92,18 @@ pub fn main_flutter_point_on(case: &Case, threads: usize) -> Option<(f64, f64)> 
         .map(|f| (f.velocity_m_s, f.reduced_frequency))
 }
 
-/// The result document of the case given as JSON, with its `sensitivity`
-/// (null, and a warning, when there is no flutter point to differentiate).
-pub fn sensitivity(input: &Value) -> Result<Value, Error> {
-    let case = parse_case(input)?;
-    sensitivity_of_case(&case, input).map(|(doc, _)| doc)
-}
-
-/// [`sensitivity`] of a case already parsed from `input` (the JSON it was
-/// read from: which widths and masses are given there, rather than taken
-/// by default, decides what the deck width and the masses per length move,
-/// and the values are reported as written). Returns the result document
-/// (with `sensitivity`) and the sensitivities themselves. Natively on every
-/// core, as [`sensitivity_of_case_on`].
-pub fn sensitivity_of_case(
+/// The sensitivities of the main structure's flutter point of `analysis`
+/// (of `case`, read from `input`: which widths and masses are written there,
+/// rather than taken by default, decides what the deck width and the masses
+/// per length move, and the values are reported as written). Returns the
+/// result document with `sensitivity` (null, and a warning, when there is
+/// no flutter point to differentiate) and the sensitivities themselves.
+/// Runs on the calling thread.
+pub fn add_sensitivity(
     case: &Case,
     input: &Value,
+    mut analysis: Analysis,
 ) -> Result<(Value, Option<Sensitivity>), Error> {
-    sensitivity_of_case_on(case, input, available_threads())
-}
-
-/// [`sensitivity_of_case`] with the analysis on up to `threads` threads
-/// (the differentiation at the flutter point runs on the calling thread):
-/// the same result, bit for bit, for any number of threads.
-pub fn sensitivity_of_case_on(
-    case: &Case,
-    input: &Value,
-    threads: usize,
-) -> Result<(Value, Option<Sensitivity>), Error> {
-    let mut analysis = analyze_case_on(case, threads)?;
     let outcome = match &analysis.main.flutter {
         None => Err(warnings::NO_FLUTTER_TO_DIFFERENTIATE.to_string()),
         Some(f) => at_flutter(case, input, f.velocity_m_s, f.reduced_frequency),

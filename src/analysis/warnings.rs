@@ -1,7 +1,7 @@
 //! Every warning of a result (`warnings` in docs/results.md): its code and
 //! its English text are written here and nowhere else. The facts come from
-//! the solution ([`super::solve`]) and what it says about itself
-//! ([`super::findings`]).
+//! the solution (`super::solve`) and what it says about itself
+//! (`super::findings`).
 
 use super::findings::{self, CurveExtrapolation, Divergence, Merged};
 use super::solve::{Solved, StructureJob};

@@ -22,11 +22,24 @@ use crate::result::km_h;
 use crate::solver::sweep;
 use serde_json::{json, Map, Value};
 
-// Re-exports of the one implementation of each (see the crate's docs: the
-// route to an analysis is `crate::analysis`), under the names callers use.
-pub use crate::analysis::analyze;
-pub use crate::analysis::sensitivity;
+pub use crate::analysis::Options;
 pub use uncertainty::{uncertainty_fosm, uncertainty_samples, uncertainty_summary};
+
+/// The result document of the case given as JSON: [`crate::analyze`] with
+/// `options`.
+pub fn analyze(v: &Value, options: &Options) -> Result<Value, Error> {
+    let case = parse_case(v)?;
+    crate::analyze(&case, options).map(|run| run.document)
+}
+
+/// The result document of the case given as JSON with its `sensitivity`:
+/// [`crate::analyze`] with `options`, then
+/// [`crate::analysis::add_sensitivity`].
+pub fn sensitivity(v: &Value, options: &Options) -> Result<Value, Error> {
+    let case = parse_case(v)?;
+    let run = crate::analyze(&case, options)?;
+    crate::analysis::add_sensitivity(&case, v, run.analysis).map(|(doc, _)| doc)
+}
 
 /// Every problem of a case; empty when it is valid.
 pub fn validate(v: &Value) -> Vec<Problem> {

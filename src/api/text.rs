@@ -52,15 +52,23 @@ fn case(arg: Option<&str>) -> Result<Value, Error> {
     document(arg, "the case", "", CASE)
 }
 
-/// [`super::analyze`]: the result document.
-pub fn analyze(case_text: Option<&str>) -> Result<String, Error> {
-    super::analyze(&case(case_text)?).map(|v| to_text(&v))
+/// The run options argument (JSON-encoded; undefined or null: the
+/// defaults), [`super::Options::from_json`].
+fn run_options(arg: Option<&str>) -> Result<super::Options, Error> {
+    let v = args::encoded(arg, "the run options", "/options")?;
+    super::Options::from_json(v.as_ref(), "/options")
 }
 
-/// [`crate::analysis::sensitivity`]: the result document with its
-/// `sensitivity`.
-pub fn sensitivity(case_text: Option<&str>) -> Result<String, Error> {
-    crate::analysis::sensitivity(&case(case_text)?).map(|v| to_text(&v))
+/// [`super::analyze`]: the result document.
+pub fn analyze(case_text: Option<&str>, options_text: Option<&str>) -> Result<String, Error> {
+    let options = run_options(options_text)?;
+    super::analyze(&case(case_text)?, &options).map(|v| to_text(&v))
+}
+
+/// [`super::sensitivity`]: the result document with its `sensitivity`.
+pub fn sensitivity(case_text: Option<&str>, options_text: Option<&str>) -> Result<String, Error> {
+    let options = run_options(options_text)?;
+    super::sensitivity(&case(case_text)?, &options).map(|v| to_text(&v))
 }
 
 /// [`super::validate`]: a JSON array of problems, `[]` for a valid case; an

@@ -13,10 +13,6 @@ pub const MAX_STAGES: usize = 32;
 /// Deck portions with distinct (derivative set, width) of one structure:
 /// each is one aerodynamic group evaluated at every iteration.
 pub const MAX_PORTIONS: usize = 256;
-/// Largest estimated computing time of a whole run (every structure
-/// analysed: main, each angle of incidence, each stage), in seconds on a
-/// reference machine (see [`super::run_size::estimated_run_seconds`]).
-pub const MAX_RUN_SECONDS: f64 = 60.0;
 /// Lowest wind speed accepted (`wind.u_min`, `design_speed`), in the case's
 /// `wind.unit`: 1 mm/s (0.001 km/h). No wind that matters to a bridge is
 /// slower, and it keeps the reduced frequency K = Bω/U of every accepted case

@@ -17,7 +17,6 @@ pub mod parse_table;
 pub mod parse_wind;
 pub mod ranges;
 pub mod reader;
-pub mod run_size;
 pub mod set_names;
 pub mod structure_checks;
 pub mod types;
@@ -29,5 +28,4 @@ pub use crate::structure::model::{
     count_portions, Dof, Frame, FrameMode, Member, Modal, ModalMode, ModeHeader, Section, Structure,
 };
 pub use parse::{parse_case, parse_case_text};
-pub use run_size::{estimated_run_seconds, point_seconds};
 pub use types::{Case, Incidence, SpeedUnit, Stage, Wind};

@@ -68,9 +68,7 @@ pub fn parse_case(v: &Value) -> Result<Case, Error> {
     let mut p = Problems::default();
     let case = parse_inner(&mut p, v);
     match case {
-        Some(c) if p.is_empty() => check_run_size(&c)
-            .and_then(|()| super::run_size::check_run_size(&c))
-            .map(|()| c),
+        Some(c) if p.is_empty() => Ok(c),
         _ => {
             if p.is_empty() {
                 p.push(ErrorCode::InvalidInput, "", "the case is invalid");
@@ -78,53 +76,6 @@ pub fn parse_case(v: &Value) -> Result<Case, Error> {
             Err(p.into_error())
         }
     }
-}
-
-/// Reject a case whose run as a whole would not finish in reasonable time,
-/// even though each field is within its own limit (many modes × many speeds
-/// × many angles or stages).
-fn check_run_size(c: &Case) -> Result<(), Error> {
-    let n = crate::solver::sweep::speeds(c.wind.u_min, c.wind.u_max, c.wind.u_step).len();
-    let secs = super::run_size::estimated_run_seconds(c, n);
-    if secs <= MAX_RUN_SECONDS {
-        return Ok(());
-    }
-    let counts: Vec<usize> = std::iter::once(c.structure.mode_count())
-        .chain(c.stages.iter().map(|s| s.structure.mode_count()))
-        .collect();
-    let most = counts.iter().copied().max().unwrap_or(0);
-    let modes = if counts.iter().all(|&m| m == most) {
-        format!("{most} modes")
-    } else {
-        format!("up to {most} modes")
-    };
-    let mut parts = vec!["the main structure".to_string()];
-    if !c.incidence.is_empty() {
-        parts.push(format!("{} angles of incidence", c.incidence.len()));
-    }
-    if !c.stages.is_empty() {
-        parts.push(format!("{} stages", c.stages.len()));
-    }
-    let analyses = 1 + c.incidence.len() + c.stages.len();
-    let time = if secs >= 7200.0 {
-        format!("{:.0} hours", secs / 3600.0)
-    } else if secs >= 120.0 {
-        format!("{:.0} minutes", secs / 60.0)
-    } else {
-        format!("{secs:.0} s")
-    };
-    let u = c.wind.unit;
-    Err(Error::one(
-        ErrorCode::TooLarge,
-        "/wind/u_step",
-        format!(
-            "the run is too large: {n} speeds (u_step = {} {}) × {modes} × {analyses} structure analyses ({}) by method \"{}\" would take an estimated {time} of computation; at most about {MAX_RUN_SECONDS:.0} s are accepted: increase wind.u_step (the flutter speed is refined between steps anyway), narrow the wind range, or use fewer modes, angles of incidence or stages",
-            c.wind.u_step / u.to_m_s(),
-            u.as_str(),
-            parts.join(", "),
-            c.method.as_str(),
-        ),
-    ))
 }
 
 fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
@@ -156,16 +107,15 @@ fn parse_inner(p: &mut Problems, v: &Value) -> Option<Case> {
         .req(p, "wind", "wind range")
         .and_then(|w| parse_wind(p, w));
     let method = match top.opt_str(p, "method", "method").flatten() {
-        None | Some("pkf") => Some(Method::Pkf),
-        Some("eigen") => Some(Method::Eigen),
-        Some(other) => {
+        None => Some(Method::Pkf),
+        Some(other) => Method::parse(other).or_else(|| {
             p.push(
                 ErrorCode::InvalidInput,
                 "/method",
                 format!("method \"{other}\" is unknown; expected \"pkf\" (the paper's determinant iteration) or \"eigen\""),
             );
             None
-        }
+        }),
     };
     let aerodynamic_damping = match top.opt_str(p, "aerodynamic_damping", "aerodynamic damping").flatten() {
         None => Some(AeroDamping::Harmonic),

@@ -172,7 +172,7 @@ impl Table {
         )
     }
 
-    /// Segment index i and weight t so that the value is (1-t)·y[i] + t·y[i+1];
+    /// Segment index i and weight t so that the value is `(1-t)·y[i] + t·y[i+1]`;
     /// t < 0 or t > 1 means extrapolation.
     pub fn locate(&self, vr: f64) -> (usize, f64) {
         let x = &self.reduced_velocity;

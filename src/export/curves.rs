@@ -12,7 +12,7 @@ use std::fmt::Write;
 pub const HEADER: &str =
     "structure,mode,velocity_m_s,velocity_km_h,delta,damping_ratio,frequency_hz\n";
 
-/// The curves of a result document as CSV (columns [`HEADER`]): the main
+/// The curves of a result document as CSV (columns `HEADER`): the main
 /// structure (`structure` = `main`), then each construction stage (its
 /// name); profile angles carry no curves. km/h = 3.6 × m/s.
 pub fn curves_csv(result: &Value) -> Result<String, Error> {

@@ -12,7 +12,7 @@ use std::fmt::Write;
 /// Header row of [`mechanism_csv`].
 pub const HEADER: &str = "structure,angle_deg,quantity,set,name,x_m,value,phase_deg,share\n";
 
-/// The mechanism of a result document as CSV (columns [`HEADER`]): the main
+/// The mechanism of a result document as CSV (columns `HEADER`): the main
 /// structure's flutter point (`structure` = `main`), each profile angle's
 /// (`profile`, with `angle_deg`), each stage's (its name); structures
 /// without flutter have no rows. `quantity` is one of

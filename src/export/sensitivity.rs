@@ -13,7 +13,7 @@ use std::fmt::Write;
 pub const HEADER: &str =
     "kind,path,set,derivative,value,d_velocity_m_s,d_frequency_hz,elasticity\n";
 
-/// The sensitivities of a result document as CSV (columns [`HEADER`]): a
+/// The sensitivities of a result document as CSV (columns `HEADER`): a
 /// row `input` per `sensitivity.inputs[]` (`path`, `value`, `d_velocity`,
 /// `d_frequency`, `elasticity`; `set` and `derivative` empty), then a row
 /// `curve` per `sensitivity.curves[]` (`set`, `derivative`, `d_velocity`,

@@ -10,7 +10,7 @@ use serde_json::Value;
 /// Header row of [`summary_csv`].
 pub const HEADER: &str = "structure,angle_deg,derivatives,mode,pkf_velocity_m_s,pkf_velocity_km_h,pkf_frequency_hz,kind,scanlan_velocity_m_s,scanlan_velocity_km_h,scanlan_frequency_hz,natural_frequency_hz,mechanical_damping_ratio,generalized_mass,margin\n";
 
-/// The summary of a result document as CSV (columns [`HEADER`]): rows of the
+/// The summary of a result document as CSV (columns `HEADER`): rows of the
 /// main structure (`structure` = `main`), then of each profile angle
 /// (`profile`, with `angle_deg` and `derivatives`; the modes are the main
 /// structure's), then of each construction stage (its name). The flutter

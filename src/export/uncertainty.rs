@@ -17,7 +17,7 @@ pub const SAMPLES_HEADER: &str = "sample,outcome,velocity_m_s\n";
 /// Header row of [`uncertainty_histogram_csv`].
 pub const HISTOGRAM_HEADER: &str = "bin_low_m_s,bin_high_m_s,count\n";
 
-/// The samples of a Monte Carlo run as CSV (columns [`SAMPLES_HEADER`]):
+/// The samples of a Monte Carlo run as CSV (columns `SAMPLES_HEADER`):
 /// `samples` is the array of sample objects as `uncertaintySamples` gives
 /// them (its chunks from sample 0 concatenated in order), one row each:
 /// `sample` its number (its place in the array), `outcome` (`flutter`,
@@ -37,7 +37,7 @@ pub fn uncertainty_samples_csv(samples: &Value) -> Result<String, Error> {
 }
 
 /// The histogram of a Monte Carlo summary as CSV (columns
-/// [`HISTOGRAM_HEADER`]): `summary` is the `monte_carlo` object
+/// `HISTOGRAM_HEADER`): `summary` is the `monte_carlo` object
 /// (`uncertaintySummary`'s answer, `analyze`'s `uncertainty.monte_carlo`),
 /// one row per bin of its `histogram`: `edges[i]`, `edges[i + 1]` and
 /// `counts[i]`. Only the header when no sample fluttered in the range (an

@@ -17,8 +17,8 @@
 //! profile's angles, not the stages).
 //!
 //! The analysis with its sensitivities (`pkflutter --sensitivity`, JS
-//! `sensitivity`) is [`crate::analysis::sensitivity`]: it runs the analysis,
-//! then [`at_flutter`]. This module imports nothing of the analysis.
+//! `sensitivity`) is [`crate::analyze`], then
+//! [`crate::analysis::add_sensitivity`], which calls [`at_flutter`]. This module imports nothing of the analysis.
 
 pub mod curves;
 pub mod inputs;

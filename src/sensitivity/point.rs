@@ -26,7 +26,7 @@ use num_complex::Complex64;
 
 /// wᵀ X_ab,g v of one deck portion, with what the portion reads at K.
 pub struct GroupForm {
-    /// x[a][b] = Σᵢⱼ wᵢ X_ab,g[i, j] vⱼ.
+    /// `x[a][b] = Σᵢⱼ wᵢ X_ab,g[i, j] vⱼ`.
     pub x: [[Complex64; 3]; 3],
     /// K_g = K·B_g/B.
     pub kg: f64,

@@ -15,7 +15,7 @@ use serde_json::Value;
 
 /// The main structure's system with the portions of default width kept in
 /// groups of their own, and per group whether its width is B by default.
-/// The system is that of [`structure::build`] up to the grouping (the same
+/// The system is that of [`crate::structure::build`] up to the grouping (the same
 /// flutter matrix, sums in another order).
 pub fn system_by_width(case: &Case, input: &Value) -> (FlutterSystem, Vec<bool>) {
     let b = case.deck_width;

@@ -17,7 +17,7 @@ pub struct Workspace {
     im: Vec<f64>,
     /// m rounded up to even ([`padded`]); the column past an odd m is zero.
     stride: usize,
-    /// The coefficient rows of [`fill_by_families`], per group 3 real, then
+    /// The coefficient rows of `fill_by_families`, per group 3 real, then
     /// 3 imaginary rows of `stride`.
     coef: Vec<f64>,
     /// 1/Kg_i of each row.
@@ -141,7 +141,7 @@ impl Workspace {
 /// aerodynamic damping is `Complex` (docs/method.md §3); each row i divided by Kg_i so that F = I at U = 0, p = 0 and |det F| is
 /// scale-free (the paper's tolerance on |F| depended on units). Ags and Agd
 /// are summed in place, then scaled: no intermediate matrices. This is the
-/// general form; [`flutter_determinant`] uses [`fill_by_families`] when the
+/// general form; [`flutter_determinant`] uses `fill_by_families` when the
 /// modes allow it.
 pub fn fill_matrix(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut Workspace) {
     ws.factored = false;
@@ -196,7 +196,7 @@ fn fill_by_families(sys: &FlutterSystem, u: f64, p: Complex64, k: f64, ws: &mut 
     sys.m() >= FAMILIES_FROM && fill_families(sys, u, p, k, ws)
 }
 
-/// [`fill_by_families`] whatever the number of modes (public for the check
+/// `fill_by_families` whatever the number of modes (public for the check
 /// in tests/solver_steps.rs that both fills give one determinant).
 pub fn fill_families(
     sys: &FlutterSystem,
@@ -311,7 +311,7 @@ fn term_rows<'a>(
     ([row(0), row(1), row(2)], [row(3), row(4), row(5)], x)
 }
 
-/// Modes from which [`fill_by_families`] is used. Its fixed cost per
+/// Modes from which `fill_by_families` is used. Its fixed cost per
 /// evaluation (the derivative sets' coefficient rows, the families' check)
 /// is larger than the general sum's for small systems: instructions with it
 /// against without, 57.7 M vs 56.5 M at 6 modes, 437 M vs 462 M at 12
@@ -401,7 +401,7 @@ pub fn determinant_in_place(mat: &mut [Complex64], m: usize) -> Complex64 {
 /// in the same order as the textbook triple loop in complex arithmetic
 /// ((a+bi)(c+di) = (ac − bd) + (ad + bc)i), so bit for bit its result.
 ///
-/// Two pivots per pass ([`two_pivots`]): each entry of the trailing matrix
+/// Two pivots per pass (`two_pivots`): each entry of the trailing matrix
 /// is read and written once per two columns, and takes the two updates of
 /// the textbook loop in its order, x ← (x − f·t) − g·u. The updates work
 /// two columns at a time ([`Lanes`]) from an even column, over whole pairs.

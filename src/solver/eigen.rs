@@ -80,7 +80,7 @@ pub struct EigenSolver {
     /// when the second-nearest is within this factor of the nearest distance.
     pub ambiguity_ratio: f64,
     /// Refine the followed root by Newton steps on the m×m matrix (the
-    /// default) where the Schur form's roots show it is the one [`Self::select`]
+    /// default) where the Schur form's roots show it is the one `Self::select`
     /// would pick; `false` computes every step's roots by a Schur form.
     pub tracking: bool,
     /// Schur forms computed (the whole 2m×2m companion), for benchmarks.
@@ -255,7 +255,7 @@ impl EigenSolver {
     /// The unit eigenvector x (modal coordinates) of a root `p` of eq. 15 at
     /// speed `u`: the null vector of the flutter matrix P(p) at K = Im p
     /// (§8), which tells whose mode the root is (docs/method.md §4 step 8),
-    /// with its backward error ([`Self::backward_error`]), which is at round-off
+    /// with its backward error (`Self::backward_error`), which is at round-off
     /// for a root and not for a point that is none.
     pub fn vector_at(
         &mut self,
@@ -343,7 +343,7 @@ impl EigenSolver {
 impl EigenSolver {
     /// The root of `mode` at speed `u` and the current K by Newton steps
     /// from `start` (with eigenvector estimate `x0`), or `None` when it cannot
-    /// be shown to be the root [`Self::select`] would pick from the full set
+    /// be shown to be the root `Self::select` would pick from the full set
     /// (the caller then computes the Schur form).
     ///
     /// Accepted only if the mode has a shape and an anchor, and with
@@ -373,7 +373,7 @@ impl EigenSolver {
         (within && r.im > 0.0 && mac(&x, shape) >= TRACKING_MAC).then_some((r, x))
     }
 
-    /// All roots by the Schur form, the mode's root picked by [`Self::select`],
+    /// All roots by the Schur form, the mode's root picked by `Self::select`,
     /// and the mode's anchor set from them.
     fn schur_root(
         &mut self,

@@ -115,6 +115,16 @@ pub enum Method {
 }
 
 impl Method {
+    /// The method named `name` in a case or the run options (`"pkf"`,
+    /// `"eigen"`); `None` for any other name.
+    pub fn parse(name: &str) -> Option<Method> {
+        match name {
+            "pkf" => Some(Method::Pkf),
+            "eigen" => Some(Method::Eigen),
+            _ => None,
+        }
+    }
+
     pub fn as_str(self) -> &'static str {
         match self {
             Method::Pkf => "pkf",

@@ -22,7 +22,7 @@ use std::any::Any;
 pub struct PkfSolver {
     ws: Workspace,
     /// Converged when |p_new − p_old| ≤ tol·|p_new|, or when the error
-    /// estimate of [`error_within`] is within tol. A test on the step, not a
+    /// estimate of `error_within` is within tol. A test on the step, not a
     /// bound on the error. The flutter point's refinement
     /// ([`PointSolver::solve_precise`]) and the paper's secant alone (the
     /// fallback) hold every step to it; a curve point's steps are tested
@@ -75,7 +75,7 @@ fn error_within(s2: f64, prev2: f64, tol2p2: f64) -> bool {
 }
 
 /// Safety factor on the linear-convergence error estimate of
-/// [`error_within`]. On benchmark (b) (traced against the next step, which
+/// `error_within`. On benchmark (b) (traced against the next step, which
 /// measures the true error of the accepted point), a factor of 1 accepted
 /// points up to 2e-10 from the root, 10 up to 1.4e-11, for 11 % and 8 % fewer
 /// determinant evaluations (docs/benchmarks/2026-12-18.md, "One core: fewer

@@ -32,7 +32,7 @@ pub struct Quantiles {
     pub p95: Option<f64>,
 }
 
-/// `counts[i]` speeds in [edges[i], edges[i+1]), the last bin closed.
+/// `counts[i]` speeds in `[edges[i], edges[i+1])`, the last bin closed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Histogram {
     pub edges: Vec<f64>,

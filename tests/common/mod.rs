@@ -44,7 +44,26 @@ pub fn system(c: &Case) -> FlutterSystem {
 }
 
 pub fn run(c: &Case) -> Analysis {
-    pkflutter::analyze_case(c).unwrap()
+    pkflutter::analyze(c, &Default::default())
+        .map(|r| r.analysis)
+        .unwrap()
+}
+
+/// The analysis of `case` (read from `input`) with the sensitivities of its
+/// flutter point: the library's route, [`pkflutter::analyze`] then
+/// [`pkflutter::analysis::add_sensitivity`].
+pub fn sensitivity_of(
+    case: &Case,
+    input: &serde_json::Value,
+) -> Result<
+    (
+        serde_json::Value,
+        Option<pkflutter::sensitivity::Sensitivity>,
+    ),
+    pkflutter::Error,
+> {
+    let run = pkflutter::analyze(case, &Default::default())?;
+    pkflutter::analysis::add_sensitivity(case, input, run.analysis)
 }
 
 pub fn rel_err(a: f64, b: f64) -> f64 {

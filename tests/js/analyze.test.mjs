@@ -206,3 +206,25 @@ test("validate and analyze agree with the CLI on an invalid case", () => {
     cli,
   );
 });
+
+test("run options: the time guard refuses only under a limit, the method option replaces the case's", () => {
+  const dir = "tests/data/run-guard";
+  for (const file of ["run-too-long.json", "run-too-long-eigen.json"]) {
+    const entry = readCase(`${dir}/${file}`);
+    // valid input: only a run under a time limit refuses it
+    assert.deepEqual(pk.validate(entry.case), [], file);
+    const err = throwsPk(() => pk.analyze(entry.case, { max_run_seconds: 60 }), {
+      code: "too_large",
+      path: entry.expect.path,
+    });
+    for (const w of entry.expect.message_contains) assert.ok(err.problems[0].message.includes(w), w);
+  }
+  const c = smallCase();
+  throwsPk(() => pk.analyze(c, { max_run_seconds: 1e-9 }), { code: "too_large", path: "/wind/u_step" });
+  assert.deepEqual(pk.analyze(c, { max_run_seconds: 60 }), pk.analyze(c));
+  assert.deepEqual(pk.analyze(c, { method: "eigen" }), pk.analyze({ ...c, method: "eigen" }));
+  assert.deepEqual(pk.sensitivity(c, { method: "eigen" }), pk.sensitivity({ ...c, method: "eigen" }));
+  throwsPk(() => pk.analyze(c, { method: "newton" }), { code: "invalid_input", path: "/options/method" });
+  throwsPk(() => pk.analyze(c, { max_run_secs: 5 }), { code: "unknown_field", path: "/options/max_run_secs" });
+  throwsPk(() => pk.analyze(c, { threads: 0 }), { code: "invalid_input", path: "/options/threads" });
+});

@@ -7,7 +7,9 @@
 //! `--samples-csv` and `--histogram-csv` print the case's Monte Carlo
 //! samples and their histogram (`src/uncertainty`, `src/export`);
 //! `--threads` (or PKFLUTTER_THREADS) sets the threads of the analysis in
-//! every mode but `--modes` and the Monte Carlo ones.
+//! every mode but `--modes` and the Monte Carlo ones; `--method` and
+//! `--max-run-seconds` are the rest of the run options
+//! (`pkflutter::Options`).
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
@@ -17,7 +19,8 @@ use std::process::ExitCode;
 
 const USAGE: &str =
     "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --sensitivity | --sensitivity-csv
-                 | --samples-csv | --histogram-csv | --modes] [--threads N] CASE.json
+                 | --samples-csv | --histogram-csv | --modes] [--threads N]
+                 [--method pkf|eigen] [--max-run-seconds S] CASE.json
                  (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
@@ -48,6 +51,12 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
   --threads N    run the sweep's modes on N threads (default: the environment
                  variable PKFLUTTER_THREADS, else every core); the result is
                  the same for any N
+  --method M     solve with method M (\"pkf\" or \"eigen\") instead of the
+                 case's \"method\"
+  --max-run-seconds S
+                 refuse (status 2) a run whose estimated computing time is
+                 above S seconds, before it starts (default: no limit; the
+                 page uses 60)
 The case format is described in docs/case-format.md, the results in
 docs/results.md; examples are in examples/.";
 
@@ -71,7 +80,7 @@ enum Command {
     Run {
         output: Output,
         file: OsString,
-        threads: Option<usize>,
+        options: pkflutter::Options,
     },
     Help,
     Version,
@@ -85,7 +94,7 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
     use lexopt::Arg::{Long, Short, Value};
     let mut output = Output::Json;
     let mut file: Option<OsString> = None;
-    let mut threads: Option<usize> = None;
+    let mut options = pkflutter::Options::default();
     // the arguments are taken one by one, each option's value with it, so
     // `next` has no value left over to complain of
     while let Some(arg) = args.next().map_err(|e| Some(e.to_string()))? {
@@ -93,7 +102,31 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
             Long("threads") => {
                 let value = args.value().ok();
                 let value = value.as_ref().map(|v| v.to_string_lossy());
-                threads = Some(thread_count("--threads", value.as_deref()).map_err(Some)?);
+                options.threads = Some(thread_count("--threads", value.as_deref()).map_err(Some)?);
+                continue;
+            }
+            Long("method") => {
+                let value = args.value().ok();
+                let value = value.as_ref().map(|v| v.to_string_lossy());
+                options.method = Some(
+                    value
+                        .as_deref()
+                        .and_then(pkflutter::solver::Method::parse)
+                        .ok_or_else(|| {
+                            format!(
+                                "--method must be \"pkf\" or \"eigen\", got {}",
+                                value
+                                    .as_deref()
+                                    .map_or("nothing".into(), |v| format!("\"{v}\""))
+                            )
+                        })?,
+                );
+                continue;
+            }
+            Long("max-run-seconds") => {
+                let value = args.value().ok();
+                let value = value.as_ref().map(|v| v.to_string_lossy());
+                options.max_run_seconds = Some(run_seconds(value.as_deref()).map_err(Some)?);
                 continue;
             }
             Long(name) => {
@@ -147,17 +180,17 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
     Ok(Command::Run {
         output,
         file,
-        threads,
+        options,
     })
 }
 
 fn main() -> ExitCode {
-    let (output, file, threads) = match parse_args(lexopt::Parser::from_env()) {
+    let (output, file, mut options) = match parse_args(lexopt::Parser::from_env()) {
         Ok(Command::Run {
             output,
             file,
-            threads,
-        }) => (output, file, threads),
+            options,
+        }) => (output, file, options),
         Ok(Command::Help) => {
             println!("{USAGE}");
             return ExitCode::SUCCESS;
@@ -192,21 +225,20 @@ fn main() -> ExitCode {
     if output == Output::Modes {
         return print_modes(&text, &name);
     }
-    let threads = match threads {
-        Some(n) => n,
-        None => match std::env::var("PKFLUTTER_THREADS") {
+    if options.threads.is_none() {
+        options.threads = match std::env::var("PKFLUTTER_THREADS") {
             Ok(v) => match thread_count("PKFLUTTER_THREADS", Some(&v)) {
-                Ok(n) => n,
+                Ok(n) => Some(n),
                 Err(e) => return usage_error(&e),
             },
-            Err(std::env::VarError::NotPresent) => pkflutter::analysis::available_threads(),
+            Err(std::env::VarError::NotPresent) => None,
             Err(std::env::VarError::NotUnicode(_)) => {
                 return usage_error(
                     &thread_count("PKFLUTTER_THREADS", Some("(not UTF-8)")).unwrap_err(),
                 )
             }
-        },
-    };
+        };
+    }
     let case = match pkflutter::case::parse_case_text(&text) {
         Ok(c) => c,
         Err(e) => return invalid_case(&name, &e),
@@ -217,7 +249,11 @@ fn main() -> ExitCode {
     if output == Output::Sensitivity || output == Output::SensitivityCsv {
         // the text was read as a case, so it is JSON
         let input: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
-        return match pkflutter::analysis::sensitivity_of_case_on(&case, &input, threads) {
+        let run = match pkflutter::analyze(&case, &options) {
+            Ok(run) => run,
+            Err(e) => return failed_run(&name, &e),
+        };
+        return match pkflutter::analysis::add_sensitivity(&case, &input, run.analysis) {
             Ok((doc, _)) if output == Output::SensitivityCsv => print_csv(
                 pkflutter::export::sensitivity_csv(&doc).expect("a result document is readable"),
             ),
@@ -228,22 +264,31 @@ fn main() -> ExitCode {
             }
         };
     }
-    match pkflutter::analysis::analyze_case_document_on(&case, threads) {
-        Ok((a, _)) if output == Output::CurvesCsv => {
-            print_text(|w| w.write_all(a.to_csv().as_bytes()))
-        }
-        Ok((a, _)) if output == Output::SummaryCsv => {
-            print_text(|w| w.write_all(a.to_summary_csv().as_bytes()))
-        }
-        Ok((a, _)) if output == Output::MechanismCsv => {
-            print_text(|w| w.write_all(a.to_mechanism_csv().as_bytes()))
-        }
-        Ok((_, doc)) => print_json(&doc),
-        Err(e) => {
-            eprintln!("pkflutter: {e}");
-            ExitCode::from(1)
-        }
+    let run = match pkflutter::analyze(&case, &options) {
+        Ok(run) => run,
+        Err(e) => return failed_run(&name, &e),
+    };
+    let a = &run.analysis;
+    match output {
+        Output::CurvesCsv => print_text(|w| w.write_all(a.to_csv().as_bytes())),
+        Output::SummaryCsv => print_text(|w| w.write_all(a.to_summary_csv().as_bytes())),
+        Output::MechanismCsv => print_text(|w| w.write_all(a.to_mechanism_csv().as_bytes())),
+        _ => print_json(&run.document),
     }
+}
+
+/// A run that did not give a result: refused by the time guard
+/// (`too_large`, status 2, as invalid input: the message says what to
+/// change), or failed (status 1).
+fn failed_run(file: &str, e: &pkflutter::Error) -> ExitCode {
+    if e.problems
+        .iter()
+        .any(|p| p.code == pkflutter::ErrorCode::TooLarge)
+    {
+        return invalid_case(file, e);
+    }
+    eprintln!("pkflutter: {e}");
+    ExitCode::from(1)
 }
 
 /// `doc` as pretty JSON and a newline on standard output. Formatted into
@@ -317,9 +362,18 @@ fn print_text(write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Exit
     }
 }
 
-/// Most threads accepted: far above any core count, low enough that a typo
-/// does not try to start millions.
-const MAX_THREADS: usize = 1024;
+use pkflutter::analysis::MAX_THREADS;
+
+/// The seconds of `--max-run-seconds`: a positive number.
+fn run_seconds(value: Option<&str>) -> Result<f64, String> {
+    match value.map(|v| (v, v.trim().parse::<f64>())) {
+        Some((_, Ok(s))) if s.is_finite() && s > 0.0 => Ok(s),
+        Some((v, _)) => Err(format!(
+            "--max-run-seconds must be a positive number of seconds, got \"{v}\""
+        )),
+        None => Err("--max-run-seconds needs a number of seconds".into()),
+    }
+}
 
 /// The number of threads given by `what` (`--threads` or PKFLUTTER_THREADS).
 fn thread_count(what: &str, value: Option<&str>) -> Result<usize, String> {

@@ -1,6 +1,6 @@
 //! The structure kind `suspension_bridge`: a single-span suspension bridge,
 //! its deck hung from two main cables, described by a dozen parameters. A
-//! finite-element model along the span ([`line`], [`element`]) linearised
+//! finite-element model along the span ([`line`](mod@line), [`element`]) linearised
 //! about the dead-load state gives the modes in three families that a
 //! symmetric bridge keeps apart (vertical, torsional, lateral); their
 //! shapes at the deck's nodes and generalized masses become a modal model
