@@ -153,6 +153,7 @@ fn run_options_as_json_name_the_field_that_is_wrong() {
             threads: Some(2),
             method: Some(pkflutter::solver::Method::Eigen),
             max_run_seconds: Some(60.0),
+            monte_carlo_samples: None,
         }
     );
     for (bad, path) in [

@@ -7,6 +7,7 @@ use super::solve::{Solved, StructureJob};
 use crate::case::{Case, Incidence};
 use crate::criterion::scanlan::Outcome;
 use crate::result::*;
+use crate::solver::first_crossing::FirstCrossing;
 use crate::solver::flutter::{self, Onset};
 
 /// The result of one solved structure: its flutter point with the
@@ -104,6 +105,7 @@ pub fn analysis(
     profile: Option<Vec<ProfilePoint>>,
     stages: Option<Vec<StageResult>>,
     warnings: Vec<Warning>,
+    samples: Option<&[FirstCrossing]>,
 ) -> Analysis {
     let lowest = main
         .flutter
@@ -119,7 +121,7 @@ pub fn analysis(
         .flutter
         .as_ref()
         .map(|f| (f.velocity_m_s, f.reduced_frequency));
-    let uncertainty = crate::uncertainty::for_case(case, main_point);
+    let uncertainty = crate::uncertainty::for_case(case, main_point, samples);
     Analysis {
         name: case.name.clone(),
         method: case.method.as_str(),

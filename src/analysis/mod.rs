@@ -26,6 +26,7 @@ use crate::case::Case;
 use crate::error::Error;
 use crate::result::{Analysis, StageResult};
 use crate::sensitivity::{at_flutter, Sensitivity};
+use crate::solver::first_crossing::FirstCrossing;
 use serde_json::Value;
 use solve::StructureJob;
 
@@ -45,18 +46,21 @@ pub struct Analyzed {
 /// (the case's by default), after its time guard. The same result, bit for
 /// bit, for any number of threads.
 pub fn analyze(case: &Case, options: &Options) -> Result<Analyzed, Error> {
+    let samples = options.monte_carlo_samples.as_deref();
     if let Some(limit) = options.max_run_seconds {
-        run_size::check(case, limit)?;
+        run_size::check(case, limit, samples.is_none())?;
     }
+    let solvers: &MakeSolver = &|method, m| method.solver(m);
+    let threads = options.thread_count();
     let (analysis, document) = match options.method {
         Some(method) if method != case.method => {
             let case = Case {
                 method,
                 ..case.clone()
             };
-            analyze_checked(&case, &|method, m| method.solver(m), options.thread_count())?
+            analyze_checked(&case, solvers, threads, samples)?
         }
-        _ => analyze_checked(case, &|method, m| method.solver(m), options.thread_count())?,
+        _ => analyze_checked(case, solvers, threads, samples)?,
     };
     Ok(Analyzed { analysis, document })
 }
@@ -67,7 +71,7 @@ pub fn analyze(case: &Case, options: &Options) -> Result<Analyzed, Error> {
 /// only with the `oracle` feature.
 #[cfg(feature = "oracle")]
 pub fn analyze_with_solvers(case: &Case, make_solver: &MakeSolver) -> Result<Analysis, Error> {
-    analyze_checked(case, make_solver, 1).map(|(a, _)| a)
+    analyze_checked(case, make_solver, 1, None).map(|(a, _)| a)
 }
 
 /// The main structure's flutter point (U_f in m/s, K) alone: the point of
@@ -147,6 +151,7 @@ fn analyze_checked(
     case: &Case,
     make_solver: &MakeSolver,
     threads: usize,
+    samples: Option<&[FirstCrossing]>,
 ) -> Result<(Analysis, Value), Error> {
     let speeds = crate::solver::sweep::speeds(case.wind.u_min, case.wind.u_max, case.wind.u_step);
     let job = |structure, set_override, label: String| StructureJob {
@@ -190,7 +195,7 @@ fn analyze_checked(
             })
             .collect::<Vec<_>>()
     });
-    let analysis = assemble::analysis(case, main, profile, stages, warnings);
+    let analysis = assemble::analysis(case, main, profile, stages, warnings, samples);
     // last line of defence: a result never carries NaN or infinity; checked
     // on the typed result (serde_json::to_value would write it as null), an
     // error at the pointer of the first one

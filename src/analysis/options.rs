@@ -5,6 +5,7 @@
 
 use crate::case::reader::{number, Obj, Problems, Range};
 use crate::error::{Error, ErrorCode};
+use crate::solver::first_crossing::FirstCrossing;
 use crate::solver::Method;
 use serde_json::Value;
 
@@ -18,7 +19,7 @@ pub const PAGE_RUN_SECONDS: f64 = 60.0;
 pub const MAX_THREADS: usize = 1024;
 
 /// The choices of one run ([`super::analyze`]).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Options {
     /// Threads for the sweep's modes and Scanlan's criterion per mode;
     /// `None`: every core ([`super::available_threads`]). The result is the
@@ -30,6 +31,11 @@ pub struct Options {
     /// computing time exceeds this many seconds ([`super::run_size`]);
     /// `None`: no limit.
     pub max_run_seconds: Option<f64>,
+    /// The Monte Carlo run's samples, computed elsewhere (the parts of a
+    /// run split across machines, [`crate::uncertainty::parts::merge`]):
+    /// summarized in place of computing them. `None`: the run computes
+    /// every sample of the case's `uncertainty` block. Not read from JSON.
+    pub monte_carlo_samples: Option<Vec<FirstCrossing>>,
 }
 
 impl Options {

@@ -43,10 +43,13 @@ pub fn estimated_run_seconds(case_: &Case, n_speeds: usize) -> f64 {
 
 /// Refuse a run whose estimated computing time exceeds `limit` seconds: the
 /// structures' sweeps ([`estimated_run_seconds`]), then the Monte Carlo
-/// samples.
-pub fn check(c: &Case, limit: f64) -> Result<(), Error> {
+/// samples when the run computes them (`with_samples`).
+pub fn check(c: &Case, limit: f64, with_samples: bool) -> Result<(), Error> {
     check_structures(c, limit)?;
-    check_samples(c, limit)
+    if with_samples {
+        check_samples(c, limit)?;
+    }
+    Ok(())
 }
 
 /// Refuse a Monte Carlo run that would take longer than `limit` seconds:

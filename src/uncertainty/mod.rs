@@ -10,6 +10,7 @@
 pub mod fosm;
 pub mod model;
 pub mod monte_carlo;
+pub mod parts;
 pub mod perturbation;
 pub mod sample_json;
 pub mod sampler;
@@ -52,15 +53,27 @@ pub fn summarize(
 }
 
 /// The `uncertainty` result of a case: `None` without an `uncertainty`
-/// block; otherwise every sample of the Monte Carlo run, summarized, and
+/// block; otherwise every sample of the Monte Carlo run (`samples`, or
+/// computed here when `None`), summarized, and
 /// the first-order estimate at the main structure's flutter point
 /// `flutter` = (U_f in m/s, K) of the deterministic analysis (FOSM is null
 /// when there is none, or when the sensitivities are not defined there).
-pub fn for_case(case: &Case, flutter: Option<(f64, f64)>) -> Option<UncertaintyResult> {
+pub fn for_case(
+    case: &Case,
+    flutter: Option<(f64, f64)>,
+    samples: Option<&[FirstCrossing]>,
+) -> Option<UncertaintyResult> {
     let spec = case.uncertainty.as_ref()?;
-    let samples = monte_carlo::samples(case, 0, spec.samples).ok()?;
+    let computed;
+    let samples = match samples {
+        Some(s) => s,
+        None => {
+            computed = monte_carlo::samples(case, 0, spec.samples).ok()?;
+            &computed
+        }
+    };
     Some(UncertaintyResult {
         fosm: fosm::of_case(case, flutter),
-        monte_carlo: summary::summarize(&samples, range_of(case, spec)),
+        monte_carlo: summary::summarize(samples, range_of(case, spec)),
     })
 }

@@ -6,6 +6,9 @@
 //! (`src/sensitivity`), `--sensitivity-csv` prints them as CSV;
 //! `--samples-csv` and `--histogram-csv` print the case's Monte Carlo
 //! samples and their histogram (`src/uncertainty`, `src/export`);
+//! `--samples START:COUNT` prints part of the Monte Carlo run as JSON lines
+//! and `--merge-samples PART...` merges such parts into the result
+//! (`src/uncertainty/parts.rs`, docs/cluster.md);
 //! `--threads` (or PKFLUTTER_THREADS) sets the threads of the analysis in
 //! every mode but `--modes` and the Monte Carlo ones; `--method` and
 //! `--max-run-seconds` are the rest of the run options
@@ -21,6 +24,8 @@ const USAGE: &str =
     "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --sensitivity | --sensitivity-csv
                  | --samples-csv | --histogram-csv | --modes] [--threads N]
                  [--method pkf|eigen] [--max-run-seconds S] CASE.json
+       pkflutter --samples START:COUNT CASE.json
+       pkflutter --merge-samples PART.jsonl... CASE.json
                  (use - to read the case from standard input)
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
@@ -45,6 +50,14 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
   --histogram-csv
                  print the histogram of the Monte Carlo run's flutter speeds
                  as CSV: bin edges (m/s) and counts
+  --samples START:COUNT
+                 print samples START to START+COUNT-1 of the case's Monte Carlo
+                 run as JSON lines (a part of a run split across machines;
+                 the same samples, bit for bit, as in one run)
+  --merge-samples PART.jsonl... CASE.json
+                 print the result document with the Monte Carlo summary of
+                 the parts (every sample of the run exactly once, of this
+                 case and seed): the same as one run (docs/cluster.md)
   --modes        print the case with its suspension_bridge structure replaced by
                  the equivalent modal structure (computed frequencies, masses
                  and shapes), to edit or store; no flutter analysis
@@ -72,6 +85,15 @@ enum Output {
     SamplesCsv,
     HistogramCsv,
     Modes,
+    /// `--samples START:COUNT`: those samples of the Monte Carlo run as JSON
+    /// lines.
+    SamplesPart {
+        start: usize,
+        count: usize,
+    },
+    /// `--merge-samples PART...`: the result document with the Monte Carlo
+    /// summary of the parts.
+    MergeSamples,
 }
 
 /// What the command line asks for.
@@ -80,6 +102,8 @@ enum Command {
     Run {
         output: Output,
         file: OsString,
+        /// The parts of `--merge-samples` (every file argument but the last).
+        parts: Vec<OsString>,
         options: pkflutter::Options,
     },
     Help,
@@ -93,7 +117,7 @@ enum Command {
 fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
     use lexopt::Arg::{Long, Short, Value};
     let mut output = Output::Json;
-    let mut file: Option<OsString> = None;
+    let mut files: Vec<OsString> = Vec::new();
     let mut options = pkflutter::Options::default();
     // the arguments are taken one by one, each option's value with it, so
     // `next` has no value left over to complain of
@@ -123,6 +147,12 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
                 );
                 continue;
             }
+            Long("samples") => {
+                let value = args.value().ok();
+                let value = value.as_ref().map(|v| v.to_string_lossy());
+                let (start, count) = sample_range(value.as_deref()).map_err(Some)?;
+                Output::SamplesPart { start, count }
+            }
             Long("max-run-seconds") => {
                 let value = args.value().ok();
                 let value = value.as_ref().map(|v| v.to_string_lossy());
@@ -144,6 +174,7 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
                     "samples-csv" => Output::SamplesCsv,
                     "histogram-csv" => Output::HistogramCsv,
                     "modes" => Output::Modes,
+                    "merge-samples" => Output::MergeSamples,
                     "help" => return Ok(Command::Help),
                     "version" => return Ok(Command::Version),
                     _ => return Err(Some(format!("unknown option --{name}"))),
@@ -156,41 +187,51 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
                     return Err(Some(format!("unknown option -{c}{rest}")));
                 }
             },
-            Value(v) if file.is_none() => {
-                file = Some(v);
-                continue;
-            }
             Value(v) => {
-                let v = v.to_string_lossy();
-                return Err(Some(format!(
-                    "one case at a time (got a second argument {v})"
-                )));
+                files.push(v);
+                continue;
             }
         };
         if output != Output::Json && output != wanted {
             return Err(Some(
                 "give one of --csv, --summary-csv, --mechanism-csv, --sensitivity, \
-                 --sensitivity-csv, --samples-csv, --histogram-csv and --modes"
+                 --sensitivity-csv, --samples-csv, --histogram-csv, --samples, \
+                 --merge-samples and --modes"
                     .into(),
             ));
         }
         output = wanted;
     }
-    let file = file.ok_or(None)?;
+    let file = files.pop().ok_or(None)?;
+    if output == Output::MergeSamples {
+        if files.is_empty() {
+            return Err(Some(
+                "--merge-samples needs the parts and then the case: --merge-samples PART.jsonl... CASE.json"
+                    .into(),
+            ));
+        }
+    } else if let Some(second) = files.get(1).or(Some(&file)).filter(|_| !files.is_empty()) {
+        return Err(Some(format!(
+            "one case at a time (got a second argument {})",
+            second.to_string_lossy()
+        )));
+    }
     Ok(Command::Run {
         output,
         file,
+        parts: files,
         options,
     })
 }
 
 fn main() -> ExitCode {
-    let (output, file, mut options) = match parse_args(lexopt::Parser::from_env()) {
+    let (output, file, parts, mut options) = match parse_args(lexopt::Parser::from_env()) {
         Ok(Command::Run {
             output,
             file,
+            parts,
             options,
-        }) => (output, file, options),
+        }) => (output, file, parts, options),
         Ok(Command::Help) => {
             println!("{USAGE}");
             return ExitCode::SUCCESS;
@@ -245,6 +286,31 @@ fn main() -> ExitCode {
     };
     if output == Output::SamplesCsv || output == Output::HistogramCsv {
         return print_monte_carlo(&case, output, &name);
+    }
+    if let Output::SamplesPart { start, count } = output {
+        // the text was read as a case, so it is JSON
+        let json: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
+        return match pkflutter::uncertainty::parts::part_lines(&case, &json, start, count) {
+            Ok(lines) => print_text(|w| w.write_all(lines.as_bytes())),
+            Err(e) => invalid_case(&name, &e),
+        };
+    }
+    if output == Output::MergeSamples {
+        let json: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
+        let mut texts = Vec::with_capacity(parts.len());
+        for part in &parts {
+            match std::fs::read_to_string(part) {
+                Ok(t) => texts.push((part.to_string_lossy().into_owned(), t)),
+                Err(e) => {
+                    eprintln!("pkflutter: cannot read {}: {e}", part.to_string_lossy());
+                    return ExitCode::from(1);
+                }
+            }
+        }
+        match pkflutter::uncertainty::parts::merge(&case, &json, &texts) {
+            Ok(samples) => options.monte_carlo_samples = Some(samples),
+            Err(e) => return invalid_case(&name, &e),
+        }
     }
     if output == Output::Sensitivity || output == Output::SensitivityCsv {
         // the text was read as a case, so it is JSON
@@ -363,6 +429,21 @@ fn print_text(write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Exit
 }
 
 use pkflutter::analysis::MAX_THREADS;
+
+/// START:COUNT of `--samples`: two whole numbers (checked against the
+/// case's run when it is read).
+fn sample_range(value: Option<&str>) -> Result<(usize, usize), String> {
+    let expected =
+        "--samples needs START:COUNT, two whole numbers (e.g. 0:250 for the first 250 samples)";
+    let v = value.ok_or_else(|| expected.to_string())?;
+    let parsed = v
+        .split_once(':')
+        .and_then(|(a, b)| Some((a.trim().parse().ok()?, b.trim().parse().ok()?)));
+    match parsed {
+        Some((start, count)) if count > 0 => Ok((start, count)),
+        _ => Err(format!("{expected}; got \"{v}\"")),
+    }
+}
 
 /// The seconds of `--max-run-seconds`: a positive number.
 fn run_seconds(value: Option<&str>) -> Result<f64, String> {
