@@ -8,7 +8,9 @@
 #      imports ./pkflutter/js/web.mjs exactly as a user of the npm package would) and examples/*.json to
 #      www/examples/ (+ index.json). Both are generated: never edit them
 #      (www/.gitignore). uPlot, Preact and htm are committed in www/vendor/.
-#   3. node scripts/serve.mjs serves www/ on 127.0.0.1:${PORT:-8080}.
+#   3. scripts/offline.mjs lists the files the service worker caches
+#      (www/offline-files.js, generated).
+#   4. node scripts/serve.mjs serves www/ on 127.0.0.1:${PORT:-8080}.
 #
 # Environment: PORT (0 = any free port), PKFLUTTER_SKIP_BUILD=1 (never build,
 # use pkg/ as it is), PKFLUTTER_PREPARE_ONLY=1 (prepare www/, do not serve).
@@ -79,6 +81,9 @@ const list = files.map((file) => {
 });
 fs.writeFileSync("www/examples/index.json", JSON.stringify(list, null, 1) + "\n");
 '
+
+# www/offline-files.js: the files the service worker caches (www/sw.js).
+node scripts/offline.mjs
 
 [ "${PKFLUTTER_PREPARE_ONLY:-}" = 1 ] && exit 0
 exec node scripts/serve.mjs

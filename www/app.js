@@ -27,6 +27,7 @@ import { SensitivityCard } from "./views/tornado.js";
 import { UncertaintyCard } from "./views/uncertainty.js";
 import { ExportCard } from "./views/exports.js";
 import { PrintFacts } from "./views/print.js";
+import { registerOffline } from "./offline.js";
 
 /** A valid case to start from when there is nothing else. */
 const FALLBACK = {
@@ -337,6 +338,8 @@ async function main() {
   Object.defineProperty(window, "pkflutterPage", { value: { store, chartsWaiting }, configurable: true });
   noteForNextRun(note);
   run(store);
+  // after the first run has started: the service worker's caching competes for nothing it needs
+  registerOffline();
 }
 
 main().catch((e) => {
