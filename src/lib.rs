@@ -45,6 +45,7 @@ pub mod derivatives;
 pub mod error;
 pub mod export;
 pub mod finite_value;
+pub mod import;
 pub mod io;
 pub mod lanes;
 pub mod mechanism;
