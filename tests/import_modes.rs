@@ -284,3 +284,342 @@ fn iabse_2a_modes_round_trip_through_tables_in_every_orientation() {
         12,
     );
 }
+
+/// A small two-girder deck: spine nodes S0..S4 (with rotations) and girder
+/// nodes L0..L4, R0..R4 at ±6 m across, moving as the rigid section.
+fn girder_deck(axes: &Axes) -> BTreeMap<String, String> {
+    let vec3 = |s: f64, w: f64, u: f64| {
+        let mut v = [0.0; 3];
+        v[axes.span.index] += axes.span.sign * s;
+        v[axes.wind.index] += axes.wind.sign * w;
+        v[axes.up.index] += axes.up.sign * u;
+        v
+    };
+    let mut nodes = String::from("node x y z\n");
+    let mut shapes = String::from("node mode ux uy uz rx ry rz\n");
+    for i in 0..5 {
+        let s = 25.0 * i as f64;
+        for (name, w) in [("S", 0.0), ("L", -6.0), ("R", 6.0)] {
+            let x = vec3(s, w, 10.0);
+            nodes += &format!("{name}{i} {:e} {:e} {:e}\n", x[0], x[1], x[2]);
+            for mode in [1, 2] {
+                let t = (mode as f64) * (s / 100.0 * std::f64::consts::PI).sin();
+                // lift w (up), sway p, rotation θ about span (α = -θ)
+                let (lift, p, theta) = (0.3 * t, 0.1 * t, 0.02 * t * mode as f64);
+                let u = vec3(0.0, p, lift + theta * w);
+                let r = vec3(theta, 0.0, 0.0);
+                shapes += &format!(
+                    "{name}{i} {mode} {:e} {:e} {:e} {:e} {:e} {:e}\n",
+                    u[0], u[1], u[2], r[0], r[1], r[2]
+                );
+            }
+        }
+    }
+    let modes = "mode frequency_hz\n1 0.2\n2 0.35\n".to_string();
+    files(&[("nodes", nodes), ("shapes", shapes), ("modes", modes)])
+}
+
+#[test]
+fn two_girder_torsion_equals_the_rotation_route() {
+    for axes in Axes::all_proper() {
+        let f = girder_deck(&axes);
+        let base = json!({
+            "format": "table",
+            "axes": {"span": axes.span.name(), "wind": axes.wind.name(), "up": axes.up.name()},
+            "damping_ratio": 0.005,
+            "mass_normalized": true,
+        });
+        let mut spine = base.clone();
+        spine["deck_nodes"] = json!(["S0", "S1", "S2", "S3", "S4"]);
+        let mut girders = base.clone();
+        girders["torsion_from"] = json!({"girders": (0..5).map(|i| [format!("L{i}"), format!("R{i}")]).collect::<Vec<_>>()});
+        let a = import_modes(&f, &spine).unwrap();
+        let b = import_modes(&f, &girders).unwrap();
+        let d = max_rel_diff(&b.modal, &a.modal, "");
+        assert!(
+            d < 1e-12,
+            "{}: {d:e}\n{}\n{}",
+            axes.describe(),
+            a.modal,
+            b.modal
+        );
+        // the twist is the section's: α = -θ = -0.02 t per mode number
+        let alpha = b.modal["modes"][1]["torsion"][2].as_f64().unwrap();
+        assert!((alpha + 0.02 * 2.0 * 2.0).abs() < 1e-12, "{alpha}");
+        assert_eq!(b.report.deck_nodes, 10);
+    }
+}
+
+/// The first problem of importing `f` with `o`.
+fn first_problem(f: &BTreeMap<String, String>, o: &Value) -> (String, String, String) {
+    let e = import_modes(f, o).expect_err("an error");
+    let p = e.first();
+    (
+        p.code.as_str().to_string(),
+        p.path.clone(),
+        p.message.clone(),
+    )
+}
+
+fn small() -> (BTreeMap<String, String>, Value) {
+    let nodes = "node,x,y,z\n1,0,0,0\n2,10,0,0\n3,20,0,0\n".to_string();
+    let mut shapes = String::from("node,mode,ux,uy,uz,rx,ry,rz\n");
+    for n in 1..=3 {
+        for m in 1..=2 {
+            shapes += &format!("{n},{m},0,0.1,{},0.01,0,0\n", 0.5 * n as f64);
+        }
+    }
+    let modes = "mode,frequency_hz,generalized_mass\n1,0.2,1000\n2,0.3,2000\n".to_string();
+    let o = json!({
+        "format": "table",
+        "files": {"nodes": "nodes.csv", "shapes": "shapes.csv", "modes": "modes.csv"},
+        "axes": {"span": "+x", "wind": "+y", "up": "+z"},
+        "damping_ratio": 0.005,
+    });
+    (
+        files(&[("nodes", nodes), ("shapes", shapes), ("modes", modes)]),
+        o,
+    )
+}
+
+#[test]
+fn a_small_table_export_imports() {
+    let (f, o) = small();
+    let got = import_modes(&f, &o).unwrap();
+    assert_eq!(
+        got.modal_document(),
+        json!({"modal": {"stations": [0.0, 10.0, 20.0], "modes": [
+            {"name": "mode 1", "frequency_hz": 0.2, "damping_ratio": 0.005, "generalized_mass": 1000.0,
+             "heave": [-0.5, -1.0, -1.5], "sway": [0.1, 0.1, 0.1], "torsion": [-0.01, -0.01, -0.01]},
+            {"name": "mode 2", "frequency_hz": 0.3, "damping_ratio": 0.005, "generalized_mass": 2000.0,
+             "heave": [-0.5, -1.0, -1.5], "sway": [0.1, 0.1, 0.1], "torsion": [-0.01, -0.01, -0.01]}
+        ]}})
+    );
+    let mut o2 = o.clone();
+    o2["modes"] = json!([2]);
+    o2["deck_nodes"] = json!([3, "1"]);
+    o2["units"] = json!({"length": "mm", "mass": "t"});
+    let got = import_modes(&f, &o2).unwrap();
+    let m = &got.modal;
+    assert_eq!(m["stations"], json!([0.0, 0.02]));
+    assert_eq!(m["modes"].as_array().unwrap().len(), 1);
+    assert_eq!(m["modes"][0]["name"], "mode 2");
+    assert_eq!(
+        m["modes"][0]["generalized_mass"],
+        json!(2000.0 * 1e3 * 1e-6)
+    );
+    assert_eq!(m["modes"][0]["torsion"], json!([-0.01, -0.01]));
+    let h = m["modes"][0]["heave"].as_array().unwrap();
+    assert!((h[1].as_f64().unwrap() + 1.5e-3).abs() < 1e-18, "{h:?}");
+}
+
+#[test]
+fn bad_input_names_the_file_line_and_column() {
+    let (f, o) = small();
+    let with = |key: &str, text: &str| {
+        let mut g = f.clone();
+        g.insert(key.to_string(), text.to_string());
+        g
+    };
+    let cases: Vec<(&str, BTreeMap<String, String>, Value, &str, &str)> = vec![
+        (
+            "node without coordinates",
+            with("shapes", &(f["shapes"].clone() + "4,1,0,0,0,0,0,0\n")),
+            o.clone(),
+            "/files/shapes/8",
+            "node 4 has no coordinates",
+        ),
+        (
+            "mode without a frequency",
+            with("shapes", &(f["shapes"].clone() + "1,3,0,0,0,0,0,0\n")),
+            o.clone(),
+            "/files/shapes/8",
+            "mode 3 has shapes but no frequency",
+        ),
+        (
+            "NaN",
+            with(
+                "shapes",
+                &f["shapes"].replace("2,1,0,0.1,1,", "2,1,0,NaN,1,"),
+            ),
+            o.clone(),
+            "/files/shapes/4/uy",
+            "line 4, column uy",
+        ),
+        (
+            "duplicate shape row",
+            with("shapes", &(f["shapes"].clone() + "2,2,0,0,0,0,0,0\n")),
+            o.clone(),
+            "/files/shapes/8",
+            "node 2 in mode 2 is given twice (first at shapes file \"shapes.csv\", line 5)",
+        ),
+        (
+            "duplicate node",
+            with(
+                "nodes",
+                "node,x,y,z\n1,0,0,0\n2,10,0,0\n3,20,0,0\n2,30,0,0\n",
+            ),
+            o.clone(),
+            "/files/nodes/5",
+            "node 2 is given twice",
+        ),
+        (
+            "duplicate mode",
+            with(
+                "modes",
+                "mode,frequency_hz,generalized_mass\n1,0.2,1000\n2,0.3,2000\n1,0.25,1\n",
+            ),
+            o.clone(),
+            "/files/modes/4",
+            "mode 1 is given twice",
+        ),
+        (
+            "a frequency missing in its cell",
+            with(
+                "modes",
+                "mode,frequency_hz,generalized_mass\n1,,1000\n2,0.3,2000\n",
+            ),
+            o.clone(),
+            "/files/modes/2/frequency_hz",
+            "the cell is empty",
+        ),
+        (
+            "no frequency column",
+            with("modes", "mode,generalized_mass\n1,1000\n2,2000\n"),
+            o.clone(),
+            "/files/modes/1",
+            "no column \"frequency_hz\"",
+        ),
+        (
+            "axes not perpendicular",
+            f.clone(),
+            {
+                let mut o = o.clone();
+                o["axes"]["up"] = json!("-x");
+                o
+            },
+            "/axes",
+            "not mutually perpendicular",
+        ),
+        (
+            "left-handed axes",
+            f.clone(),
+            {
+                let mut o = o.clone();
+                o["axes"]["up"] = json!("-z");
+                o
+            },
+            "/axes",
+            "left-handed",
+        ),
+        (
+            "unit not known",
+            f.clone(),
+            {
+                let mut o = o.clone();
+                o["units"] = json!({"length": "in"});
+                o
+            },
+            "/units/length",
+            "the length unit \"in\" is not known",
+        ),
+        (
+            "deck nodes matching nothing",
+            f.clone(),
+            {
+                let mut o = o.clone();
+                o["deck_nodes"] = json!([101, 102]);
+                o
+            },
+            "/deck_nodes",
+            "matches no node",
+        ),
+        (
+            "two deck nodes at one station",
+            with("nodes", "node,x,y,z\n1,0,0,0\n2,10,-5,0\n3,10,5,0\n"),
+            o.clone(),
+            "/files/nodes/4",
+            "same station",
+        ),
+        (
+            "generalized mass missing",
+            with("modes", "mode,frequency_hz\n1,0.2\n2,0.3\n"),
+            o.clone(),
+            "/files/modes/1",
+            "no column \"generalized_mass\"",
+        ),
+        (
+            "a file missing",
+            {
+                let mut g = f.clone();
+                g.remove("modes");
+                g
+            },
+            o.clone(),
+            "/files/modes",
+            "the modes file is required",
+        ),
+        (
+            "a mode asked for that is not there",
+            f.clone(),
+            {
+                let mut o = o.clone();
+                o["modes"] = json!([1, 5]);
+                o
+            },
+            "/modes/1",
+            "mode 5 has no frequency",
+        ),
+        (
+            "sap2000 not yet",
+            f.clone(),
+            {
+                let mut o = o.clone();
+                o["format"] = json!("sap2000");
+                o
+            },
+            "/format",
+            "not written yet",
+        ),
+    ];
+    for (what, f, o, path, words) in cases {
+        let (code, p, message) = first_problem(&f, &o);
+        // a file not given at all is a missing field of the call
+        let want = if what == "a file missing" {
+            "missing_field"
+        } else {
+            "invalid_input"
+        };
+        assert_eq!(
+            (code.as_str(), p.as_str()),
+            (want, path),
+            "{what}: {message}"
+        );
+        assert!(message.contains(words), "{what}: {message}");
+        if path.starts_with("/files/") && path.len() > "/files/modes".len() {
+            assert!(message.contains(".csv\", line"), "{what}: {message}");
+        }
+    }
+}
+
+#[test]
+fn bad_wawi_files_name_the_pointer() {
+    let f = iabse_files();
+    let o = load("tests/data/import/iabse-2a/options.json");
+    let mut g = f.clone();
+    g.insert(
+        "modal".into(),
+        f["modal"].replacen("17400000.0", "\"x\"", 1),
+    );
+    let (code, path, message) = first_problem(&g, &o);
+    assert_eq!(
+        (code.as_str(), path.as_str()),
+        ("invalid_input", "/files/modal/m/0"),
+        "{message}"
+    );
+    let mut g = f.clone();
+    g.insert("element".into(), "{\"node_matrix\": [[1, 0, 0]".into());
+    let (_, path, message) = first_problem(&g, &o);
+    assert_eq!(path, "/files/element", "{message}");
+    assert!(message.contains("not valid JSON"), "{message}");
+}

@@ -17,6 +17,7 @@ use serde_json::{json, Value};
 use std::collections::BTreeMap;
 
 /// The result of an import: `{"modal": {...}}` and what was read.
+#[derive(Debug, Clone)]
 pub struct Imported {
     pub modal: Value,
     pub report: to_modal::Report,
