@@ -413,6 +413,15 @@ fn a_small_table_export_imports() {
     assert!((h[1].as_f64().unwrap() + 1.5e-3).abs() < 1e-18, "{h:?}");
 }
 
+/// What is wrong, the files, the options, the path and words expected.
+type BadCase = (
+    &'static str,
+    BTreeMap<String, String>,
+    Value,
+    &'static str,
+    &'static str,
+);
+
 #[test]
 fn bad_input_names_the_file_line_and_column() {
     let (f, o) = small();
@@ -421,7 +430,7 @@ fn bad_input_names_the_file_line_and_column() {
         g.insert(key.to_string(), text.to_string());
         g
     };
-    let cases: Vec<(&str, BTreeMap<String, String>, Value, &str, &str)> = vec![
+    let cases: Vec<BadCase> = vec![
         (
             "node without coordinates",
             with("shapes", &(f["shapes"].clone() + "4,1,0,0,0,0,0,0\n")),
