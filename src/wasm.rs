@@ -297,3 +297,18 @@ pub fn uncertainty_histogram_csv_text(summary: Option<Vec<u8>>) -> Result<String
 pub fn version() -> String {
     text::version()
 }
+
+/// Modes imported from a finite-element export (docs/import-modes.md):
+/// `{modal, report}`.
+#[wasm_bindgen(js_name = importModesText)]
+pub fn import_modes_text(
+    files: Option<Vec<u8>>,
+    options: Option<Vec<u8>>,
+) -> Result<String, JsValue> {
+    run(|| {
+        text::import_modes(
+            utf8(&files, "files", "/files")?,
+            utf8(&options, OPTIONS, "")?,
+        )
+    })
+}

@@ -266,3 +266,104 @@ fn arguments_are_read_as_the_usage_says() {
     assert_eq!(code, Some(0));
     assert!(out.starts_with("structure,angle_deg,"), "{out}");
 }
+
+#[test]
+fn import_modes_prints_the_modal_block_alone_and_reports_on_stderr() {
+    let out = bin()
+        .arg("--import-modes")
+        .arg(common::root().join("tests/data/import/iabse-2a/options.json"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let example = common::load("examples/iabse-2a-bb3.json");
+    assert_eq!(v.as_object().unwrap().len(), 1, "only {{\"modal\"}}");
+    assert_eq!(v["modal"], example["structure"]["modal"]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    for words in [
+        "71 nodes, 71 on the deck",
+        "12 modes",
+        "heave = -uz, sway = +uy, torsion = -rx",
+        "dropped element file \"element.json\": field \"element_matrix\"",
+    ] {
+        assert!(err.contains(words), "{words}: {err}");
+    }
+}
+
+#[test]
+fn import_modes_reads_tables_relative_to_the_options_and_names_bad_cells() {
+    let dir = std::env::temp_dir().join(format!("pkflutter-import-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("fe")).unwrap();
+    std::fs::write(dir.join("fe/nodes.csv"), "node,x,y,z\n1,0,0,0\n2,0,10,0\n").unwrap();
+    std::fs::write(
+        dir.join("fe/shapes.tsv"),
+        "node\tmode\tux\tuy\tuz\trx\try\trz\n1\t1\t0\t0\t0.5\t0\t0\t0\n2\t1\t0\t0\t1\t0\t0\t0\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("fe/modes.txt"), "mode frequency_hz\n1 0.25\n").unwrap();
+    let options = serde_json::json!({
+        "format": "table",
+        "files": {"nodes": "fe/nodes.csv", "shapes": "fe/shapes.tsv", "modes": "fe/modes.txt"},
+        "axes": {"span": "+y", "wind": "-x", "up": "+z"},
+        "damping_ratio": 0.01,
+        "mass_normalized": true,
+    });
+    std::fs::write(dir.join("options.json"), options.to_string()).unwrap();
+    let out = bin()
+        .arg("--import-modes")
+        .arg(dir.join("options.json"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["modal"]["stations"], serde_json::json!([0.0, 10.0]));
+    assert_eq!(
+        v["modal"]["modes"][0]["heave"],
+        serde_json::json!([-0.5, -1.0])
+    );
+    assert_eq!(
+        v["modal"]["modes"][0]["generalized_mass"],
+        serde_json::json!(1.0)
+    );
+
+    std::fs::write(
+        dir.join("fe/shapes.tsv"),
+        "node\tmode\tux\tuy\tuz\trx\try\trz\n1\t1\t0\t0\tNaN\t0\t0\t0\n2\t1\t0\t0\t1\t0\t0\t0\n",
+    )
+    .unwrap();
+    let out = bin()
+        .arg("--import-modes")
+        .arg(dir.join("options.json"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("invalid_input at /files/shapes/2/uz")
+            && err.contains("shapes file \"fe/shapes.tsv\", line 2, column uz"),
+        "{err}"
+    );
+
+    std::fs::remove_file(dir.join("fe/modes.txt")).unwrap();
+    let out = bin()
+        .arg("--import-modes")
+        .arg(dir.join("options.json"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("cannot read the modes file") && err.contains("modes.txt"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

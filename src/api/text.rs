@@ -287,3 +287,51 @@ pub fn import_frame(text: Option<&str>) -> Result<String, Error> {
     let text = args::text(text, "the text of a JSON file holding a frame model")?;
     super::frame_import::import_frame(&text).map(|v| to_text(&v))
 }
+
+/// [`crate::import::import_modes`]: `{modal, report}` from the files'
+/// texts (an object of strings by the keys of `options.files`: `nodes`,
+/// `shapes`, `modes` for the table format, `modal`, `element` for wawi) and
+/// the import options (docs/import-modes.md). Both arguments are
+/// JSON-encoded objects.
+pub fn import_modes(files: Option<&str>, options: Option<&str>) -> Result<String, Error> {
+    let files = match args::encoded(files, "files", "/files")? {
+        Some(Value::Object(m)) => {
+            let mut out = std::collections::BTreeMap::new();
+            for (k, v) in m {
+                match v {
+                    Value::String(s) => {
+                        out.insert(k, s);
+                    }
+                    other => {
+                        return Err(Error::one(
+                            ErrorCode::InvalidInput,
+                            crate::error::join("/files", &k),
+                            format!(
+                                "files.{k} is {}, expected the file's text (a string)",
+                                args::describe(Some(&other))
+                            ),
+                        ))
+                    }
+                }
+            }
+            out
+        }
+        other => {
+            return Err(Error::one(
+                ErrorCode::InvalidInput,
+                "/files",
+                format!(
+                    "files is {}, expected an object of file texts by key, e.g. {{nodes: \
+                     \"node,x,y,z\\n...\", shapes: \"...\", modes: \"...\"}}",
+                    args::describe(other.as_ref())
+                ),
+            ))
+        }
+    };
+    let options = args::encoded(options, "options", "")?.unwrap_or(Value::Null);
+    let imported = crate::import::import_modes(&files, &options)?;
+    Ok(to_text(&json!({
+        "modal": imported.modal,
+        "report": imported.report.to_json(),
+    })))
+}

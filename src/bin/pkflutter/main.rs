@@ -7,9 +7,14 @@
 //! `--samples-csv` and `--histogram-csv` print the case's Monte Carlo
 //! samples and their histogram (`src/uncertainty`, `src/export`);
 //! `--threads` (or PKFLUTTER_THREADS) sets the threads of the analysis in
-//! every mode but `--modes` and the Monte Carlo ones.
+//! every mode but `--modes` and the Monte Carlo ones. `--import-modes
+//! OPTIONS.json` imports the modes of a finite-element export
+//! (docs/import-modes.md) and prints `{"modal": {...}}`, its report on
+//! standard error.
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
+
+mod import_modes;
 
 use std::ffi::OsString;
 use std::io::{Read, Write};
@@ -19,6 +24,7 @@ const USAGE: &str =
     "usage: pkflutter [--csv | --summary-csv | --mechanism-csv | --sensitivity | --sensitivity-csv
                  | --samples-csv | --histogram-csv | --modes] [--threads N] CASE.json
                  (use - to read the case from standard input)
+       pkflutter --import-modes OPTIONS.json
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -45,6 +51,11 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
   --modes        print the case with its suspension_bridge structure replaced by
                  the equivalent modal structure (computed frequencies, masses
                  and shapes), to edit or store; no flutter analysis
+  --import-modes OPTIONS.json
+                 import the modes of a finite-element export (the files
+                 named in OPTIONS.json, relative to it; docs/import-modes.md)
+                 and print {\"modal\": {...}}, a structure.modal block of the
+                 case format; what was read goes to standard error
   --threads N    run the sweep's modes on N threads (default: the environment
                  variable PKFLUTTER_THREADS, else every core); the result is
                  the same for any N
@@ -63,6 +74,7 @@ enum Output {
     SamplesCsv,
     HistogramCsv,
     Modes,
+    ImportModes,
 }
 
 /// What the command line asks for.
@@ -111,6 +123,7 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
                     "samples-csv" => Output::SamplesCsv,
                     "histogram-csv" => Output::HistogramCsv,
                     "modes" => Output::Modes,
+                    "import-modes" => Output::ImportModes,
                     "help" => return Ok(Command::Help),
                     "version" => return Ok(Command::Version),
                     _ => return Err(Some(format!("unknown option --{name}"))),
@@ -137,7 +150,8 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
         if output != Output::Json && output != wanted {
             return Err(Some(
                 "give one of --csv, --summary-csv, --mechanism-csv, --sensitivity, \
-                 --sensitivity-csv, --samples-csv, --histogram-csv and --modes"
+                 --sensitivity-csv, --samples-csv, --histogram-csv, --modes and \
+                 --import-modes"
                     .into(),
             ));
         }
@@ -191,6 +205,9 @@ fn main() -> ExitCode {
     };
     if output == Output::Modes {
         return print_modes(&text, &name);
+    }
+    if output == Output::ImportModes {
+        return import_modes::run(&text, &file);
     }
     let threads = match threads {
         Some(n) => n,
