@@ -85,7 +85,7 @@ fn prints_the_summary_csv_and_refuses_two_formats() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr)
-        .contains("one of --csv, --summary-csv, --mechanism-csv, --sensitivity, --sensitivity-csv, --samples-csv, --histogram-csv and --modes"));
+        .contains("one of --csv, --summary-csv, --mechanism-csv, --sensitivity, --sensitivity-csv, --samples-csv, --histogram-csv, --modes and --import-modes"));
     let out = bin()
         .args(["--sensitivity", "--samples-csv"])
         .arg(&file)
@@ -99,6 +99,7 @@ fn prints_the_summary_csv_and_refuses_two_formats() {
         "--sensitivity-csv",
         "--samples-csv",
         "--histogram-csv",
+        "--import-modes",
     ] {
         assert!(help.contains(flag), "{flag} in the usage");
     }
