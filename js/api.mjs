@@ -586,6 +586,14 @@ const FUNCTIONS = {
     out: JSON_OUT,
   },
   importFrame: { raw: "importFrameText", args: [[ENC, "/text"]], out: JSON_OUT },
+  importModes: {
+    raw: "importModesText",
+    args: [
+      [ENC, "/files"],
+      [ENC, ""],
+    ],
+    out: JSON_OUT,
+  },
   uncertaintySamples: {
     raw: "uncertaintySamplesText",
     args: [

@@ -18,6 +18,7 @@ export const {
   sensitivityCsv,
   parseShapes,
   importFrame,
+  importModes,
   uncertaintySamples,
   uncertaintySummary,
   uncertaintyFosm,

@@ -7,6 +7,7 @@ import init, {
   curvesCsv,
   derivativeCurves,
   importFrame,
+  importModes,
   mechanismCsv,
   parseShapes,
   parseTable,
@@ -34,6 +35,7 @@ import init, {
   type EnergyTerm,
   type ErrorCode,
   type ImportedFrame,
+  type ImportedModes,
   type Onset,
   type ParsedShapes,
   type ParsedTable,
@@ -149,6 +151,17 @@ export async function flutterSpeeds(): Promise<string[]> {
   lines.push(`${shapes.stations.length} stations, ${shapes.modes.map((m) => m.name)}`);
   const imported: ImportedFrame = importFrame(JSON.stringify({ nodes: [], members: [], modes: [] }));
   lines.push(`${imported.frame.nodes.length} nodes`);
+  const fe: ImportedModes = importModes(
+    {
+      nodes: "node x y z\n1 0 0 0\n2 10 0 0\n",
+      shapes: "node mode uy uz rx\n1 1 0 1 0\n2 1 0 1 0\n",
+      modes: "mode frequency_hz\n1 0.2\n",
+    },
+    { format: "table", axes: { span: "+x", wind: "+y", up: "+z" }, damping_ratio: 0.005, mass_normalized: true },
+  );
+  lines.push(`${fe.modal.stations.length} stations, ${fe.report.modes.length} modes, ${fe.report.axes}`);
+  // @ts-expect-error an axis is a signed global axis, not a word
+  importModes({}, { format: "table", axes: { span: "along", wind: "+y", up: "+z" }, damping_ratio: 0.005 });
 
   const plate: DerivativeTable = theodorsenTable([2, 4, 8], "simiu-scanlan");
   const { H4: _h4, A4: _a4, ...nine } = plate;

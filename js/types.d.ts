@@ -686,6 +686,64 @@ export interface ParsedShapes {
   warnings: string[];
 }
 
+/** A signed global axis of the FE model. */
+export type GlobalAxis = "+x" | "-x" | "+y" | "-y" | "+z" | "-z" | "x" | "y" | "z";
+
+/** The options of importModes (and of `pkflutter --import-modes`;
+ * docs/import-modes.md). */
+export interface ImportModesOptions {
+  /** The export's format ("sap2000" is not read yet). */
+  format: "table" | "wawi";
+  /** File names by key (table: nodes, shapes, modes; wawi: modal, element),
+   * for messages here (the CLI reads them, relative to the options file). */
+  files?: { [key: string]: string };
+  /** The deck's directions in the global axes: stations increase along
+   * `span`, the wind blows to `wind`, `up` is up; mutually perpendicular and
+   * right-handed (span × wind = up). */
+  axes: { span: GlobalAxis; wind: GlobalAxis; up: GlobalAxis };
+  /** The mechanical damping ratio of every mode (e.g. 0.005). */
+  damping_ratio: number;
+  /** The deck's node ids; default every node. */
+  deck_nodes?: Array<string | number>;
+  /** The mode numbers to import; default all (at most 48). */
+  modes?: number[];
+  /** The shapes are mass-normalized (ΦᵀMΦ = 1 in the export's units). */
+  mass_normalized?: boolean;
+  /** The export's units; default m and kg. */
+  units?: { length?: "m" | "mm" | "ft"; mass?: "kg" | "t" };
+  /** Twist from the rotation about the span axis (default), or from the
+   * vertical displacements of girder pairs over their spacing. */
+  torsion_from?: "rotation" | { girders: Array<[string | number, string | number]> };
+  /** A derivative set name to write into the modal block. */
+  derivatives?: string;
+}
+
+/** What importModes read and did. */
+export interface ImportModesReport {
+  format: "table" | "wawi";
+  /** One line per file read. */
+  read: string[];
+  nodes: number;
+  deck_nodes: number;
+  /** The mode numbers imported, ascending. */
+  modes: number[];
+  /** The axes and what heave, sway and torsion were taken from. */
+  axes: string;
+  units: string;
+  torsion: string;
+  /** Columns and fields found but not used. */
+  dropped: string[];
+  /** Things worth checking that did not stop the import. */
+  notes: string[];
+}
+
+/** importModes(): a modal structure (`structure: { modal }`, add
+ * `derivatives` unless given in the options) and the report. */
+export interface ImportedModes {
+  modal: ModalModel;
+  report: ImportModesReport;
+}
+
 /** A frame model read from the text of a JSON file (importFrame). */
 export interface ImportedFrame {
   frame: FrameModel;
@@ -757,6 +815,7 @@ export type FunctionName =
   | "sensitivityCsv"
   | "parseShapes"
   | "importFrame"
+  | "importModes"
   | "uncertaintySamples"
   | "uncertaintySummary"
   | "uncertaintyFosm"
@@ -824,6 +883,11 @@ export declare function sensitivityCsv(result: SensitivityResult | string): stri
 export declare function parseShapes(text: string, options?: ParseShapesOptions | null): ParsedShapes;
 /** A frame model (`{frame}`) from the text of a JSON file. */
 export declare function importFrame(text: string): ImportedFrame;
+/** Modes from a finite-element export: `files` the files' texts by the keys
+ * of the format (table: nodes, shapes, modes; wawi: modal, element), as
+ * `pkflutter --import-modes` reads them; errors name the file, line and
+ * column (`/files/shapes/13/uz`). */
+export declare function importModes(files: { [key: string]: string }, options: ImportModesOptions): ImportedModes;
 /** Samples start .. start + count of the case's Monte Carlo run (its
  * `uncertainty` block), for a pool of workers to split the run: sample i
  * depends only on the case and i. */
@@ -864,6 +928,7 @@ export interface Functions {
   sensitivityCsv: typeof sensitivityCsv;
   parseShapes: typeof parseShapes;
   importFrame: typeof importFrame;
+  importModes: typeof importModes;
   uncertaintySamples: typeof uncertaintySamples;
   uncertaintySummary: typeof uncertaintySummary;
   uncertaintyFosm: typeof uncertaintyFosm;

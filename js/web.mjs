@@ -49,6 +49,7 @@ export const {
   sensitivityCsv,
   parseShapes,
   importFrame,
+  importModes,
   uncertaintySamples,
   uncertaintySummary,
   uncertaintyFosm,
