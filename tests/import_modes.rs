@@ -211,13 +211,13 @@ fn table_options(axes: &Axes, units: Value, damping_ratio: f64, derivatives: &st
     })
 }
 
-/// The block as the import writes it: every mode named by its number and
-/// holding all three shapes.
-fn renamed(modal: &Value) -> Value {
+/// The block as the import writes it: every mode named by its number (the
+/// j-th mode is number `step`·j + 1) and holding all three shapes.
+fn renamed(modal: &Value, step: usize) -> Value {
     let mut m = modal.clone();
     let n = m["stations"].as_array().unwrap().len();
     for (j, mode) in m["modes"].as_array_mut().unwrap().iter_mut().enumerate() {
-        mode["name"] = json!(format!("mode {}", 2 * j + 1));
+        mode["name"] = json!(format!("mode {}", step * j + 1));
         for k in ["heave", "sway", "torsion"] {
             if mode.get(k).is_none() {
                 mode[k] = json!(vec![0.0; n]);
@@ -231,7 +231,7 @@ fn round_trip(rel: &str, modal: Value, check_speed_every: usize) {
     let case = load(rel);
     let damping = modal["modes"][0]["damping_ratio"].as_f64().unwrap();
     let set = modal["derivatives"].as_str().unwrap().to_string();
-    let want = renamed(&modal);
+    let want = renamed(&modal, 2);
     let u0 = flutter_speed(&case, &want);
     let units = [
         (json!(null), 1.0, 1.0),
@@ -579,17 +579,6 @@ fn bad_input_names_the_file_line_and_column() {
             "/modes/1",
             "mode 5 has no frequency",
         ),
-        (
-            "sap2000 not yet",
-            f.clone(),
-            {
-                let mut o = o.clone();
-                o["format"] = json!("sap2000");
-                o
-            },
-            "/format",
-            "not written yet",
-        ),
     ];
     for (what, f, o, path, words) in cases {
         let (code, p, message) = first_problem(&f, &o);
@@ -631,4 +620,239 @@ fn bad_wawi_files_name_the_pointer() {
     let (_, path, message) = first_problem(&g, &o);
     assert_eq!(path, "/files/element", "{message}");
     assert!(message.contains("not valid JSON"), "{message}");
+}
+
+/// Each mode's shapes divided by √Mg and Mg set to 1: the same modal model
+/// whatever the normalization of the shapes.
+fn mass_normalized(modal: &Value) -> Value {
+    let mut m = modal.clone();
+    for mode in m["modes"].as_array_mut().unwrap() {
+        let s = mode["generalized_mass"].as_f64().unwrap().sqrt();
+        for k in ["heave", "sway", "torsion"] {
+            let v: Vec<f64> = mode[k]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap() / s)
+                .collect();
+            mode[k] = json!(v);
+        }
+        mode["generalized_mass"] = json!(1.0);
+    }
+    m
+}
+
+/// `modal` written as SAP2000 would export it, mass-normalized in units
+/// (length L, mass M per unit), in global axes `axes`: the text database
+/// form (one file, `CurrUnits` `units_name`, `_` continuations) when
+/// `database`, else the spreadsheet form (one file per table, a units row).
+fn write_sap2000(
+    modal: &Value,
+    axes: &Axes,
+    length: f64,
+    mass: f64,
+    units_name: &str,
+    database: bool,
+) -> BTreeMap<String, String> {
+    let stations: Vec<f64> = modal["stations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    let n = stations.len();
+    let vec3 = |s: f64, w: f64, u: f64| {
+        let mut v = [0.0; 3];
+        v[axes.span.index] += axes.span.sign * s;
+        v[axes.wind.index] += axes.wind.sign * w;
+        v[axes.up.index] += axes.up.sign * u;
+        v
+    };
+    let (mut coords, mut disp, mut freqs) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, s) in stations.iter().enumerate().rev() {
+        let x = vec3(*s, -1.5, 40.0);
+        coords.push((
+            format!("J{i}"),
+            [x[0] / length, x[1] / length, x[2] / length],
+        ));
+    }
+    for (j, m) in modal["modes"].as_array().unwrap().iter().enumerate() {
+        let col = |k: &str| -> Vec<f64> {
+            m.get(k).map_or(vec![0.0; n], |a| {
+                a.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_f64().unwrap())
+                    .collect()
+            })
+        };
+        let (h, p, a) = (col("heave"), col("sway"), col("torsion"));
+        let g_fe = m["generalized_mass"].as_f64().unwrap() / (mass * length * length);
+        let c = 1.0 / g_fe.sqrt();
+        for i in 0..n {
+            let u = vec3(0.0, p[i] * c / length, -h[i] * c / length);
+            let r = vec3(-a[i] * c, 0.0, 0.0);
+            disp.push((format!("J{i}"), j + 1, [u[0], u[1], u[2], r[0], r[1], r[2]]));
+        }
+        freqs.push((j + 1, m["frequency_hz"].as_f64().unwrap()));
+    }
+    if database {
+        let mut t = format!(
+            "File C:\\\\model.$2k was saved on 12/24/26\n\nTABLE:  \"PROGRAM CONTROL\"\n   ProgramName=SAP2000   Version=24.0.0   CurrUnits=\"{units_name}, C\"   MergeTol=0.1\n\nTABLE:  \"JOINT COORDINATES\"\n"
+        );
+        for (id, x) in &coords {
+            t += &format!(
+                "   Joint={id}   CoordSys=GLOBAL   CoordType=Cartesian   XorR={:e}   Y={:e}   Z={:e}   SpecialJt=No _\n        GlobalX={:e}   GlobalY={:e}   GlobalZ={:e}\n",
+                x[0], x[1], x[2], x[0], x[1], x[2]
+            );
+        }
+        t += "\nTABLE:  \"JOINT DISPLACEMENTS\"\n";
+        for (id, _, _) in disp.iter().take(n) {
+            t += &format!("   Joint={id}   OutputCase=DEAD   CaseType=LinStatic   U1=1   U2=2   U3=3   R1=0   R2=0   R3=0\n");
+        }
+        for (id, mode, u) in &disp {
+            t += &format!(
+                "   Joint={id}   OutputCase=MODAL   CaseType=LinModal   StepType=Mode   StepNum={mode}   U1={:e}   U2={:e}   U3={:e}   R1={:e}   R2={:e}   R3={:e}\n",
+                u[0], u[1], u[2], u[3], u[4], u[5]
+            );
+        }
+        t += "\nTABLE:  \"MODAL PERIODS AND FREQUENCIES\"\n";
+        for (mode, f) in &freqs {
+            t += &format!(
+                "   OutputCase=MODAL   StepType=Mode   StepNum={mode}   Period={:e}   Frequency={f:e}   CircFreq={:e}   Eigenvalue={:e}\n",
+                1.0 / f,
+                2.0 * std::f64::consts::PI * f,
+                (2.0 * std::f64::consts::PI * f).powi(2)
+            );
+        }
+        t += "\nEND TABLE DATA\n";
+        files(&[("tables", t)])
+    } else {
+        let l = units_name.split(", ").nth(1).unwrap();
+        let mut c = format!("TABLE:  Joint Coordinates\nJoint,CoordSys,CoordType,XorR,Y,Z,SpecialJt,GlobalX,GlobalY,GlobalZ\nText,Text,Text,{l},{l},{l},Yes/No,{l},{l},{l}\n");
+        for (id, x) in &coords {
+            c += &format!(
+                "{id},GLOBAL,Cartesian,{:e},{:e},{:e},No,{:e},{:e},{:e}\n",
+                x[0], x[1], x[2], x[0], x[1], x[2]
+            );
+        }
+        let mut d = format!("TABLE:  Joint Displacements\nJoint,OutputCase,CaseType,StepType,StepNum,U1,U2,U3,R1,R2,R3\nText,Text,Text,Text,Unitless,{l},{l},{l},Radians,Radians,Radians\n");
+        for (id, mode, u) in &disp {
+            d += &format!(
+                "{id},MODAL,LinModal,Mode,{mode},{:e},{:e},{:e},{:e},{:e},{:e}\n",
+                u[0], u[1], u[2], u[3], u[4], u[5]
+            );
+        }
+        let mut f = String::from("TABLE:  Modal Periods And Frequencies\nOutputCase,StepType,StepNum,Period,Frequency,CircFreq,Eigenvalue\nText,Text,Unitless,Sec,Cyc/sec,rad/sec,rad2/sec2\n");
+        for (mode, fr) in &freqs {
+            f += &format!("MODAL,Mode,{mode},{:e},{fr:e},0,0\n", 1.0 / fr);
+        }
+        files(&[("coordinates", c), ("displacements", d), ("frequencies", f)])
+    }
+}
+
+#[test]
+fn modes_round_trip_through_sap2000_exports_in_every_orientation() {
+    for rel in [
+        "examples/suspension-bridge-parameters.json",
+        "examples/iabse-2a-bb3.json",
+    ] {
+        let v = load(rel);
+        let modal = if v["structure"].get("modal").is_some() {
+            v["structure"]["modal"].clone()
+        } else {
+            pkflutter::api::bridge_modes(&v).unwrap()["structure"]["modal"].clone()
+        };
+        let want = mass_normalized(&renamed(&modal, 1));
+        let u0 = flutter_speed(&v, &renamed(&modal, 1));
+        let set = modal["derivatives"].as_str().unwrap();
+        for (k, axes) in Axes::all_proper().iter().enumerate() {
+            for (database, units_name, length, mass, units) in [
+                (true, "KN, mm", 1e-3, 1e6, json!(null)),
+                (true, "N, m", 1.0, 1.0, json!(null)),
+                (
+                    false,
+                    "KN, m",
+                    1.0,
+                    1e3,
+                    json!({"length": "m", "mass": "t"}),
+                ),
+            ] {
+                let f = write_sap2000(&modal, axes, length, mass, units_name, database);
+                let mut o = table_options(axes, units, 0.0, set);
+                o["format"] = json!("sap2000");
+                o["damping_ratio"] = modal["modes"][0]["damping_ratio"].clone();
+                o.as_object_mut().unwrap().remove("files");
+                let got = import_modes(&f, &o)
+                    .unwrap_or_else(|e| panic!("{rel} {} {units_name}: {e}", axes.describe()));
+                let d = max_rel_diff(&mass_normalized(&got.modal), &want, "");
+                assert!(d < 1e-12, "{rel} {} {units_name}: {d:e}", axes.describe());
+                if k % 8 == 0 && database {
+                    let u = flutter_speed(&v, &got.modal);
+                    assert!(
+                        rel_err(u, u0) < 1e-9,
+                        "{rel} {}: {u} against {u0}",
+                        axes.describe()
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_sap2000_exports_name_the_table_and_the_units() {
+    let v = load("examples/iabse-2a-bb3.json");
+    let modal = v["structure"]["modal"].clone();
+    let axes = Axes::all_proper()[0];
+    let mut o = table_options(&axes, json!(null), 0.003, "bb3");
+    o["format"] = json!("sap2000");
+    o["files"] = json!({"tables": "model.$2k"});
+    let db = write_sap2000(&modal, &axes, 1e-3, 1e6, "KN, mm", true);
+    // the options' units against CurrUnits
+    let mut o2 = o.clone();
+    o2["units"] = json!({"length": "m", "mass": "t"});
+    let (code, path, message) = first_problem(&db, &o2);
+    assert_eq!(
+        (code.as_str(), path.as_str()),
+        ("invalid_input", "/units"),
+        "{message}"
+    );
+    assert!(message.contains("CurrUnits \"KN, mm, C\""), "{message}");
+    // two modal cases
+    let text = db["tables"].replacen(
+        "OutputCase=MODAL   CaseType=LinModal",
+        "OutputCase=RITZ   CaseType=LinModal",
+        1,
+    );
+    let (_, path, message) = first_problem(&files(&[("tables", text)]), &o);
+    assert_eq!(path, "/files/tables", "{message}");
+    assert!(
+        message.contains("several load cases (MODAL, RITZ)"),
+        "{message}"
+    );
+    // a table left out
+    let text = db["tables"].replace(
+        "TABLE:  \"MODAL PERIODS AND FREQUENCIES\"",
+        "TABLE:  \"SOMETHING ELSE\"",
+    );
+    let (_, path, message) = first_problem(&files(&[("tables", text)]), &o);
+    assert_eq!(path, "/files", "{message}");
+    assert!(
+        message.contains("no table \"MODAL PERIODS AND FREQUENCIES\""),
+        "{message}"
+    );
+    // a bad number names the line and the field
+    let text = db["tables"].replacen("StepNum=1   U1=", "StepNum=1   U1=x", 1);
+    let (_, path, message) = first_problem(&files(&[("tables", text)]), &o);
+    assert!(
+        path.starts_with("/files/tables/") && path.ends_with("/U1"),
+        "{path}: {message}"
+    );
+    assert!(message.contains("model.$2k\", line"), "{message}");
+    // the spreadsheet form states no force unit: the options must give the mass unit
+    let sheets = write_sap2000(&modal, &axes, 1.0, 1e3, "KN, m", false);
+    let (_, path, message) = first_problem(&sheets, &o);
+    assert_eq!(path, "/units", "{message}");
+    assert!(message.contains("not its force unit"), "{message}");
 }

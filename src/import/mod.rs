@@ -7,6 +7,7 @@
 pub mod axes;
 pub mod nodal;
 pub mod options;
+pub mod sap2000_format;
 pub mod table_format;
 pub mod to_modal;
 pub mod units;
@@ -68,6 +69,7 @@ pub fn import_modes(files: &BTreeMap<String, String>, options: &Value) -> Result
         .iter()
         .map(|k| match files.get(*k) {
             Some(t) => t.as_str(),
+            None if !o.format.all_files() => "",
             None => {
                 p.push(
                     ErrorCode::MissingField,
@@ -82,6 +84,17 @@ pub fn import_modes(files: &BTreeMap<String, String>, options: &Value) -> Result
             }
         })
         .collect();
+    if !o.format.all_files() && !keys.iter().any(|k| files.contains_key(*k)) {
+        p.push(
+            ErrorCode::MissingField,
+            "/files",
+            format!(
+                "format \"{}\" needs at least one file: {}",
+                o.format.as_str(),
+                keys.join(", ")
+            ),
+        );
+    }
     if !p.is_empty() {
         return Err(fail(p));
     }
@@ -97,6 +110,15 @@ pub fn import_modes(files: &BTreeMap<String, String>, options: &Value) -> Result
             [sources[0].clone(), sources[1].clone()],
             [texts[0], texts[1]],
         ),
+        options::Format::Sap2000 => {
+            let given: Vec<(nodal::Source, &str)> = sources
+                .iter()
+                .zip(&texts)
+                .filter(|(s, _)| files.contains_key(s.key))
+                .map(|(s, t)| (s.clone(), *t))
+                .collect();
+            sap2000_format::read(&mut p, &given, o.units_given.then_some(&o.units))
+        }
     };
     let Some(nodal) = nodal.filter(|_| p.is_empty()) else {
         return Err(fail(p));

@@ -101,4 +101,8 @@ pub struct Nodal {
     pub read: Vec<String>,
     /// Columns (or fields) found but not used.
     pub dropped: Vec<String>,
+    /// The units the export states, if it does (they replace the options').
+    pub units: Option<super::units::Units>,
+    /// The export's shapes are mass-normalized whatever the options say.
+    pub mass_normalized: bool,
 }

@@ -14,6 +14,8 @@ pub enum Format {
     Table,
     /// wawi's `modal.json` and `element.json`.
     Wawi,
+    /// SAP2000/CSiBridge tables, in one file or several.
+    Sap2000,
 }
 
 impl Format {
@@ -21,6 +23,7 @@ impl Format {
         match self {
             Format::Table => "table",
             Format::Wawi => "wawi",
+            Format::Sap2000 => "sap2000",
         }
     }
 
@@ -29,7 +32,14 @@ impl Format {
         match self {
             Format::Table => &["nodes", "shapes", "modes"],
             Format::Wawi => &["modal", "element"],
+            Format::Sap2000 => &["tables", "coordinates", "displacements", "frequencies"],
         }
+    }
+
+    /// Whether every key of [`Format::files`] must be given (else at least
+    /// one: SAP2000's tables may be in one file or several).
+    pub fn all_files(self) -> bool {
+        self != Format::Sap2000
     }
 }
 
@@ -58,6 +68,8 @@ pub struct ImportOptions {
     pub modes: Option<Vec<u64>>,
     pub mass_normalized: bool,
     pub units: Units,
+    /// Whether `units` was given (an export that states its own must agree).
+    pub units_given: bool,
     pub torsion: Torsion,
     /// A derivative set name to write into the modal block, if given.
     pub derivatives: Option<String>,
@@ -215,17 +227,12 @@ impl ImportOptions {
         let format = match o.req_str(p, "format", "export format") {
             Some("table") => Some(Format::Table),
             Some("wawi") => Some(Format::Wawi),
+            Some("sap2000") => Some(Format::Sap2000),
             Some(other) => {
-                let more = if other == "sap2000" {
-                    " (the SAP2000/CSiBridge reader is not written yet: export the three tables \
-                     of the table format, docs/import-modes.md)"
-                } else {
-                    ""
-                };
                 p.push(
                     ErrorCode::InvalidInput,
                     "/format",
-                    format!("format is \"{other}\", expected \"table\" or \"wawi\"{more}"),
+                    format!("format is \"{other}\", expected \"table\", \"sap2000\" or \"wawi\""),
                 );
                 None
             }
@@ -332,6 +339,7 @@ impl ImportOptions {
             modes: modes?,
             mass_normalized: mass_normalized?,
             units: units?,
+            units_given: o.has("units"),
             torsion: torsion?,
             derivatives: derivatives?,
         })

@@ -316,5 +316,7 @@ pub fn read(
         shapes_source,
         read,
         dropped,
+        units: None,
+        mass_normalized: false,
     })
 }

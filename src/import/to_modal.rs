@@ -434,7 +434,8 @@ pub fn to_modal(p: &mut Problems, nodal: &Nodal, o: &ImportOptions) -> Option<(V
     if !p.is_empty() {
         return None;
     }
-    let u = &o.units;
+    let u = nodal.units.as_ref().unwrap_or(&o.units);
+    let mass_normalized = o.mass_normalized || nodal.mass_normalized;
     let shape = |n: usize, c: usize| &nodal.shapes[rows[n * modes.len() + c].expect("checked")].u;
     let mut out_modes = Vec::with_capacity(modes.len());
     for (c, m) in modes.iter().enumerate() {
@@ -461,7 +462,7 @@ pub fn to_modal(p: &mut Problems, nodal: &Nodal, o: &ImportOptions) -> Option<(V
                 _ => unreachable!("a station has one node or two"),
             }
         }
-        let gm = if o.mass_normalized {
+        let gm = if mass_normalized {
             u.generalized_mass()
         } else {
             match m.generalized_mass {

@@ -12,12 +12,12 @@ use crate::error::{ErrorCode, Problems};
 use serde_json::Value;
 
 /// Metres and kilograms per unit of the export.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Units {
     pub length: f64,
     pub mass: f64,
-    pub length_name: &'static str,
-    pub mass_name: &'static str,
+    pub length_name: String,
+    pub mass_name: String,
 }
 
 impl Default for Units {
@@ -25,13 +25,32 @@ impl Default for Units {
         Units {
             length: 1.0,
             mass: 1.0,
-            length_name: "m",
-            mass_name: "kg",
+            length_name: "m".into(),
+            mass_name: "kg".into(),
         }
     }
 }
 
 const LENGTHS: [(&str, f64); 3] = [("m", 1.0), ("mm", 1e-3), ("ft", 0.3048)];
+
+/// Length units an export may state (SAP2000's), metres per unit.
+pub const LENGTH_UNITS: [(&str, f64); 5] = [
+    ("m", 1.0),
+    ("mm", 1e-3),
+    ("cm", 1e-2),
+    ("ft", 0.3048),
+    ("in", 0.0254),
+];
+
+/// Force units an export may state (SAP2000's), newtons per unit.
+pub const FORCE_UNITS: [(&str, f64); 6] = [
+    ("N", 1.0),
+    ("KN", 1e3),
+    ("Kgf", 9.80665),
+    ("Tonf", 9806.65),
+    ("lb", 4.448_221_615_260_5),
+    ("Kip", 4_448.221_615_260_5),
+];
 const MASSES: [(&str, f64); 2] = [("kg", 1.0), ("t", 1e3)];
 
 impl Units {
@@ -73,11 +92,11 @@ impl Units {
             match found {
                 Some(&(name, factor)) if key == "length" => {
                     u.length = factor;
-                    u.length_name = name;
+                    u.length_name = name.into();
                 }
                 Some(&(name, factor)) => {
                     u.mass = factor;
-                    u.mass_name = name;
+                    u.mass_name = name.into();
                 }
                 None => {
                     let names: Vec<String> =
@@ -96,6 +115,26 @@ impl Units {
             }
         }
         ok.then_some(u)
+    }
+
+    /// The units of an export in `length` (a name of [`LENGTH_UNITS`])
+    /// and force `force` (a name of [`FORCE_UNITS`]) per s²: the mass unit
+    /// is force·s²/length. `None` for a name not known.
+    pub fn from_force(length: &str, force: &str) -> Option<Units> {
+        let find = |table: &[(&'static str, f64)], name: &str| {
+            table
+                .iter()
+                .find(|(n, _)| n.eq_ignore_ascii_case(name.trim()))
+                .copied()
+        };
+        let (ln, l) = find(&LENGTH_UNITS, length)?;
+        let (fname, f) = find(&FORCE_UNITS, force)?;
+        Some(Units {
+            length: l,
+            mass: f / l,
+            length_name: ln.into(),
+            mass_name: format!("{fname}·s²/{ln}"),
+        })
     }
 
     /// The factor of a generalized mass, M·L².

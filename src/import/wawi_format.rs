@@ -306,5 +306,7 @@ pub fn read(p: &mut Problems, sources: [Source; 2], texts: [&str; 2]) -> Option<
         shapes_source: modal_src,
         read,
         dropped,
+        units: None,
+        mass_normalized: false,
     })
 }
