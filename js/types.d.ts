@@ -692,9 +692,10 @@ export type GlobalAxis = "+x" | "-x" | "+y" | "-y" | "+z" | "-z" | "x" | "y" | "
 /** The options of importModes (and of `pkflutter --import-modes`;
  * docs/import-modes.md). */
 export interface ImportModesOptions {
-  /** The export's format ("sap2000" is not read yet). */
-  format: "table" | "wawi";
-  /** File names by key (table: nodes, shapes, modes; wawi: modal, element),
+  /** The export's format. */
+  format: "table" | "sap2000" | "wawi";
+  /** File names by key (table: nodes, shapes, modes; wawi: modal, element;
+   * sap2000: any of tables, coordinates, displacements, frequencies),
    * for messages here (the CLI reads them, relative to the options file). */
   files?: { [key: string]: string };
   /** The deck's directions in the global axes: stations increase along
@@ -720,7 +721,7 @@ export interface ImportModesOptions {
 
 /** What importModes read and did. */
 export interface ImportModesReport {
-  format: "table" | "wawi";
+  format: "table" | "sap2000" | "wawi";
   /** One line per file read. */
   read: string[];
   nodes: number;
@@ -884,7 +885,8 @@ export declare function parseShapes(text: string, options?: ParseShapesOptions |
 /** A frame model (`{frame}`) from the text of a JSON file. */
 export declare function importFrame(text: string): ImportedFrame;
 /** Modes from a finite-element export: `files` the files' texts by the keys
- * of the format (table: nodes, shapes, modes; wawi: modal, element), as
+ * of the format (table: nodes, shapes, modes; wawi: modal, element; sap2000:
+ * any of tables, coordinates, displacements, frequencies), as
  * `pkflutter --import-modes` reads them; errors name the file, line and
  * column (`/files/shapes/13/uz`). */
 export declare function importModes(files: { [key: string]: string }, options: ImportModesOptions): ImportedModes;
