@@ -856,3 +856,147 @@ fn bad_sap2000_exports_name_the_table_and_the_units() {
     assert_eq!(path, "/units", "{message}");
     assert!(message.contains("not its force unit"), "{message}");
 }
+
+/// A small deterministic generator (no dependency): xorshift64*.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+/// `text` with one random edit: a character replaced, a range deleted, a
+/// line repeated or a cell emptied.
+fn mutate(rng: &mut Rng, text: &str) -> String {
+    let b: Vec<char> = text.chars().collect();
+    if b.is_empty() {
+        return "x".into();
+    }
+    let i = rng.below(b.len());
+    let pieces = [
+        ",", "\t", " ", ";", "\"", "=", " _\n", "-", ".", "e", "NaN", "1e999", "0", "\n", "", "#",
+        "TABLE:  ", "Joint=", "7",
+    ];
+    match rng.below(4) {
+        0 => {
+            let mut s: String = b[..i].iter().collect();
+            s += pieces[rng.below(pieces.len())];
+            s.extend(&b[i + 1..]);
+            s
+        }
+        1 => {
+            let j = (i + 1 + rng.below(40)).min(b.len());
+            b[..i].iter().chain(&b[j..]).collect()
+        }
+        2 => {
+            let lines: Vec<&str> = text.lines().collect();
+            let k = rng.below(lines.len().max(1));
+            let mut out: Vec<&str> = lines.clone();
+            if let Some(l) = lines.get(k) {
+                out.insert(k, l);
+            }
+            out.join("\n")
+        }
+        _ => {
+            let mut s: String = b[..i].iter().collect();
+            let rest: String = b[i..].iter().collect();
+            let cut = rest.find([',', '\n', ' ']).unwrap_or(rest.len());
+            s += &rest[cut..];
+            s
+        }
+    }
+}
+
+#[test]
+fn mutated_exports_and_options_never_panic_and_every_error_is_placed() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let (small_files, small_options) = small();
+    let modal = load("examples/iabse-2a-bb3.json")["structure"]["modal"].clone();
+    let axes = Axes::all_proper()[5];
+    let mut sap_options = table_options(&axes, json!(null), 0.003, "bb3");
+    sap_options["format"] = json!("sap2000");
+    sap_options.as_object_mut().unwrap().remove("files");
+    // a few stations only, so that the run stays short
+    let mut short = modal.clone();
+    short["stations"] = json!(modal["stations"].as_array().unwrap()[..6].to_vec());
+    for m in short["modes"].as_array_mut().unwrap() {
+        for k in ["heave", "sway", "torsion"] {
+            m[k] = json!(m[k].as_array().unwrap()[..6].to_vec());
+        }
+    }
+    let sap = write_sap2000(&short, &axes, 1e-3, 1e6, "KN, mm", true);
+    let sheets = write_sap2000(&short, &axes, 1.0, 1e3, "KN, m", false);
+    let mut sheet_options = sap_options.clone();
+    sheet_options["units"] = json!({"length": "m", "mass": "t"});
+    let option_values = [
+        json!(null),
+        json!("+q"),
+        json!(-1),
+        json!([1, 1]),
+        json!({"girders": [[1, 2]]}),
+        json!("mm"),
+        json!(true),
+        json!([]),
+        json!({}),
+    ];
+    let option_keys = [
+        "axes",
+        "damping_ratio",
+        "deck_nodes",
+        "modes",
+        "units",
+        "torsion_from",
+        "mass_normalized",
+        "format",
+        "derivatives",
+    ];
+    let (mut ok, mut errors) = (0, 0);
+    for round in 0..1500 {
+        let (base_files, base_options) = match round % 3 {
+            0 => (&small_files, &small_options),
+            1 => (&sap, &sap_options),
+            _ => (&sheets, &sheet_options),
+        };
+        let mut f = base_files.clone();
+        let mut o = base_options.clone();
+        for _ in 0..1 + rng.below(3) {
+            if rng.below(5) == 0 {
+                let k = option_keys[rng.below(option_keys.len())];
+                o[k] = option_values[rng.below(option_values.len())].clone();
+            } else {
+                let keys: Vec<String> = f.keys().cloned().collect();
+                let k = &keys[rng.below(keys.len())];
+                let t = mutate(&mut rng, &f[k]);
+                f.insert(k.clone(), t);
+            }
+        }
+        let r = std::panic::catch_unwind(|| import_modes(&f, &o));
+        let r = r.unwrap_or_else(|_| panic!("round {round} panicked: options {o}\nfiles {f:?}"));
+        match r {
+            Ok(got) => {
+                ok += 1;
+                let n = got.modal["stations"].as_array().unwrap().len();
+                assert!(n >= 2, "round {round}");
+            }
+            Err(e) => {
+                errors += 1;
+                assert!(!e.problems.is_empty());
+                for p in &e.problems {
+                    assert!(
+                        p.path.is_empty() || p.path.starts_with('/'),
+                        "round {round}: {p}"
+                    );
+                    assert!(!p.message.is_empty(), "round {round}");
+                }
+            }
+        }
+    }
+    assert!(ok > 100 && errors > 100, "{ok} imports, {errors} errors");
+}
