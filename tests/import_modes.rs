@@ -411,6 +411,21 @@ fn a_small_table_export_imports() {
     assert_eq!(m["modes"][0]["torsion"], json!([-0.01, -0.01]));
     let h = m["modes"][0]["heave"].as_array().unwrap();
     assert!((h[1].as_f64().unwrap() + 1.5e-3).abs() < 1e-18, "{h:?}");
+    assert!(got.report.notes.is_empty(), "{:?}", got.report.notes);
+    // a node 5 m across the deck line (of a 20 m deck): imported, and noted
+    let mut g = f.clone();
+    g.insert(
+        "nodes".into(),
+        "node,x,y,z\n1,0,0,0\n2,10,5,0\n3,20,0,0\n".into(),
+    );
+    let got = import_modes(&g, &o).unwrap();
+    assert!(
+        got.report.notes.len() == 1
+            && got.report.notes[0].contains("off the deck line")
+            && got.report.notes[0].contains("2 (+5)"),
+        "{:?}",
+        got.report.notes
+    );
 }
 
 /// What is wrong, the files, the options, the path and words expected.
