@@ -80,7 +80,29 @@ pub struct ShapeRow {
     pub node: String,
     pub mode: u64,
     pub u: [f64; 6],
-    pub at: Place,
+    /// Where it was read, as [`Nodal::shape_place`] names it (a line, or
+    /// wawi's first row of the node in `phi.full`): built only for a
+    /// message, as an export may hold 10⁵ rows.
+    pub row: usize,
+}
+
+/// What [`ShapeRow::row`] counts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RowKind {
+    /// Lines of the shapes file.
+    Lines,
+    /// Rows of wawi's `phi.full`.
+    PhiRows,
+}
+
+impl Nodal {
+    /// The place of shape row `row` ([`ShapeRow::row`]).
+    pub fn shape_place(&self, row: usize) -> Place {
+        match self.shape_rows {
+            RowKind::Lines => self.shapes_source.line(row, None),
+            RowKind::PhiRows => self.shapes_source.pointer(&format!("/phi/full/{row}")),
+        }
+    }
 }
 
 /// The names of the six displacement columns.
@@ -97,6 +119,8 @@ pub struct Nodal {
     pub present: [bool; 6],
     /// The source of the shapes, for a message about a missing column.
     pub shapes_source: Source,
+    /// What the shape rows' `row` counts.
+    pub shape_rows: RowKind,
     /// What was read, one line per file, for the report.
     pub read: Vec<String>,
     /// Columns (or fields) found but not used.

@@ -18,16 +18,14 @@
 //! model's units (mass = force·s²/length), so the generalized masses follow
 //! from the units alone ([`super::units`]).
 
-use super::nodal::{ModeRow, Nodal, Node, Place, ShapeRow, Source};
+use super::nodal::{ModeRow, Nodal, Node, Place, RowKind, ShapeRow, Source};
 use super::units::Units;
 use crate::case::reader::MAX_MAGNITUDE;
 use crate::error::{ErrorCode, Problems};
 use crate::io::grid;
 
-/// One row of a table: its place and its fields by column name.
+/// One row of a table: its line and its fields by column name.
 struct Row {
-    at: Place,
-    /// The line, for messages naming a column.
     line: usize,
     fields: Vec<(String, String)>,
 }
@@ -161,7 +159,6 @@ fn tables(p: &mut Problems, source: &Source, text: &str) -> (Vec<Table>, Option<
                 joined.push_str(t);
                 match pairs(&joined) {
                     Some(fields) => rows.push(Row {
-                        at: source.line(start_line, None),
                         line: start_line,
                         fields,
                     }),
@@ -215,7 +212,6 @@ fn tables(p: &mut Problems, source: &Source, text: &str) -> (Vec<Table>, Option<
                 .map(|r| {
                     let line = from + r.line;
                     Row {
-                        at: source.line(line, None),
                         line,
                         fields: g
                             .header
@@ -474,7 +470,7 @@ pub fn read(
             nodes.push(Node {
                 id: id.to_string(),
                 xyz: [x, y, z],
-                at: r.at.clone(),
+                at: coords.source.line(r.line, None),
             });
         }
     }
@@ -521,7 +517,7 @@ pub fn read(
                 node: id.to_string(),
                 mode,
                 u: std::array::from_fn(|d| u[d].expect("checked")),
-                at: r.at.clone(),
+                row: r.line,
             });
         }
     }
@@ -539,7 +535,7 @@ pub fn read(
                 number,
                 frequency_hz,
                 generalized_mass: None,
-                at: r.at.clone(),
+                at: freqs.source.line(r.line, None),
             });
         }
     }
@@ -565,6 +561,7 @@ pub fn read(
         shapes,
         present: [true; 6],
         shapes_source: disp.source.clone(),
+        shape_rows: RowKind::Lines,
         read,
         dropped,
         units,

@@ -12,7 +12,7 @@
 //! Column names are matched ignoring case; other columns are dropped and
 //! reported.
 
-use super::nodal::{ModeRow, Nodal, Node, ShapeRow, Source, DOFS};
+use super::nodal::{ModeRow, Nodal, Node, RowKind, ShapeRow, Source, DOFS};
 use crate::error::{ErrorCode, Problems};
 use crate::io::grid::{self, Grid, NumberFormat, Row};
 
@@ -238,7 +238,7 @@ pub fn read(
                 node,
                 mode,
                 u,
-                at: shapes_t.source.line(row.line, None),
+                row: row.line,
             });
         }
     }
@@ -314,6 +314,7 @@ pub fn read(
         shapes,
         present,
         shapes_source,
+        shape_rows: RowKind::Lines,
         read,
         dropped,
         units: None,

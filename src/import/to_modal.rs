@@ -378,7 +378,7 @@ pub fn to_modal(p: &mut Problems, nodal: &Nodal, o: &ImportOptions) -> Option<(V
             if o.modes.is_none() && !known.contains(&row.mode) {
                 push(
                     p,
-                    &row.at,
+                    &nodal.shape_place(row.row),
                     format!(
                         "mode {} has shapes but no frequency: it is not in the modes read",
                         row.mode
@@ -391,7 +391,7 @@ pub fn to_modal(p: &mut Problems, nodal: &Nodal, o: &ImportOptions) -> Option<(V
             if !explicit_deck {
                 push(
                     p,
-                    &row.at,
+                    &nodal.shape_place(row.row),
                     format!(
                         "node {} has no coordinates: it is not in the nodes read",
                         row.node
@@ -404,10 +404,12 @@ pub fn to_modal(p: &mut Problems, nodal: &Nodal, o: &ImportOptions) -> Option<(V
         if let Some(first) = *slot {
             push(
                 p,
-                &row.at,
+                &nodal.shape_place(row.row),
                 format!(
                     "node {} in mode {} is given twice (first at {})",
-                    row.node, row.mode, nodal.shapes[first].at.words
+                    row.node,
+                    row.mode,
+                    nodal.shape_place(nodal.shapes[first].row).words
                 ),
             );
         } else {

@@ -9,7 +9,7 @@
 //! - `element`: `node_matrix` (rows `[id, x, y, z]`); `element_matrix` is
 //!   not needed.
 
-use super::nodal::{ModeRow, Nodal, Node, ShapeRow, Source};
+use super::nodal::{ModeRow, Nodal, Node, RowKind, ShapeRow, Source};
 use crate::case::reader::{describe, MAX_MAGNITUDE};
 use crate::error::{ErrorCode, Problems};
 use serde_json::Value;
@@ -277,7 +277,7 @@ pub fn read(p: &mut Problems, sources: [Source; 2], texts: [&str; 2]) -> Option<
             node: id.clone(),
             mode: j as u64 + 1,
             u: std::array::from_fn(|d| block[d][j]),
-            at: modal_src.pointer(&format!("/phi/full/{}", 6 * n)),
+            row: 6 * n,
         }));
     }
     if let Some(o) = modal.as_object() {
@@ -304,6 +304,7 @@ pub fn read(p: &mut Problems, sources: [Source; 2], texts: [&str; 2]) -> Option<
         shapes,
         present: [true; 6],
         shapes_source: modal_src,
+        shape_rows: RowKind::PhiRows,
         read,
         dropped,
         units: None,
