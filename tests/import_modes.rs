@@ -1015,3 +1015,28 @@ fn mutated_exports_and_options_never_panic_and_every_error_is_placed() {
     }
     assert!(ok > 100 && errors > 100, "{ok} imports, {errors} errors");
 }
+
+#[test]
+fn the_text_api_takes_json_texts_and_names_bad_arguments() {
+    use pkflutter::api::text::import_modes as text;
+    let (f, o) = small();
+    let files = serde_json::to_string(&f).unwrap();
+    let out: Value =
+        serde_json::from_str(&text(Some(&files), Some(&o.to_string())).unwrap()).unwrap();
+    assert_eq!(out["modal"]["stations"], json!([0.0, 10.0, 20.0]));
+    assert_eq!(out["report"]["deck_nodes"], json!(3));
+    for (files, options, path) in [
+        (None, Some(o.to_string()), "/files"),
+        (Some("[1]".to_string()), Some(o.to_string()), "/files"),
+        (
+            Some("{\"nodes\": 3}".to_string()),
+            Some(o.to_string()),
+            "/files/nodes",
+        ),
+        (Some(files.clone()), None, ""),
+        (Some(files.clone()), Some("{".to_string()), ""),
+    ] {
+        let e = text(files.as_deref(), options.as_deref()).unwrap_err();
+        assert_eq!(e.first().path, path, "{e}");
+    }
+}

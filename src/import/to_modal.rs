@@ -356,13 +356,7 @@ pub fn to_modal(p: &mut Problems, nodal: &Nodal, o: &ImportOptions) -> Option<(V
     if !p.is_empty() {
         return None;
     }
-    // deck node index → station; selected mode number → column
-    let mut deck_of: Vec<Option<usize>> = vec![None; nodal.nodes.len()];
-    for (s, st) in stations.iter().enumerate() {
-        for &n in &st.nodes {
-            deck_of[n] = Some(s);
-        }
-    }
+    // selected mode number → column
     let col_of: HashMap<u64, usize> = modes
         .iter()
         .enumerate()
