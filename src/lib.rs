@@ -30,7 +30,8 @@
 //! document's types) → [`analysis`] (solve, findings, warnings, assemble) →
 //! [`export`] (CSV) and [`api`] (the JSON-level API; [`api::text`] its
 //! JSON-text form that the WebAssembly binding calls). [`io`] reads pasted
-//! text (derivative tables, mode shapes). Leaves under everything:
+//! text (derivative tables, mode shapes); [`import`] turns nodal mode shapes
+//! exported by FE programs into a modal structure (docs/import-modes.md). Leaves under everything:
 //! [`lanes`] (two f64 lanes, SSE2/simd128, for the determinant's hot loops),
 //! [`sort`] (one stable sort for every list, for the .wasm's size) and
 //! [`finite_value`] (a typed result as JSON, refusing a non-finite number
