@@ -30,7 +30,7 @@ use crate::solver::first_crossing::FirstCrossing;
 use serde_json::Value;
 use solve::StructureJob;
 
-pub use options::{Options, MAX_THREADS, PAGE_RUN_SECONDS};
+pub use options::{available_threads, Options, MAX_THREADS, PAGE_RUN_SECONDS};
 pub use solve::MakeSolver;
 
 /// A finished analysis: the typed result and its JSON document (built once:
@@ -130,19 +130,6 @@ pub fn add_sensitivity(
         );
     }
     Ok((doc, s))
-}
-
-/// The cores of this machine (`std::thread::available_parallelism`), 1 when
-/// unknown.
-#[cfg(not(target_arch = "wasm32"))]
-pub fn available_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
-}
-
-/// One: wasm32-unknown-unknown has no threads.
-#[cfg(target_arch = "wasm32")]
-pub fn available_threads() -> usize {
-    1
 }
 
 /// The analysis and its result document (built once: the finiteness check

@@ -10,7 +10,7 @@ use crate::solver::Method;
 use serde_json::Value;
 
 /// The time guard the page puts on each run, in estimated seconds of
-/// computation ([`super::run_size`]): a run the estimate puts beyond it is
+/// computation (`analysis::run_size`): a run the estimate puts beyond it is
 /// refused before it starts, with a message saying how to make it smaller.
 pub const PAGE_RUN_SECONDS: f64 = 60.0;
 
@@ -18,17 +18,17 @@ pub const PAGE_RUN_SECONDS: f64 = 60.0;
 /// (an extra digit or three) is not an attempt to start them.
 pub const MAX_THREADS: usize = 1024;
 
-/// The choices of one run ([`super::analyze`]).
+/// The choices of one run (`analysis::analyze`).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Options {
     /// Threads for the sweep's modes and Scanlan's criterion per mode;
-    /// `None`: every core ([`super::available_threads`]). The result is the
+    /// `None`: every core ([`available_threads`]). The result is the
     /// same, bit for bit, for any number; wasm32 always uses one.
     pub threads: Option<usize>,
     /// The solver, in place of the case's `method` (`None`: the case's).
     pub method: Option<Method>,
     /// Refuse the run (`too_large`, before any solving) when its estimated
-    /// computing time exceeds this many seconds ([`super::run_size`]);
+    /// computing time exceeds this many seconds (`analysis::run_size`);
     /// `None`: no limit.
     pub max_run_seconds: Option<f64>,
     /// The Monte Carlo run's samples, computed elsewhere (the parts of a
@@ -41,7 +41,7 @@ pub struct Options {
 impl Options {
     /// The threads the run uses.
     pub fn thread_count(&self) -> usize {
-        self.threads.unwrap_or_else(super::available_threads).max(1)
+        self.threads.unwrap_or_else(available_threads).max(1)
     }
 
     /// The options as JSON (docs/api.md, "Run options"): an object with
@@ -92,6 +92,19 @@ impl Options {
             Err(p.into_error())
         }
     }
+}
+
+/// The cores of this machine (`std::thread::available_parallelism`), 1 when
+/// unknown.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn available_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// One: wasm32-unknown-unknown has no threads.
+#[cfg(target_arch = "wasm32")]
+pub fn available_threads() -> usize {
+    1
 }
 
 fn whole_threads(p: &mut Problems, x: f64, at: &str) -> Option<usize> {

@@ -12,9 +12,13 @@
 //! `--threads` (or PKFLUTTER_THREADS) sets the threads of the analysis in
 //! every mode but `--modes` and the Monte Carlo ones; `--method` and
 //! `--max-run-seconds` are the rest of the run options
-//! (`pkflutter::Options`).
+//! (`pkflutter::Options`). `--import-modes OPTIONS.json` imports the modes
+//! of a finite-element export (docs/import-modes.md) and prints
+//! `{"modal": {...}}`, its report on standard error.
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
+
+mod import_modes;
 
 use std::ffi::OsString;
 use std::io::{Read, Write};
@@ -27,6 +31,7 @@ const USAGE: &str =
        pkflutter --samples START:COUNT CASE.json
        pkflutter --merge-samples PART.jsonl... CASE.json
                  (use - to read the case from standard input)
+       pkflutter --import-modes OPTIONS.json
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -61,6 +66,11 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
   --modes        print the case with its suspension_bridge structure replaced by
                  the equivalent modal structure (computed frequencies, masses
                  and shapes), to edit or store; no flutter analysis
+  --import-modes OPTIONS.json
+                 import the modes of a finite-element export (the files
+                 named in OPTIONS.json, relative to it; docs/import-modes.md)
+                 and print {\"modal\": {...}}, a structure.modal block of the
+                 case format; what was read goes to standard error
   --threads N    run the sweep's modes on N threads (default: the environment
                  variable PKFLUTTER_THREADS, else every core); the result is
                  the same for any N
@@ -94,6 +104,7 @@ enum Output {
     /// `--merge-samples PART...`: the result document with the Monte Carlo
     /// summary of the parts.
     MergeSamples,
+    ImportModes,
 }
 
 /// What the command line asks for.
@@ -175,6 +186,7 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
                     "histogram-csv" => Output::HistogramCsv,
                     "modes" => Output::Modes,
                     "merge-samples" => Output::MergeSamples,
+                    "import-modes" => Output::ImportModes,
                     "help" => return Ok(Command::Help),
                     "version" => return Ok(Command::Version),
                     _ => return Err(Some(format!("unknown option --{name}"))),
@@ -196,7 +208,7 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
             return Err(Some(
                 "give one of --csv, --summary-csv, --mechanism-csv, --sensitivity, \
                  --sensitivity-csv, --samples-csv, --histogram-csv, --samples, \
-                 --merge-samples and --modes"
+                 --merge-samples, --modes and --import-modes"
                     .into(),
             ));
         }
@@ -265,6 +277,9 @@ fn main() -> ExitCode {
     };
     if output == Output::Modes {
         return print_modes(&text, &name);
+    }
+    if output == Output::ImportModes {
+        return import_modes::run(&text, &file);
     }
     if options.threads.is_none() {
         options.threads = match std::env::var("PKFLUTTER_THREADS") {
