@@ -97,6 +97,9 @@ export async function flutterSpeeds(): Promise<string[]> {
     const { velocity_m_s, velocity_km_h, mode, kind } = result.flutter;
     lines.push(`${mode}: ${velocity_m_s.toFixed(1)} m/s (${velocity_km_h.toFixed(0)} km/h), ${kind}`);
   }
+  const g = result.governing;
+  const verdict: "passes" | "fails" | "no_design_speed" | "no_flutter_in_range" | "below_range" = g.verdict;
+  lines.push(`verdict ${verdict}, governing ${g.velocity_m_s ?? "none"} m/s at ${g.angle_deg ?? "main"}°`);
   for (const m of result.modes) lines.push(`${m.name}: ${m.curve.delta.length} points`);
   const onsets: (Onset | null)[] = result.modes.map((m) => m.onset);
   lines.push(onsets.map((o) => o?.velocity_km_h ?? "stable").join(", "));

@@ -489,6 +489,36 @@ export interface StageResult extends StructureResult {
   name: string;
 }
 
+/** governing.verdict (docs/results.md, "governing"). */
+export type Verdict = "passes" | "fails" | "no_design_speed" | "no_flutter_in_range" | "below_range";
+
+/**
+ * The verdict over the main structure, every angle of incidence and every
+ * stage: the lowest flutter speed against the design speed. Every field is
+ * present, null where it does not apply.
+ */
+export interface Governing {
+  verdict: Verdict;
+  /** Free of flutter up to the design speed: true, false, or null when the result cannot say. */
+  passes: boolean | null;
+  /** The governing flutter speed; null without a flutter point. */
+  velocity_m_s: number | null;
+  velocity_km_h: number | null;
+  frequency_hz: number | null;
+  /** Its critical mode (below_range: the mode unstable at the lowest speed). */
+  mode: string | null;
+  /** The governing angle of incidence; null for the main structure and stages. */
+  angle_deg: number | null;
+  /** The governing stage's name; null otherwise. */
+  stage: string | null;
+  /** Governing flutter speed / design speed. */
+  margin: number | null;
+  /** no_flutter_in_range only: every structure is stable up to this speed (m/s). */
+  stable_to_m_s: number | null;
+  /** no_flutter_in_range with a design speed: stable_to_m_s / design speed, a lower bound of the margin. */
+  margin_at_least: number | null;
+}
+
 /** The result document: the same JSON as the command-line program. */
 export interface AnalysisResult extends StructureResult {
   name?: string;
@@ -501,8 +531,10 @@ export interface AnalysisResult extends StructureResult {
   wind_m_s: [number, number, number];
   profile?: ProfilePoint[];
   design_speed_m_s?: number;
-  /** Lowest flutter speed / design speed. */
+  /** Lowest flutter speed (main structure and profile) / design speed. */
   margin?: number;
+  /** The verdict: the lowest flutter speed over every structure against the design speed. */
+  governing: Governing;
   stages?: StageResult[];
   /** The computed modes, when the structure is a suspension_bridge. */
   structure_modes?: StructureModes;

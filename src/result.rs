@@ -114,6 +114,41 @@ pub struct StageResult {
     pub result: StructureResult,
 }
 
+/// The case's verdict (docs/results.md, `governing`): the lowest flutter
+/// speed over the main structure, every angle of incidence and every
+/// construction stage, and how it compares with the design speed. Every
+/// field is always present, `null` where it does not apply.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Governing {
+    /// `"passes"`, `"fails"`, `"no_design_speed"`, `"no_flutter_in_range"`
+    /// or `"below_range"`.
+    pub verdict: &'static str,
+    /// Whether the case is shown free of flutter up to the design speed:
+    /// true, false, or null when the result cannot say.
+    pub passes: Option<bool>,
+    /// The governing flutter point, null without one.
+    pub velocity_m_s: Option<f64>,
+    pub velocity_km_h: Option<f64>,
+    pub frequency_hz: Option<f64>,
+    /// The critical mode of the governing structure (for `below_range`, the
+    /// mode already unstable at the lowest speed).
+    pub mode: Option<String>,
+    /// The angle of incidence that governs; null for the main structure
+    /// and for stages.
+    pub angle_deg: Option<f64>,
+    /// The construction stage that governs; null otherwise.
+    pub stage: Option<String>,
+    /// Governing flutter speed / design speed.
+    pub margin: Option<f64>,
+    /// `no_flutter_in_range` only: every structure is stable up to this
+    /// speed (u_max, unless a static divergence or a sweep without a
+    /// converged point ends the knowledge lower).
+    pub stable_to_m_s: Option<f64>,
+    /// `no_flutter_in_range` with a design speed: `stable_to_m_s` / design
+    /// speed, a lower bound of the margin.
+    pub margin_at_least: Option<f64>,
+}
+
 /// The whole result document.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Analysis {
@@ -139,6 +174,8 @@ pub struct Analysis {
     /// Lowest flutter speed (main and profile) / design speed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub margin: Option<f64>,
+    /// The verdict over the main structure, the profile and the stages.
+    pub governing: Governing,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stages: Option<Vec<StageResult>>,
     /// The modes computed from a `suspension_bridge` structure

@@ -91,7 +91,7 @@ fn summary_csv_rows_and_columns() {
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(
             lines[0],
-            "structure,angle_deg,derivatives,mode,pkf_velocity_m_s,pkf_velocity_km_h,pkf_frequency_hz,kind,scanlan_velocity_m_s,scanlan_velocity_km_h,scanlan_frequency_hz,natural_frequency_hz,mechanical_damping_ratio,generalized_mass,margin"
+            "structure,angle_deg,derivatives,mode,pkf_velocity_m_s,pkf_velocity_km_h,pkf_frequency_hz,kind,scanlan_velocity_m_s,scanlan_velocity_km_h,scanlan_frequency_hz,natural_frequency_hz,mechanical_damping_ratio,generalized_mass,margin,verdict,passes,stage"
         );
         let m = r["modes"].as_array().unwrap().len();
         let angles = r["profile"].as_array().map_or(0, Vec::len);
@@ -101,10 +101,32 @@ fn summary_csv_rows_and_columns() {
             .flatten()
             .map(|s| s["modes"].as_array().unwrap().len())
             .sum();
-        assert_eq!(lines.len(), 1 + m * (1 + angles) + stage_modes, "{file:?}");
+        assert_eq!(lines.len(), 2 + m * (1 + angles) + stage_modes, "{file:?}");
         for line in &lines[1..] {
-            assert_eq!(cells(line).len(), 15, "{line}");
+            assert_eq!(cells(line).len(), 18, "{line}");
         }
+        // the last row is the verdict, the only one with a verdict
+        let (last, body) = lines[1..].split_last().unwrap();
+        assert!(body
+            .iter()
+            .all(|l| cells(l)[15..].iter().all(|c| c.is_empty())));
+        let (row, g) = (cells(last), &r["governing"]);
+        assert_eq!(
+            (row[0], row[15]),
+            ("governing", g["verdict"].as_str().unwrap())
+        );
+        assert_eq!(row[3], g["mode"].as_str().unwrap_or(""));
+        let number = |c: &str| (!c.is_empty()).then(|| c.parse::<f64>().unwrap());
+        assert_eq!(number(row[1]), g["angle_deg"].as_f64());
+        assert_eq!(number(row[4]), g["velocity_m_s"].as_f64());
+        assert_eq!(number(row[14]), g["margin"].as_f64());
+        assert_eq!(
+            row[16],
+            g["passes"]
+                .as_bool()
+                .map_or(String::new(), |b| b.to_string())
+        );
+        assert_eq!(row[17], g["stage"].as_str().unwrap_or(""));
         // the critical mode's row carries the flutter point, the others none
         let main: Vec<Vec<&str>> = lines[1..=m].iter().map(|l| cells(l)).collect();
         for (i, row) in main.iter().enumerate() {

@@ -3,6 +3,7 @@
 //! [`Analysis`], and the last check that no number in it is NaN or
 //! infinite.
 
+use super::governing::{self, Candidate, Standing};
 use super::solve::{Solved, StructureJob};
 use crate::case::{Case, Incidence};
 use crate::criterion::scanlan::Outcome;
@@ -96,15 +97,47 @@ pub fn profile_point(case: &Case, inc: &Incidence, r: StructureResult) -> Profil
 
 /// The whole result document of a case from the results of its
 /// structures: the margin of the lowest flutter speed (main and profile)
-/// to the design speed, and the uncertainty of the main flutter speed when
-/// the case asks for it.
+/// to the design speed, the verdict over every structure (`standings`:
+/// main, profile angles, stages, in that order, [`governing::verdict`]),
+/// and the uncertainty of the main flutter speed when the case asks for it.
 pub fn analysis(
     case: &Case,
     main: StructureResult,
     profile: Option<Vec<ProfilePoint>>,
     stages: Option<Vec<StageResult>>,
+    standings: &[Standing],
     warnings: Vec<Warning>,
 ) -> Analysis {
+    let governing = {
+        let structures = std::iter::once((None, None, &main.flutter))
+            .chain(
+                profile
+                    .iter()
+                    .flatten()
+                    .map(|p| (Some(p.angle_deg), None, &p.flutter)),
+            )
+            .chain(
+                stages
+                    .iter()
+                    .flatten()
+                    .map(|s| (None, Some(s.name.as_str()), &s.result.flutter)),
+            );
+        let candidates: Vec<Candidate> = structures
+            .zip(standings)
+            .map(|((angle_deg, stage, flutter), standing)| Candidate {
+                angle_deg,
+                stage,
+                flutter: flutter.as_ref().map(Into::into),
+                standing,
+            })
+            .collect();
+        assert_eq!(
+            candidates.len(),
+            standings.len(),
+            "one standing per structure"
+        );
+        governing::verdict(&candidates, case.design_speed)
+    };
     let lowest = main
         .flutter
         .iter()
@@ -132,6 +165,7 @@ pub fn analysis(
         profile,
         design_speed_m_s: case.design_speed,
         margin,
+        governing,
         stages,
         structure_modes: case.structure_modes.as_ref().map(|m| m.to_json()),
         uncertainty,

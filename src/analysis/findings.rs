@@ -2,7 +2,7 @@
 //! [`super::warnings`] writes them): static divergence, derivatives read
 //! beyond their table, modes that merged.
 
-use crate::aero::FlutterSystem;
+use crate::aero::{AeroDamping, FlutterSystem};
 use crate::derivatives::Source;
 use crate::solver::sweep::Sweep;
 use crate::solver::PointFailure;
@@ -35,6 +35,32 @@ pub fn first_divergence(sw: &Sweep, u_min: f64) -> Option<Divergence> {
         velocity: f.velocity,
         stable_to,
     })
+}
+
+/// The static divergence the result reports: [`first_divergence`] with the
+/// harmonic definition; none with the complex one, where a collapsed
+/// frequency is as often a mode made overdamped by the aerodynamic damping
+/// (two real roots) as a static divergence, and the sweep cannot tell which
+/// (the point failures say both; docs/results.md).
+pub fn reported_divergence(sys: &FlutterSystem, sw: &Sweep, u_min: f64) -> Option<Divergence> {
+    match sys.damping {
+        AeroDamping::Harmonic => first_divergence(sw, u_min),
+        AeroDamping::Complex => None,
+    }
+}
+
+/// Up to which speed (m/s) a structure without flutter in the range is known
+/// to be stable: the last speed before a static divergence, `u_min` when no
+/// point converged (nothing is known), else `u_max` (δ < 0 at every
+/// converged point). The `no_flutter_in_range` warning's speed and the
+/// governing verdict's `stable_to_m_s` (docs/results.md).
+pub fn stable_to(sw: &Sweep, divergence: Option<&Divergence>, u_min: f64, u_max: f64) -> f64 {
+    let converged = sw.curves.iter().any(|c| !c.p.is_empty());
+    match divergence {
+        Some(d) => d.stable_to,
+        None if !converged => u_min,
+        None => u_max,
+    }
 }
 
 /// Table sets extrapolated at reduced frequency K (per group width).

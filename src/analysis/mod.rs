@@ -18,6 +18,7 @@
 
 mod assemble;
 mod findings;
+mod governing;
 mod solve;
 pub mod warnings;
 
@@ -176,9 +177,12 @@ fn analyze_checked(
         label,
     };
     let mut warnings = Vec::new();
-    let run = |job: StructureJob, out: &mut Vec<_>| {
+    // each structure's result, and what its sweep showed for the verdict
+    let mut standings = Vec::new();
+    let mut run = |job: StructureJob, out: &mut Vec<_>| {
         let solved = solve::solve(&job);
         out.extend(warnings::for_structure(&job, &solved));
+        standings.push(governing::standing(&job, &solved));
         assemble::structure_result(&job, &solved)
     };
     let main = run(job(&case.structure, None, String::new()), &mut warnings);
@@ -207,7 +211,7 @@ fn analyze_checked(
             })
             .collect::<Vec<_>>()
     });
-    let analysis = assemble::analysis(case, main, profile, stages, warnings);
+    let analysis = assemble::analysis(case, main, profile, stages, &standings, warnings);
     // last line of defence: a result never carries NaN or infinity; checked
     // on the typed result (serde_json::to_value would write it as null), an
     // error at the pointer of the first one

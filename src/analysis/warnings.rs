@@ -30,14 +30,7 @@ fn warn(code: &'static str, message: String) -> Warning {
 pub fn for_structure(job: &StructureJob, solved: &Solved) -> Vec<Warning> {
     let (label, sys, sw) = (job.label.as_str(), &solved.sys, &solved.sweep);
     let mut out = Vec::new();
-    // with the complex definition a collapsed frequency is as often a mode
-    // made overdamped by the aerodynamic damping (two real roots) as a
-    // static divergence, and the sweep cannot tell which: no divergence is
-    // claimed then (the point failures say both; docs/results.md)
-    let divergence = match sys.damping {
-        AeroDamping::Harmonic => findings::first_divergence(sw, job.case.wind.u_min),
-        AeroDamping::Complex => None,
-    };
+    let divergence = findings::reported_divergence(sys, sw, job.case.wind.u_min);
     let flutter_speed = match &solved.onset {
         Onset::Flutter(fp) => {
             let k = fp.p.im;
@@ -162,37 +155,26 @@ fn no_flutter_in_range(
     let (label, sw) = (job.label.as_str(), &solved.sweep);
     let u_max = job.u_max();
     let converged: usize = sw.curves.iter().map(|c| c.p.len()).sum();
-    let (stable_to, message) = if let Some(d) = divergence {
+    let stable_to = findings::stable_to(sw, divergence, job.case.wind.u_min, u_max);
+    let message = if let Some(d) = divergence {
         let name = &solved.sys.modes[d.mode].name;
         let (u, before) = (d.velocity, d.stable_to);
-        (
-            before,
-            format!(
-                "{label}no flutter in the range, but the frequency of mode \"{name}\" falls to zero at {u:.3} m/s (static divergence): the deck is stable only up to {before:.3} m/s ({:.2} km/h), the last speed before",
-                km_h(before)
-            ),
+        format!(
+            "{label}no flutter in the range, but the frequency of mode \"{name}\" falls to zero at {u:.3} m/s (static divergence): the deck is stable only up to {before:.3} m/s ({:.2} km/h), the last speed before",
+            km_h(before)
         )
     } else if converged == 0 {
-        (
-            job.case.wind.u_min,
-            format!("{label}no flutter found, but no point of the sweep converged ({} points did not converge): the result says nothing about stability", sw.failures.len()),
-        )
+        format!("{label}no flutter found, but no point of the sweep converged ({} points did not converge): the result says nothing about stability", sw.failures.len())
     } else if !sw.failures.is_empty() {
-        (
-            u_max,
-            format!(
-                "{label}no flutter found in the range: δ < 0 at every converged point up to {u_max:.3} m/s ({:.2} km/h), but {} points did not converge (see the other warnings)",
-                km_h(u_max),
-                sw.failures.len()
-            ),
+        format!(
+            "{label}no flutter found in the range: δ < 0 at every converged point up to {u_max:.3} m/s ({:.2} km/h), but {} points did not converge (see the other warnings)",
+            km_h(u_max),
+            sw.failures.len()
         )
     } else {
-        (
-            u_max,
-            format!(
-                "{label}no flutter in the range: every computed mode stays stable up to {u_max:.3} m/s ({:.2} km/h)",
-                km_h(u_max)
-            ),
+        format!(
+            "{label}no flutter in the range: every computed mode stays stable up to {u_max:.3} m/s ({:.2} km/h)",
+            km_h(u_max)
         )
     };
     let mut w = warn("no_flutter_in_range", message);

@@ -1,6 +1,7 @@
 //! The summary CSV: one row per structure and mode with the pK-F flutter
 //! point (on the critical mode's row), Scanlan's criterion, the mode's
-//! properties and the design-speed margin.
+//! properties and the design-speed margin; then one `governing` row with the
+//! verdict over every structure (docs/results.md, `governing`).
 
 use super::csv::csv_field;
 use super::document::{elements, field, inconsistent, optional, At, Field};
@@ -8,7 +9,7 @@ use crate::error::Error;
 use serde_json::Value;
 
 /// Header row of [`summary_csv`].
-pub const HEADER: &str = "structure,angle_deg,derivatives,mode,pkf_velocity_m_s,pkf_velocity_km_h,pkf_frequency_hz,kind,scanlan_velocity_m_s,scanlan_velocity_km_h,scanlan_frequency_hz,natural_frequency_hz,mechanical_damping_ratio,generalized_mass,margin\n";
+pub const HEADER: &str = "structure,angle_deg,derivatives,mode,pkf_velocity_m_s,pkf_velocity_km_h,pkf_frequency_hz,kind,scanlan_velocity_m_s,scanlan_velocity_km_h,scanlan_frequency_hz,natural_frequency_hz,mechanical_damping_ratio,generalized_mass,margin,verdict,passes,stage\n";
 
 /// The summary of a result document as CSV (columns [`HEADER`]): rows of the
 /// main structure (`structure` = `main`), then of each profile angle
@@ -16,7 +17,9 @@ pub const HEADER: &str = "structure,angle_deg,derivatives,mode,pkf_velocity_m_s,
 /// structure's), then of each construction stage (its name). The flutter
 /// columns and `margin` (flutter speed / design speed) are filled on the
 /// critical mode's row only; the Scanlan columns where the criterion finds
-/// flutter. Empty cells mean "none".
+/// flutter. The last row is the document's `governing` verdict
+/// ([`governing_row`]); `verdict`, `passes` and `stage` are empty on every
+/// other row. Empty cells mean "none".
 pub fn summary_csv(result: &Value) -> Result<String, Error> {
     let root = At::root(result);
     let mut out = String::from(HEADER);
@@ -53,7 +56,63 @@ pub fn summary_csv(result: &Value) -> Result<String, Error> {
             )?;
         }
     }
+    governing_row(&mut out, &field(root, "governing")?)?;
     Ok(out)
+}
+
+/// The `governing` row: `structure` = `governing`, the governing angle
+/// (`angle_deg`), mode, flutter speed and frequency (`pkf_*`), `margin`,
+/// `verdict`, `passes` (`true`, `false` or empty) and the governing
+/// `stage`; the other cells empty.
+fn governing_row(out: &mut String, g: &Field) -> Result<(), Error> {
+    let number = |key| -> Result<String, Error> {
+        Ok(match optional(g.at(), key)? {
+            Some(f) => f.at().number()?.to_string(),
+            None => String::new(),
+        })
+    };
+    let text = |key| -> Result<String, Error> {
+        Ok(match optional(g.at(), key)? {
+            Some(f) => csv_field(f.at().string()?),
+            None => String::new(),
+        })
+    };
+    let passes = match optional(g.at(), "passes")? {
+        None => String::new(),
+        Some(f) => match f.v.as_bool() {
+            Some(b) => b.to_string(),
+            None => {
+                return Err(inconsistent(
+                    &f.path,
+                    format!("governing.passes is {}, expected true, false or null", f.v),
+                ))
+            }
+        },
+    };
+    let verdict = field(g.at(), "verdict")?;
+    let row = [
+        "governing".to_string(),
+        number("angle_deg")?,
+        String::new(),
+        text("mode")?,
+        number("velocity_m_s")?,
+        number("velocity_km_h")?,
+        number("frequency_hz")?,
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        number("margin")?,
+        csv_field(verdict.at().string()?),
+        passes,
+        text("stage")?,
+    ];
+    out.push_str(&row.join(","));
+    out.push('\n');
+    Ok(())
 }
 
 /// The rows of one structure: `at` holds `flutter` and `scanlan`; `modes`
@@ -125,6 +184,8 @@ fn block(
             Some(m) if crit => m.to_string(),
             _ => String::new(),
         });
+        // verdict, passes, stage: the governing row's only
+        row.extend(std::iter::repeat_n(String::new(), 3));
         out.push_str(&row.join(","));
         out.push('\n');
     }
