@@ -21,7 +21,7 @@ import { DerivativesCard } from "./views/derivatives.js";
 import { StructureCard } from "./views/structure.js";
 import { WindCard } from "./views/wind.js";
 import { JsonCard } from "./views/json-editor.js";
-import { CurvesCard, ModesResult, Profile, Stages, Summary, Warnings } from "./views/results.js";
+import { CurvesCard, ModesResult, PrintVerdict, Profile, Stages, Summary, Warnings } from "./views/results.js";
 import { MechanismCard } from "./views/mechanism.js";
 import { SensitivityCard } from "./views/tornado.js";
 import { UncertaintyCard } from "./views/uncertainty.js";
@@ -203,6 +203,7 @@ function App({ store }) {
   const stale = store.resultIsStale();
   return html`<${StoreContext.Provider} value=${store}>
     <${PlacementContext.Provider} value=${placement}>
+      <${PrintVerdict} />
       <a class="skip" href="#results">Skip to results</a>
       <${Toolbar} onLoadExample=${(/** @type {string} */ f) => loadExample(store, f)} onImport=${(/** @type {File} */ f) => importFile(store, f)} />
       <main class="layout">

@@ -10,6 +10,7 @@ import { minScanlan, speedIn } from "../ui/units.js";
 import { focusPath } from "./error-box.js";
 import { Curves, ProfileChart } from "./curves.js";
 import { describe } from "../state/convention.js";
+import { verdictSentence } from "../ui/verdict.js";
 
 const KIND = {
   "damping-driven": "damping-driven (the mode loses its damping; single-degree, torsional flutter)",
@@ -53,9 +54,16 @@ export function Summary() {
     : fl
       ? `${fmt(fl.velocity_m_s, 2)} m/s = ${fmt(fl.velocity_km_h, 1)} km/h`
       : `No flutter from ${sig(sp(w[0]))} to ${sig(sp(w[1]))} ${unit}`;
+  const v = verdictSentence(r, unit);
   return html`<div class="card summary" id="summary">
     <h2>Flutter</h2>
-    <p class="big" data-testid="flutter-velocity" id="flutter-velocity">${headline}</p>
+    <${VerdictLine} v=${v} testid="verdict" />
+    <p class="main-speed" id="main-speed">
+      <span class="label" data-testid="main-speed-label"
+        >${r && (r.profile || r.stages) ? "Main structure: " : "Flutter speed: "}</span
+      >
+      <span class="big" data-testid="flutter-velocity" id="flutter-velocity">${headline}</span>
+    </p>
     <dl class="facts" id="facts">
       ${facts.map(
         ([k, v, tid]) =>
@@ -67,6 +75,28 @@ export function Summary() {
       ${stale ? "The inputs have changed since this result: press Run analysis (or Ctrl+Enter) to update it." : ""}
     </p>
   </div>`;
+}
+
+/**
+ * The core's verdict as one sentence (ui/verdict.js), as text (htm inserts
+ * strings as text nodes, never as HTML: a stage name is the user's).
+ * @param {{v: {verdict: string, text: string} | null, testid: string}} props
+ */
+export function VerdictLine({ v, testid }) {
+  return html`<p
+    class=${"verdict" + (v ? " verdict-" + v.verdict : "")}
+    data-testid=${testid}
+    data-verdict=${v ? v.verdict : ""}
+  >
+    ${v ? v.text : "–"}
+  </p>`;
+}
+
+/** The printed report's first line: the same sentence as the summary's. */
+export function PrintVerdict() {
+  const store = useStore();
+  const v = verdictSentence(store.state.result, store.state.resultUnit);
+  return html`<div class="printonly print-verdict"><${VerdictLine} v=${v} testid="print-verdict" /></div>`;
 }
 
 export function Warnings() {
