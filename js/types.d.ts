@@ -557,16 +557,28 @@ export interface UncertaintySamples {
   samples: UncertaintySample[];
 }
 
+/** A quantile that needs samples whose flutter speed is outside the range:
+ * at least (above_u_max) or at most (below_u_min) bound_m_s; both_ends:
+ * unbounded (bound_m_s null). */
+export interface CensoredQuantile {
+  side: "above_u_max" | "below_u_min" | "both_ends";
+  bound_m_s: number | null;
+}
+
 /** The Monte Carlo summary (docs/results.md, "Uncertainty"). Mean, std and
  * histogram are over the samples that flutter in the wind range. */
 export interface MonteCarloSummary {
   samples: number;
   seed: number;
+  /** Samples that flutter within the range: mean, std and histogram are of these. */
+  fluttered: number;
   mean_m_s: number | null;
   std_m_s: number | null;
   /** Over every sample ranked; null where the quantile falls on a sample
    * whose speed lies outside the range. */
   quantiles: { p05: number | null; p50: number | null; p95: number | null };
+  /** For each null quantile: beyond which end of the range, and its bound. */
+  quantiles_censored: { p05: CensoredQuantile | null; p50: CensoredQuantile | null; p95: CensoredQuantile | null };
   /** counts[i] speeds in [edges[i], edges[i+1]) (the last bin closed). */
   histogram: { edges: number[]; counts: number[] };
   /** Samples without flutter up to wind.u_max. */

@@ -5,11 +5,15 @@
 //!   histogram are over the samples that flutter in the wind range: the
 //!   distribution of U_f given flutter in the range. `null` when there are
 //!   none (the std also with one).
+//!   `fluttered` counts them.
 //! - `quantiles` rank every sample: those below the range (flutter below
 //!   `wind.u_min`) lowest, those without flutter (U_f above `wind.u_max`)
 //!   highest. A quantile is the linear interpolation between the two
 //!   ranked samples around rank (n − 1)·q (numpy's default); `null` when
-//!   one of them is censored (its speed is not known).
+//!   one of them is censored (its speed is not known), and then
+//!   `quantiles_censored` says on which side and bounds it: at least the
+//!   interpolation with the unknown speeds taken as `u_max` (they are
+//!   above), at most the one with them taken as `u_min` (they are below).
 //! - `p_below_design`: the fraction of all samples with U_f below the
 //!   design speed; a sample below the range counts as below, one without
 //!   flutter as not below; `null` without a design speed, and when the
@@ -32,6 +36,26 @@ pub struct Quantiles {
     pub p95: Option<f64>,
 }
 
+/// A quantile that needs a sample whose flutter speed is outside the range.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Censored {
+    /// `"above_u_max"`: it needs samples without flutter up to u_max (and
+    /// none below the range), so it is at least `bound_m_s`;
+    /// `"below_u_min"`: samples below the range (and none without flutter),
+    /// so it is at most `bound_m_s`; `"both_ends"`: one of each, unbounded.
+    pub side: &'static str,
+    /// The bound in m/s; null for `both_ends`.
+    pub bound_m_s: Option<f64>,
+}
+
+/// Which quantiles are censored ([`Censored`]), null for a known one.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CensoredQuantiles {
+    pub p05: Option<Censored>,
+    pub p50: Option<Censored>,
+    pub p95: Option<Censored>,
+}
+
 /// `counts[i]` speeds in [edges[i], edges[i+1]), the last bin closed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Histogram {
@@ -44,9 +68,14 @@ pub struct Histogram {
 pub struct MonteCarloSummary {
     pub samples: usize,
     pub seed: u64,
+    /// Samples that flutter within the wind range: the mean, the standard
+    /// deviation and the histogram are of these only.
+    pub fluttered: usize,
     pub mean_m_s: Option<f64>,
     pub std_m_s: Option<f64>,
     pub quantiles: Quantiles,
+    /// For each quantile that is null: why, and its bound.
+    pub quantiles_censored: CensoredQuantiles,
     pub histogram: Histogram,
     /// Samples without flutter in the range.
     pub no_flutter: usize,
@@ -85,15 +114,22 @@ pub fn summarize(samples: &[FirstCrossing], r: Range) -> MonteCarloSummary {
         .filter(|_| nf > 1)
         .map(|m| (speeds.iter().map(|u| (u - m) * (u - m)).sum::<f64>() / (nf - 1) as f64).sqrt());
     let quantile = |q: f64| quantile(&speeds, below, none, q);
+    let censored = |q: f64| censored(&speeds, below, none, q, r);
     MonteCarloSummary {
         samples: samples.len(),
         seed: r.seed,
+        fluttered: nf,
         mean_m_s: mean,
         std_m_s: std,
         quantiles: Quantiles {
             p05: quantile(0.05),
             p50: quantile(0.50),
             p95: quantile(0.95),
+        },
+        quantiles_censored: CensoredQuantiles {
+            p05: censored(0.05),
+            p50: censored(0.50),
+            p95: censored(0.95),
         },
         histogram: histogram(&speeds),
         no_flutter: none,
@@ -118,6 +154,43 @@ fn quantile(sorted: &[f64], below: usize, none: usize, q: f64) -> Option<f64> {
     }
     let b = at(hi)?;
     Some(a + (h - lo as f64) * (b - a))
+}
+
+/// Why quantile q is not known, and its bound: `None` when it is known
+/// ([`quantile`] gives it).
+fn censored(sorted: &[f64], below: usize, none: usize, q: f64, r: Range) -> Option<Censored> {
+    let n = sorted.len() + below + none;
+    if n == 0 {
+        return None;
+    }
+    let h = (n - 1) as f64 * q;
+    let (lo, hi) = (h.floor() as usize, h.ceil() as usize);
+    // the ranked speed, an unknown one as the end of the range it is beyond
+    let at = |rank: usize| match rank.checked_sub(below) {
+        None => (r.u_min, Some("below_u_min")),
+        Some(i) => sorted
+            .get(i)
+            .map_or((r.u_max, Some("above_u_max")), |&u| (u, None)),
+    };
+    let ((a, sa), (b, sb)) = (at(lo), at(hi));
+    let side = match (sa.or(sb), sa.and(sb).is_some() && sa != sb) {
+        (None, _) => return None,
+        (_, true) => {
+            return Some(Censored {
+                side: "both_ends",
+                bound_m_s: None,
+            })
+        }
+        (Some(side), false) => side,
+    };
+    Some(Censored {
+        side,
+        bound_m_s: Some(if hi == lo {
+            a
+        } else {
+            a + (h - lo as f64) * (b - a)
+        }),
+    })
 }
 
 /// Equal bins from the lowest to the highest speed, ⌈√n⌉ of them up to
@@ -194,6 +267,33 @@ mod tests {
         assert_eq!(m.quantiles.p50, Some(60.0));
         assert_eq!(m.quantiles.p05, None);
         assert_eq!(m.quantiles.p95, None);
+        assert_eq!(m.fluttered, 2);
+        // p05 at rank 0.2, between below-range and 40: at most 10 + 0.2·30
+        let c = m.quantiles_censored.clone();
+        assert_eq!(c.p50, None, "known");
+        let p05 = c.p05.unwrap();
+        assert_eq!(p05.side, "below_u_min");
+        assert!((p05.bound_m_s.unwrap() - 16.0).abs() < 1e-12);
+        // p95 at rank 3.8, between two without flutter: above u_max
+        assert_eq!(
+            c.p95,
+            Some(Censored {
+                side: "above_u_max",
+                bound_m_s: Some(100.0)
+            })
+        );
+        // a quantile between a known speed and an unknown one: at least the
+        // interpolation to u_max, which the true speed exceeds
+        let one = summarize(&[Flutter(40.0), Flutter(60.0), Stable], R);
+        assert_eq!(one.quantiles.p95, None);
+        let p95 = one.quantiles_censored.p95.unwrap();
+        assert_eq!(p95.side, "above_u_max");
+        assert!((p95.bound_m_s.unwrap() - (60.0 + 0.9 * 40.0)).abs() < 1e-12);
+        assert_eq!(one.quantiles.p50, Some(60.0));
+        // one of each: nothing bounds the median
+        let ends = summarize(&[BelowRange, Stable], R);
+        assert_eq!(ends.quantiles_censored.p50.unwrap().side, "both_ends");
+        assert_eq!(ends.fluttered, 0);
         // below range and 40 are below 50
         assert_eq!(m.p_below_design, Some(0.4));
         let far = Range {

@@ -100,15 +100,22 @@ function McResult({ mc, stale }) {
   const sp = speedIn(u);
   const speed = (/** @type {number | null} */ x) => (x === null || x === undefined ? "–" : `${fmt(sp(x), 2)} ${u}`);
   const q = s.quantiles;
+  const censored = s.quantiles_censored || {};
+  // a quantile the core could not place (it needs samples outside the
+  // range) is shown by the core's bound: "> x" above u_max, "< x" below u_min
+  const quantile = (/** @type {"p05" | "p50" | "p95"} */ k) => {
+    const c = censored[k];
+    if (q[k] !== null || !c) return speed(q[k]);
+    if (c.side === "above_u_max") return `> ${speed(c.bound_m_s)}`;
+    if (c.side === "below_u_min") return `< ${speed(c.bound_m_s)}`;
+    return "unknown (samples beyond both ends of the range)";
+  };
+  const all = s.fluttered === s.samples;
   /** @type {[string, any, string][]} */
   const facts = [
+    ["Samples", `${s.samples} (seed ${s.seed}; ${s.fluttered} flutter in the wind range)`, "mc-count"],
     [
-      "Samples",
-      `${s.samples} (seed ${s.seed}; ${s.samples - s.no_flutter - s.below_range} flutter in the wind range)`,
-      "mc-count",
-    ],
-    [
-      "Mean ± std (Monte Carlo)",
+      all ? "Mean ± std (Monte Carlo)" : `Mean ± std of the ${s.fluttered} that fluttered (Monte Carlo)`,
       `${speed(s.mean_m_s)} ± ${s.std_m_s === null ? "–" : fmt(sp(s.std_m_s), 2)}`,
       "mc-mean",
     ],
@@ -119,7 +126,7 @@ function McResult({ mc, stale }) {
         : "not defined: no flutter point to differentiate in the range (see the warnings)",
       "mc-fosm",
     ],
-    ["Quantiles p05 / p50 / p95", `${speed(q.p05)} / ${speed(q.p50)} / ${speed(q.p95)}`, "mc-quantiles"],
+    ["Quantiles p05 / p50 / p95", `${quantile("p05")} / ${quantile("p50")} / ${quantile("p95")}`, "mc-quantiles"],
     ["Deterministic U_f", speed(mc.flutterSpeed), "mc-deterministic"],
     [
       "P(U_f < design speed)",
