@@ -26,7 +26,8 @@ step "Rust tests in debug (debug_assert and overflow checks on): the library's o
 # cores). Measured: 7 min from an empty target/ with the two cores shared
 # (3 min building, 4 min of tests), 2.5 min of tests with them idle.
 cargo test --lib --test accepted_roots --test cli --test conventions \
-  --test derivative_curves --test edge_cases --test examples --test iabse \
+  --test censoring --test derivative_curves --test edge_cases --test examples --test governing \
+  --test iabse --test import_modes \
   --test invalid --test mechanism --test onsets --test physics --test run_guard --test schema \
   --test sensitivity --test solver_steps --test suspension --test text_robustness \
   --test tracking --test uncertainty --test validation -- \
