@@ -12,7 +12,7 @@ mod common;
 use pkflutter::api;
 use pkflutter::case::{parse_case, parse_case_text, Case};
 use pkflutter::error::{Error, ErrorCode};
-use pkflutter::io::table_text::{parse_table, TableTextOptions};
+use pkflutter::io::table_text::{table_from_text, TableTextOptions};
 use pkflutter::result::{Analysis, Curve, StructureResult};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -612,7 +612,7 @@ fn good_table_text() -> impl Strategy<Value = String> {
 }
 
 #[test]
-fn random_text_into_parse_table_never_panics() {
+fn random_text_into_table_from_text_never_panics() {
     let ok = AtomicUsize::new(0);
     let text = prop_oneof![
         any::<String>(),
@@ -626,7 +626,7 @@ fn random_text_into_parse_table_never_panics() {
             decimal_comma: dc,
             ..TableTextOptions::default()
         };
-        match parse_table(&t, &opts) {
+        match table_from_text(&t, &opts) {
             Ok(table) => {
                 ok.fetch_add(1, Relaxed);
                 let n = table.abscissa_values.len();
@@ -649,7 +649,7 @@ fn random_text_into_parse_table_never_panics() {
                 // (within its limits on magnitudes)
                 let j = table.to_json();
                 let mut p = pkflutter::case::reader::Problems::default();
-                let _ = pkflutter::case::parse::parse_table(
+                let _ = pkflutter::case::parse_table::read_case_table(
                     &mut p,
                     &j,
                     "",

@@ -11,7 +11,7 @@ pub mod uncertainty;
 
 use crate::case::parse_case;
 use crate::case::parse_sets::read_convention;
-use crate::case::parse_table::{abscissa_of, parse_table};
+use crate::case::parse_table::{abscissa_of, read_case_table};
 use crate::case::reader::{number_array, Problems, Range};
 use crate::criterion::scanlan::{self, Outcome};
 use crate::derivatives::table::polimi_v;
@@ -122,7 +122,7 @@ pub fn convert_table(table: &Value, from: &Value, to: &Value) -> Result<Value, E
     let from_c = convention_arg(from, "/from")?;
     let to_c = convention_arg(to, "/to")?;
     let mut p = Problems::default();
-    let t = parse_table(&mut p, table, "", &from_c);
+    let t = read_case_table(&mut p, table, "", &from_c);
     let Some(t) = t.filter(|_| p.is_empty()) else {
         return Err(Error { problems: p.list });
     };

@@ -120,7 +120,7 @@ pub fn convert_table(
     super::convert_table(&t, &from, &to).map(|v| to_text(&v))
 }
 
-/// [`table_text::parse_table`]: `{table, abscissa, delimiter, decimalComma,
+/// [`table_text::table_from_text`]: `{table, abscissa, delimiter, decimalComma,
 /// warnings}`; `abscissa` is the table's abscissa key (`reduced_velocity`,
 /// `reduced_velocity_omega` or `reduced_frequency`). Options:
 /// `decimalComma`, and `form` (`"scanlan"`, the default, `"namini1992"` or
@@ -136,7 +136,7 @@ pub fn parse_table(text: Option<&str>, options: Option<&str>) -> Result<String, 
         decimal_comma: args::decimal_comma(&o)?,
         form: table_form(&o)?,
     };
-    let t = table_text::parse_table(&text, &options)?;
+    let t = table_text::table_from_text(&text, &options)?;
     Ok(to_text(&json!({
         "table": t.to_json(),
         "abscissa": t.abscissa.key(),
@@ -146,7 +146,7 @@ pub fn parse_table(text: Option<&str>, options: Option<&str>) -> Result<String, 
     })))
 }
 
-/// The `form` option of [`parse_table`]: the Scanlan form when absent or
+/// The `form` option of [`parse_table`] (`parseTable`): the Scanlan form when absent or
 /// null.
 fn table_form(options: &serde_json::Map<String, Value>) -> Result<TableForm, Error> {
     let v = match options.get("form") {

@@ -16,7 +16,6 @@ use crate::solver::Method;
 use serde_json::Value;
 
 /// Paths kept for the callers that name them here.
-pub use super::parse_table::parse_table;
 pub use super::set_names::SetNames;
 
 const TOP_KEYS: &[&str] = &[

@@ -1,9 +1,9 @@
 //! Reading `derivative_convention` and the derivative sets of
-//! `derivatives`: tables (in [`super::parse_table`]), Theodorsen's flat
+//! `derivatives`: tables (in [`super::parse_table::read_case_table`]), Theodorsen's flat
 //! plate and quasi-steady coefficients (docs/method.md §1, §6).
 
 use super::limits::MAX_SETS;
-use super::parse_table::parse_table;
+use super::parse_table::read_case_table;
 use super::reader::{show, type_name, Obj, Problems, Range};
 use crate::derivatives::{Directions, Form, QuasiSteady, Source, TableConvention};
 use crate::error::{join, ErrorCode};
@@ -198,7 +198,7 @@ pub(crate) fn parse_set(
                 }
                 return None;
             };
-            parse_table(p, obj.get("table")?, &join(path, "table"), &conv)
+            read_case_table(p, obj.get("table")?, &join(path, "table"), &conv)
                 .map(|t| Source::Table(Box::new(t)))
         }
         "theodorsen" => {

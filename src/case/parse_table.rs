@@ -71,7 +71,7 @@ pub fn abscissa_of(map: &serde_json::Map<String, Value>) -> Option<Abscissa> {
 
 /// Parse a table object given in `convention`; the result is stored in
 /// `simiu-scanlan`, pkflutter's directions, rows rising in U/(NB).
-pub fn parse_table(
+pub fn read_case_table(
     p: &mut Problems,
     v: &Value,
     path: &str,

@@ -1,5 +1,5 @@
 //! What makes a derivative table valid, wherever it came from: a table of
-//! the case format (JSON, read in `case::parse_table`) or text pasted from a
+//! the case format (JSON, read in `case::parse_table::read_case_table`) or text pasted from a
 //! spreadsheet (`io::table_text`). The rules are here once; each reader says
 //! in its own words where the fault is (a JSON pointer and row index, or a
 //! line and a cell).

@@ -10,5 +10,5 @@ pub mod table_names;
 pub mod table_text;
 
 pub use table_text::{
-    canonical_name, parse_table, Abscissa, ParsedTable, TableForm, TableTextOptions,
+    canonical_name, table_from_text, Abscissa, ParsedTable, TableForm, TableTextOptions,
 };

@@ -2,7 +2,7 @@
 //! LibreOffice, Google Sheets copy tab-separated text) or read from a CSV/TSV
 //! file.
 //!
-//! [`parse_table`] turns such text into a [`ParsedTable`], whose
+//! [`table_from_text`] turns such text into a [`ParsedTable`], whose
 //! [`ParsedTable::to_json`] is the table object of the case format,
 //! `{"reduced_velocity": [...], "H1": [...], "A2": [...], ...}` (or with
 //! `reduced_velocity_omega` or `reduced_frequency` for the abscissa). The
@@ -160,7 +160,7 @@ impl ParsedTable {
 
 /// Read a flutter-derivative table from spreadsheet or CSV/TSV text (format
 /// in the module documentation).
-pub fn parse_table(text: &str, options: &TableTextOptions) -> Result<ParsedTable, Error> {
+pub fn table_from_text(text: &str, options: &TableTextOptions) -> Result<ParsedTable, Error> {
     let Some(grid) = grid::read(text) else {
         return Err(Error::one(
             ErrorCode::InvalidTable,
@@ -500,7 +500,7 @@ mod tests {
     use crate::error::Problem;
 
     fn parse(text: &str) -> Result<ParsedTable, Error> {
-        parse_table(text, &TableTextOptions::default())
+        table_from_text(text, &TableTextOptions::default())
     }
 
     fn parse_err(text: &str) -> Error {
@@ -684,11 +684,11 @@ mod tests {
             ..TableTextOptions::default()
         };
         // Forced on, no commas in the cells.
-        let t = parse_table("U/NB\tH1\n1\t2\n2\t3\n", &comma).unwrap();
+        let t = table_from_text("U/NB\tH1\n1\t2\n2\t3\n", &comma).unwrap();
         assert!(t.decimal_comma);
         assert!(t.warnings.is_empty());
         // Forced on: decimal point is an error.
-        let e = parse_table("U/NB\tH1\n1\t2.5\n2\t3\n", &comma).unwrap_err();
+        let e = table_from_text("U/NB\tH1\n1\t2.5\n2\t3\n", &comma).unwrap_err();
         let p = only(&e);
         assert_eq!(p.path, "/rows/0/1");
         has(
@@ -696,17 +696,17 @@ mod tests {
             &["line 2", "\"H1\"", "\"2.5\"", "decimal point", "requested"],
         );
         // Forced on with comma-separated columns.
-        let e = parse_table("U/NB,H1\n1,2\n2,3\n", &comma).unwrap_err();
+        let e = table_from_text("U/NB,H1\n1,2\n2,3\n", &comma).unwrap_err();
         let p = only(&e);
         assert_eq!(p.path, "/header");
         has(p, &["line 1", "decimal comma", "tabs or semicolons"]);
         // Forced off: a decimal comma is an error.
-        let e = parse_table("U/NB\tH1\n1\t0,5\n2\t3\n", &point).unwrap_err();
+        let e = table_from_text("U/NB\tH1\n1\t0,5\n2\t3\n", &point).unwrap_err();
         let p = only(&e);
         assert_eq!(p.path, "/rows/0/1");
         has(p, &["line 2", "\"0,5\"", "is not a number", "switched off"]);
         // Forced off with decimal points: fine.
-        let t = parse_table("U/NB;H1\n1;0.5\n2;3\n", &point).unwrap();
+        let t = table_from_text("U/NB;H1\n1;0.5\n2;3\n", &point).unwrap();
         assert!(!t.decimal_comma);
     }
 
@@ -1015,7 +1015,7 @@ mod tests {
             ..TableTextOptions::default()
         };
         let text = "K\th1*\tH4\ta_2\tP1*\n0.1\t1\t2\t3\t4\n0.5\t5\t6\t7\t8\n";
-        let t = parse_table(text, &polimi).unwrap();
+        let t = table_from_text(text, &polimi).unwrap();
         assert_eq!(names(&t), vec!["h1", "h4", "a2", "p1"]);
         assert_eq!(
             t.to_json(),
@@ -1033,16 +1033,16 @@ mod tests {
                 form,
                 ..TableTextOptions::default()
             };
-            let t = parse_table(text, &o).unwrap();
+            let t = table_from_text(text, &o).unwrap();
             assert_eq!(names(&t), vec!["H1", "H4", "A2", "P1"]);
         }
         // a duplicate in the polimi form, and the polimi names in messages
-        let e = parse_table("K\th1\tH1*\n1\t2\t3\n2\t3\t4\n", &polimi).unwrap_err();
+        let e = table_from_text("K\th1\tH1*\n1\t2\t3\n2\t3\t4\n", &polimi).unwrap_err();
         let p = only(&e);
         has(p, &["(both are h1)"]);
-        let e = parse_table("K\th7\n1\t2\n2\t3\n", &polimi).unwrap_err();
+        let e = table_from_text("K\th7\n1\t2\n2\t3\n", &polimi).unwrap_err();
         has(only(&e), &["\"h7\"", "h1..h6, p1..p6, a1..a6"]);
-        let e = parse_table("K\n1\n2\n", &polimi).unwrap_err();
+        let e = table_from_text("K\n1\n2\n", &polimi).unwrap_err();
         has(only(&e), &["no derivative column", "h1..h6"]);
     }
 
@@ -1177,7 +1177,7 @@ mod tests {
             text
         };
         let max = crate::derivatives::table_rules::MAX_ROWS;
-        let ok = parse_table(&table(max), &TableTextOptions::default()).unwrap();
+        let ok = table_from_text(&table(max), &TableTextOptions::default()).unwrap();
         assert_eq!(ok.abscissa_values.len(), max);
         let e = parse_err(&table(max + 1));
         assert_eq!(e.problems.len(), 1, "{e}");
