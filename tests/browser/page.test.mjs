@@ -573,3 +573,31 @@ test("no request leaves the page origin", () => {
   );
   assert.deepEqual(foreign, []);
 });
+
+test("a bad value is outlined at its field, and no two elements share an id", { timeout: 120000 }, async () => {
+  const { context, page } = await newPage();
+  await page.goto(served.base);
+  await waitResult(page);
+  const ids = await page.evaluate(() => {
+    const seen = new Map();
+    for (const el of document.querySelectorAll("[id]")) seen.set(el.id, (seen.get(el.id) ?? 0) + 1);
+    return [...seen].filter(([, n]) => n > 1).map(([id]) => id);
+  });
+  assert.deepEqual(ids, [], `ids used more than once: ${ids.join(", ")}`);
+  const look = () =>
+    page.$eval('[data-testid="mass"]', (el) => {
+      const s = getComputedStyle(el);
+      return { background: s.backgroundColor, border: s.borderTopColor, invalid: el.getAttribute("aria-invalid") };
+    });
+  const fine = await look();
+  await page.fill('[data-testid="mass"]', "-5");
+  await page.press('[data-testid="mass"]', "Tab");
+  await page.waitForFunction(
+    () => document.querySelector('[data-testid="mass"]')?.getAttribute("aria-invalid") === "true",
+  );
+  const bad = await look();
+  // the .invalid rule wins over the rule for every input: the field is no longer white, its border red
+  assert.notEqual(bad.background, fine.background, JSON.stringify({ fine, bad }));
+  assert.notEqual(bad.border, fine.border, JSON.stringify({ fine, bad }));
+  await context.close();
+});

@@ -66,11 +66,11 @@ function SectionModel({ base, modes }) {
       <${NumberField} path=${`${base}/mass`} label="Mass m (kg/m)" testid="mass" />
       <${NumberField} path=${`${base}/inertia`} label="Mass moment of inertia I (kg·m²/m)" testid="inertia" />
       <div class="field">
-        <label for="sec-derivatives">Derivative set</label>
+        <label for="section-derivatives">Derivative set</label>
         <${Select}
           path=${`${base}/derivatives`}
           name="Derivative set"
-          id="sec-derivatives"
+          id="section-derivatives"
           options=${setOptions(store.state.case)}
         />
         <${Messages} host=${`${base}/derivatives`} />
