@@ -7,7 +7,10 @@
 // core's first-order estimate (analyze's `uncertainty.fosm`), the
 // deterministic flutter speed and the design speed in m/s, from the main
 // structure's flutter point alone. Cancel aborts every chunk (the pool ends
-// the busy workers and starts new ones).
+// the busy workers and starts new ones) and keeps what is done: the core's
+// summary of the samples 0 .. N−1 of the chunks finished in a row from the
+// first, marked partial (the chunks after a gap are dropped, so the samples
+// kept are a prefix of the run, as in a run of N samples).
 //
 // At most one chunk per worker is queued at a time (the next when one ends),
 // so a main Run started meanwhile (runner.js: the pool serves in order) waits
@@ -29,6 +32,12 @@ const CHUNKS_PER_WORKER = 8;
 
 /** @type {AbortController | null} */
 let controller = null;
+/**
+ * What the run under way has done, for Cancel: the whole case text (once read), the chunks'
+ * samples (by chunk), the display unit and the case text the run is of.
+ * @type {{whole: string | null, parts: any[][], caseText: string, unit: string} | null}
+ */
+let progress = null;
 
 /** @param {Store} store @param {Partial<McState>} patch */
 function update(store, patch) {
@@ -75,10 +84,13 @@ export function runUncertainty(store) {
   /** @type {any[][]} */
   const parts = new Array(list.length);
   let done = 0;
-  update(store, { running: true, done: 0, total, workers: n, error: null, cancelled: false });
+  progress = { whole: null, parts, caseText: s.caseText, unit };
+  const mineProgress = progress;
+  update(store, { running: true, done: 0, total, workers: n, error: null, cancelled: false, partial: false });
   store.setStatus(`Monte Carlo: ${total} samples on ${n} worker${n === 1 ? "" : "s"}…`);
   const work = fullText(JSON.stringify(c)).then((whole) => {
     if (mine.signal.aborted) throw new DOMException("This operation was aborted", "AbortError");
+    mineProgress.whole = whole;
     const point = callInWorker("uncertaintyFosm", [whole], mine.signal);
     const samples = limited(
       list.map(
@@ -150,8 +162,42 @@ export function cancelUncertainty(store) {
   controller = null;
   c.abort();
   const mc = store.state.mc;
+  const total = mc ? mc.total : 0;
   update(store, { running: false, cancelled: true });
-  store.setStatus(
-    `Monte Carlo cancelled after ${mc ? mc.done : 0} of ${mc ? mc.total : 0} samples. The previous run (if any) is still shown.`,
+  const kept = progress;
+  progress = null;
+  // the chunks finished in a row from the first: samples 0 .. N-1
+  let k = 0;
+  while (kept && k < kept.parts.length && kept.parts[k]) k++;
+  const prefix = kept ? kept.parts.slice(0, k).flat() : [];
+  if (!kept || kept.whole === null || prefix.length === 0) {
+    store.setStatus(
+      `Monte Carlo cancelled after ${mc ? mc.done : 0} of ${total} samples, before the first chunk was complete. The previous run (if any) is still shown.`,
+    );
+    return;
+  }
+  const whole = kept.whole;
+  const signal = new AbortController().signal; // the summary of what is kept is not cancelled
+  Promise.all([
+    callInWorker("uncertaintyFosm", [whole], signal),
+    callInWorker("uncertaintySummary", [whole, prefix], signal),
+  ]).then(
+    ([estimate, summary]) => {
+      if (controller !== null) return; // a new run started meanwhile
+      update(store, {
+        partial: true,
+        caseText: kept.caseText,
+        unit: kept.unit,
+        samples: prefix,
+        summary,
+        fosm: estimate.fosm,
+        flutterSpeed: estimate.flutter_velocity_m_s,
+        designSpeed: estimate.design_speed_m_s,
+      });
+      store.setStatus(
+        `Monte Carlo cancelled: the summary shown is of samples 0 to ${prefix.length - 1} (${prefix.length} of ${total}), marked partial.`,
+      );
+    },
+    (e) => failed(store, e),
   );
 }

@@ -174,40 +174,51 @@ test(
   },
 );
 
-test("Cancel stops a Monte Carlo run and leaves the page usable", { timeout: 10 * 60 * 1000 }, async () => {
-  const big = { ...withBlock, uncertainty: { ...withBlock.uncertainty, samples: 20000 } };
-  const { context, page } = await open(big);
-  await page.click('[data-testid="mc-run"]');
-  await page.waitForFunction(() => {
-    const mc = window.pkflutterPage.store.state.mc;
-    return mc && mc.running && mc.done > 0;
-  });
-  assert.ok(await page.isVisible('[data-testid="mc-progress"]'));
-  await page.click('[data-testid="mc-cancel"]');
-  const mc = await page.evaluate(() => window.pkflutterPage.store.state.mc);
-  assert.equal(mc.running, false);
-  assert.equal(mc.cancelled, true);
-  assert.ok(mc.done < 20000, `cancelled before the end (${mc.done})`);
-  assert.ok(!mc.summary, "no summary from a cancelled run");
-  assert.match(await page.textContent('[data-testid="mc-progress-text"]'), /cancelled/);
-  assert.ok(await page.isDisabled('[data-testid="mc-cancel"]'));
-  // no chunk of the cancelled run arrives later
-  const done = mc.done;
-  await page.waitForTimeout(1500);
-  assert.equal(await page.evaluate(() => window.pkflutterPage.store.state.mc.done), done);
-  // the analysis still runs, and so does a smaller Monte Carlo run
-  await page.click('[data-testid="run"]');
-  await page.waitForFunction(() => /Done/.test(document.querySelector('[data-testid="status"]').textContent));
-  await page.fill('[data-testid="mc-samples"]', "40");
-  await page.press('[data-testid="mc-samples"]', "Enter");
-  await page.click('[data-testid="mc-run"]');
-  await mcDone(page);
-  const again = await page.evaluate(() => window.pkflutterPage.store.state.mc);
-  const small = { ...big, uncertainty: { ...big.uncertainty, samples: 40 } };
-  assert.deepEqual(again.summary, node.analyze(small).uncertainty.monte_carlo);
-  assert.deepEqual(page.errors, []);
-  await context.close();
-});
+test(
+  "Cancel stops a Monte Carlo run, keeps the samples done as a partial summary, and leaves the page usable",
+  { timeout: 10 * 60 * 1000 },
+  async () => {
+    const big = { ...withBlock, uncertainty: { ...withBlock.uncertainty, samples: 20000 } };
+    const { context, page } = await open(big);
+    await page.click('[data-testid="mc-run"]');
+    await page.waitForFunction(() => {
+      const mc = window.pkflutterPage.store.state.mc;
+      return mc && mc.running && mc.done >= 500;
+    });
+    assert.ok(await page.isVisible('[data-testid="mc-progress"]'));
+    await page.click('[data-testid="mc-cancel"]');
+    const mc = await page.evaluate(() => window.pkflutterPage.store.state.mc);
+    assert.equal(mc.running, false);
+    assert.equal(mc.cancelled, true);
+    assert.ok(mc.done < 20000, `cancelled before the end (${mc.done})`);
+    assert.match(await page.textContent('[data-testid="mc-progress-text"]'), /cancelled/);
+    // the samples done are kept: the core's summary of samples 0 .. N-1, marked partial
+    await page.waitForSelector('[data-testid="mc-partial"]', { timeout: 60000 });
+    const kept = await page.evaluate(() => window.pkflutterPage.store.state.mc);
+    const n = kept.summary.samples;
+    assert.ok(n > 0 && n <= mc.done, `${n} samples kept of ${mc.done} done`);
+    assert.equal(kept.samples.length, n);
+    assert.deepEqual(kept.summary, node.uncertaintySummary(big, node.uncertaintySamples(big, 0, n).samples));
+    assert.match(await page.textContent('[data-testid="mc-partial"]'), new RegExp(`samples 0 to ${n - 1}`));
+    assert.ok(await page.isDisabled('[data-testid="mc-cancel"]'));
+    // no chunk of the cancelled run arrives later
+    const done = mc.done;
+    await page.waitForTimeout(1500);
+    assert.equal(await page.evaluate(() => window.pkflutterPage.store.state.mc.done), done);
+    // the analysis still runs, and so does a smaller Monte Carlo run
+    await page.click('[data-testid="run"]');
+    await page.waitForFunction(() => /Done/.test(document.querySelector('[data-testid="status"]').textContent));
+    await page.fill('[data-testid="mc-samples"]', "40");
+    await page.press('[data-testid="mc-samples"]', "Enter");
+    await page.click('[data-testid="mc-run"]');
+    await mcDone(page);
+    const again = await page.evaluate(() => window.pkflutterPage.store.state.mc);
+    const small = { ...big, uncertainty: { ...big.uncertainty, samples: 40 } };
+    assert.deepEqual(again.summary, node.analyze(small).uncertainty.monte_carlo);
+    assert.deepEqual(page.errors, []);
+    await context.close();
+  },
+);
 
 test(
   "the tornado of elasticities: the core's numbers, links to the fields, exports",

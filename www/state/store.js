@@ -67,7 +67,7 @@ export function withoutUncertainty(caseText) {
  * @typedef {{
  *   running: boolean, done: number, total: number, workers: number, error: string | null, cancelled: boolean,
  *   caseText?: string, unit?: string, samples?: any[], summary?: any, fosm?: any,
- *   flutterSpeed?: number | null, designSpeed?: number | null, seconds?: number
+ *   flutterSpeed?: number | null, designSpeed?: number | null, seconds?: number, partial?: boolean
  * }} McState the Uncertainty card's Monte Carlo run (mc-runner.js): the run under way, and the last one finished
  */
 

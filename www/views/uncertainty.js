@@ -80,7 +80,7 @@ function McChart({ mc }) {
       unit: u,
     };
   }, [mc.summary, mc.unit, mc.flutterSpeed, mc.designSpeed]);
-  const title = `Monte Carlo flutter speeds (${mc.summary.samples} samples)`;
+  const title = `Monte Carlo flutter speeds (${mc.summary.samples} samples${mc.partial ? ", partial" : ""})`;
   return html`<${SvgFigure} id="uncertainty-histogram" title=${title}>
     <${Histogram}
       title=${title}
@@ -113,6 +113,11 @@ function McResult({ mc, stale }) {
   const all = s.fluttered === s.samples;
   /** @type {[string, any, string][]} */
   const facts = [
+    [
+      "Structure sampled",
+      "the main structure (Monte Carlo and FOSM vary its inputs; the angles of incidence and the stages are not sampled, and P(U_f < design speed) is of the main structure)",
+      "mc-structure",
+    ],
     ["Samples", `${s.samples} (seed ${s.seed}; ${s.fluttered} flutter in the wind range)`, "mc-count"],
     [
       all ? "Mean ± std (Monte Carlo)" : `Mean ± std of the ${s.fluttered} that fluttered (Monte Carlo)`,
@@ -142,6 +147,14 @@ function McResult({ mc, stale }) {
   ];
   return html`<div class=${stale ? "mc-result stale" : "mc-result"} data-testid="mc-result">
     ${stale ? html`<p class="hint">The inputs have changed since this Monte Carlo run: run it again to update it.</p>` : null}
+    ${
+      mc.partial
+        ? html`<p class="field-msg warn" data-testid="mc-partial">
+            Partial: the run was cancelled. Everything below is of samples 0 to ${s.samples - 1} (${s.samples} of the
+            ${mc.total} asked for), the chunks finished in a row from the first.
+          </p>`
+        : null
+    }
     <dl class="facts">
       ${facts.map(
         ([k, v, tid]) =>
