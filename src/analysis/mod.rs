@@ -21,6 +21,7 @@ mod governing;
 mod options;
 pub mod run_size;
 mod solve;
+pub mod solve_for;
 pub mod warnings;
 
 use crate::case::Case;

@@ -32,6 +32,7 @@ const USAGE: &str =
        pkflutter --merge-samples PART.jsonl... CASE.json
                  (use - to read the case from standard input)
        pkflutter --import-modes OPTIONS.json
+       pkflutter --solve-for POINTER (--margin M | --target-speed U) CASE.json
 
 Computes the flutter velocity by the pK-F method (Namini, Albrecht & Bosch 1992)
 and Scanlan's single-mode criterion, and prints the result document (JSON).
@@ -71,6 +72,13 @@ and Scanlan's single-mode criterion, and prints the result document (JSON).
                  named in OPTIONS.json, relative to it; docs/import-modes.md)
                  and print {\"modal\": {...}}, a structure.modal block of the
                  case format; what was read goes to standard error
+  --solve-for POINTER --margin M | --target-speed U
+                 print {\"parameter\", \"value\", \"velocity_m_s\", \"margin\",
+                 \"iterations\"}: the value of the case's number at the JSON
+                 POINTER (e.g. /structure/section/modes/1/frequency_hz) for
+                 which the governing flutter speed is M times the design speed,
+                 or U (in the case's wind.unit); status 2 with the best value
+                 found when none meets it (docs/solve-for.md)
   --threads N    run the sweep's modes on N threads (default: the environment
                  variable PKFLUTTER_THREADS, else every core); the result is
                  the same for any N
@@ -104,6 +112,10 @@ enum Output {
     /// `--merge-samples PART...`: the result document with the Monte Carlo
     /// summary of the parts.
     MergeSamples,
+    /// `--solve-for POINTER` with `--margin M` or `--target-speed U`: the
+    /// value of that input that meets the target
+    /// (`pkflutter::analysis::solve_for`).
+    SolveFor,
     ImportModes,
 }
 
@@ -116,6 +128,8 @@ enum Command {
         /// The parts of `--merge-samples` (every file argument but the last).
         parts: Vec<OsString>,
         options: pkflutter::Options,
+        /// `--solve-for`'s pointer and target.
+        solve: Option<(String, pkflutter::analysis::solve_for::Target)>,
     },
     Help,
     Version,
@@ -130,6 +144,8 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
     let mut output = Output::Json;
     let mut files: Vec<OsString> = Vec::new();
     let mut options = pkflutter::Options::default();
+    let mut pointer: Option<String> = None;
+    let mut targets: Vec<pkflutter::analysis::solve_for::Target> = Vec::new();
     // the arguments are taken one by one, each option's value with it, so
     // `next` has no value left over to complain of
     while let Some(arg) = args.next().map_err(|e| Some(e.to_string()))? {
@@ -163,6 +179,37 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
                 let value = value.as_ref().map(|v| v.to_string_lossy());
                 let (start, count) = sample_range(value.as_deref()).map_err(Some)?;
                 Output::SamplesPart { start, count }
+            }
+            Long("solve-for") => {
+                let value = args.value().map_err(|_| {
+                    Some("--solve-for needs a JSON pointer into the case, e.g. /structure/section/modes/1/frequency_hz".to_string())
+                })?;
+                pointer = Some(value.to_string_lossy().into_owned());
+                Output::SolveFor
+            }
+            Long(flag @ ("margin" | "target-speed")) => {
+                use pkflutter::analysis::solve_for::Target;
+                let flag = flag.to_string();
+                let value = args.value().ok();
+                let value = value.as_ref().map(|v| v.to_string_lossy());
+                let x = value
+                    .as_deref()
+                    .and_then(|v| v.trim().parse::<f64>().ok())
+                    .filter(|x| x.is_finite() && *x > 0.0)
+                    .ok_or_else(|| {
+                        format!(
+                            "--{flag} must be a positive number, got {}",
+                            value
+                                .as_deref()
+                                .map_or("nothing".into(), |v| format!("\"{v}\""))
+                        )
+                    })?;
+                targets.push(if flag == "margin" {
+                    Target::Margin(x)
+                } else {
+                    Target::Speed(x)
+                });
+                continue;
             }
             Long("max-run-seconds") => {
                 let value = args.value().ok();
@@ -208,12 +255,31 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
             return Err(Some(
                 "give one of --csv, --summary-csv, --mechanism-csv, --sensitivity, \
                  --sensitivity-csv, --samples-csv, --histogram-csv, --samples, \
-                 --merge-samples, --modes and --import-modes"
+                 --merge-samples, --modes, --import-modes and --solve-for"
                     .into(),
             ));
         }
         output = wanted;
     }
+    let solve = match (pointer, targets.as_slice()) {
+        (Some(p), [t]) => Some((p, *t)),
+        (Some(_), []) => {
+            return Err(Some(
+                "--solve-for needs its target: --margin M or --target-speed U".into(),
+            ))
+        }
+        (Some(_), _) => {
+            return Err(Some(
+                "--solve-for takes one target: --margin M or --target-speed U, not both".into(),
+            ))
+        }
+        (None, []) => None,
+        (None, _) => {
+            return Err(Some(
+                "--margin and --target-speed are targets of --solve-for POINTER".into(),
+            ))
+        }
+    };
     let file = files.pop().ok_or(None)?;
     if output == Output::MergeSamples {
         if files.is_empty() {
@@ -233,17 +299,19 @@ fn parse_args(mut args: lexopt::Parser) -> Result<Command, Option<String>> {
         file,
         parts: files,
         options,
+        solve,
     })
 }
 
 fn main() -> ExitCode {
-    let (output, file, parts, mut options) = match parse_args(lexopt::Parser::from_env()) {
+    let (output, file, parts, mut options, solve) = match parse_args(lexopt::Parser::from_env()) {
         Ok(Command::Run {
             output,
             file,
             parts,
             options,
-        }) => (output, file, parts, options),
+            solve,
+        }) => (output, file, parts, options, solve),
         Ok(Command::Help) => {
             println!("{USAGE}");
             return ExitCode::SUCCESS;
@@ -299,6 +367,24 @@ fn main() -> ExitCode {
         Ok(c) => c,
         Err(e) => return invalid_case(&name, &e),
     };
+    if let Some((pointer, target)) = solve {
+        let json: serde_json::Value = serde_json::from_str(&text).expect("the case's JSON");
+        return match pkflutter::analysis::solve_for::solve_for(&json, &pointer, target, &options) {
+            Ok(solved) => {
+                for note in &solved.notes {
+                    eprintln!("pkflutter: note: {note}");
+                }
+                print_json(&solved.to_json())
+            }
+            Err(e) => {
+                eprintln!("pkflutter: {name}:");
+                for p in &e.problems {
+                    eprintln!("  {p}");
+                }
+                ExitCode::from(2)
+            }
+        };
+    }
     if output == Output::SamplesCsv || output == Output::HistogramCsv {
         return print_monte_carlo(&case, output, &name);
     }
