@@ -15,6 +15,9 @@
 //! (`pkflutter::Options`). `--import-modes OPTIONS.json` imports the modes
 //! of a finite-element export (docs/import-modes.md) and prints
 //! `{"modal": {...}}`, its report on standard error.
+//! `--solve-for POINTER --margin M | --target-speed U` prints the value of
+//! that input meeting the target governing flutter speed
+//! (`pkflutter::analysis::solve_for`, docs/solve-for.md).
 //! Exit status: 0 success, 2 invalid input (message names the JSON-pointer
 //! path, the value and what was expected), 1 other failures.
 
