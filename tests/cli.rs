@@ -85,7 +85,7 @@ fn prints_the_summary_csv_and_refuses_two_formats() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr)
-        .contains("one of --csv, --summary-csv, --mechanism-csv, --sensitivity, --sensitivity-csv, --samples-csv, --histogram-csv, --samples, --merge-samples, --modes and --import-modes"));
+        .contains("one of --csv, --summary-csv, --mechanism-csv, --sensitivity, --sensitivity-csv, --samples-csv, --histogram-csv, --samples, --merge-samples, --modes, --import-modes and --solve-for"));
     let out = bin()
         .args(["--sensitivity", "--samples-csv"])
         .arg(&file)
