@@ -600,6 +600,15 @@ const FUNCTIONS = {
     out: JSON_OUT,
   },
   importFrame: { raw: "importFrameText", args: [[ENC, "/text"]], out: JSON_OUT },
+  solveFor: {
+    raw: "solveForText",
+    args: [
+      [DOC, ""],
+      [ENC, "/pointer"],
+      [ENC, "/target"],
+    ],
+    out: JSON_OUT,
+  },
   importModes: {
     raw: "importModesText",
     args: [

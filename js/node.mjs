@@ -19,6 +19,7 @@ export const {
   parseShapes,
   importFrame,
   importModes,
+  solveFor,
   uncertaintySamples,
   uncertaintySummary,
   uncertaintyFosm,

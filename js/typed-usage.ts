@@ -16,6 +16,7 @@ import init, {
   scanlanCriterion,
   sensitivity,
   sensitivityCsv,
+  solveFor,
   theodorsenTable,
   uncertaintyFosm,
   uncertaintyHistogramCsv,
@@ -25,6 +26,7 @@ import init, {
   validate,
   version,
   type AnalysisResult,
+  type Solved,
   type FosmEstimate,
   type InputSensitivity,
   type MonteCarloSummary,
@@ -163,6 +165,10 @@ export async function flutterSpeeds(): Promise<string[]> {
     { format: "table", axes: { span: "+x", wind: "+y", up: "+z" }, damping_ratio: 0.005, mass_normalized: true },
   );
   lines.push(`${fe.modal.stations.length} stations, ${fe.report.modes.length} modes, ${fe.report.axes}`);
+  const solved: Solved = solveFor(JSON.stringify({}), "/deck_width", { margin: 1.1 });
+  lines.push(`${solved.parameter} = ${solved.value}, ${solved.notes.length} notes`);
+  // @ts-expect-error a target is {margin} or {targetSpeed}, not a number
+  solveFor("{}", "/deck_width", 1.1);
   // @ts-expect-error an axis is a signed global axis, not a word
   importModes({}, { format: "table", axes: { span: "along", wind: "+y", up: "+z" }, damping_ratio: 0.005 });
 

@@ -861,6 +861,7 @@ export type FunctionName =
   | "parseShapes"
   | "importFrame"
   | "importModes"
+  | "solveFor"
   | "uncertaintySamples"
   | "uncertaintySummary"
   | "uncertaintyFosm"
@@ -947,6 +948,33 @@ export declare function importFrame(text: string): ImportedFrame;
  * any of tables, coordinates, displacements, frequencies), as
  * `pkflutter --import-modes` reads them; errors name the file, line and
  * column (`/files/shapes/13/uz`). */
+/** What the governing flutter speed must equal in solveFor: `margin` ×
+ * the case's design speed, or `targetSpeed` in the case's `wind.unit`. */
+export type SolveTarget = { margin: number } | { targetSpeed: number };
+
+/** solveFor(): the value found (as `pkflutter --solve-for`, plus `notes`). */
+export interface Solved {
+  /** The JSON pointer solved for. */
+  parameter: string;
+  /** Its value at which the governing flutter speed meets the target. */
+  value: number;
+  /** The governing flutter speed there, m/s. */
+  velocity_m_s: number;
+  /** `governing.margin` there; null without a design speed. */
+  margin: number | null;
+  /** Analyses after the one at the case's own value. */
+  iterations: number;
+  /** Where the critical mode or the governing structure changed (a kink of U_f), in words. */
+  notes: string[];
+}
+
+/** The value of the one number of the case at JSON pointer `pointer` for
+ * which the governing flutter speed meets `target` (docs/solve-for.md:
+ * safeguarded Newton steps on the exact derivative, secant where an angle
+ * or stage governs, to 1e-9). Throws a PkflutterError when no value in the
+ * input's range meets it (`no_convergence`, naming the best value and its
+ * margin) or for a bad argument (at `/pointer`, `/target`, or in the case). */
+export declare function solveFor(c: CaseInput, pointer: string, target: SolveTarget): Solved;
 export declare function importModes(files: { [key: string]: string }, options: ImportModesOptions): ImportedModes;
 /** Samples start .. start + count of the case's Monte Carlo run (its
  * `uncertainty` block), for a pool of workers to split the run: sample i
@@ -989,6 +1017,7 @@ export interface Functions {
   parseShapes: typeof parseShapes;
   importFrame: typeof importFrame;
   importModes: typeof importModes;
+  solveFor: typeof solveFor;
   uncertaintySamples: typeof uncertaintySamples;
   uncertaintySummary: typeof uncertaintySummary;
   uncertaintyFosm: typeof uncertaintyFosm;

@@ -50,6 +50,7 @@ export const {
   parseShapes,
   importFrame,
   importModes,
+  solveFor,
   uncertaintySamples,
   uncertaintySummary,
   uncertaintyFosm,

@@ -116,6 +116,22 @@ pub fn sensitivity_text(
     run(|| text::sensitivity(utf8(&case, CASE, "")?, utf8(&options, OPTIONS, "/options")?))
 }
 
+/// The value of one input of a case that meets a target flutter speed.
+#[wasm_bindgen(js_name = solveForText)]
+pub fn solve_for_text(
+    case: Option<Vec<u8>>,
+    pointer: Option<Vec<u8>>,
+    target: Option<Vec<u8>>,
+) -> Result<String, JsValue> {
+    run(|| {
+        text::solve_for(
+            utf8(&case, CASE, "")?,
+            utf8(&pointer, "pointer", "/pointer")?,
+            utf8(&target, "target", "/target")?,
+        )
+    })
+}
+
 /// Every problem of a case as a JSON array, `[]` when it is valid (bytes
 /// that are not UTF-8 are such a problem too).
 #[wasm_bindgen(js_name = validateText)]

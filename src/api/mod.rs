@@ -41,6 +41,63 @@ pub fn sensitivity(v: &Value, options: &Options) -> Result<Value, Error> {
     crate::analysis::add_sensitivity(&case, v, run.analysis).map(|(doc, _)| doc)
 }
 
+/// The value of the number at `pointer` (a JSON string, at `/pointer`) of
+/// the case `v` for which the governing flutter speed meets `target`
+/// (`{"margin": M}` or `{"targetSpeed": U}`, U in the case's `wind.unit`;
+/// at `/target`): [`crate::analysis::solve_for::solve_for`] with the
+/// default run options. `{"parameter", "value", "velocity_m_s", "margin",
+/// "iterations", "notes"}` (`notes`: where U_f kinks, in words).
+pub fn solve_for(v: &Value, pointer: &Value, target: &Value) -> Result<Value, Error> {
+    use crate::analysis::solve_for::{solve_for, Target};
+    let Some(pointer) = pointer.as_str() else {
+        return Err(Error::one(
+            ErrorCode::InvalidInput,
+            "/pointer",
+            format!(
+                "pointer is {}, expected the JSON pointer of a number of the case, e.g. \"/deck_width\"",
+                args::describe(Some(pointer))
+            ),
+        ));
+    };
+    let wanted = "expected {\"margin\": M} (M × the design speed) or {\"targetSpeed\": U} (U in the case's wind.unit)";
+    let one = |key: &str, make: fn(f64) -> Target| -> Result<Target, Error> {
+        match target.get(key).and_then(Value::as_f64) {
+            Some(x) => Ok(make(x)),
+            None => Err(Error::one(
+                ErrorCode::InvalidInput,
+                crate::error::join("/target", key),
+                format!(
+                    "target.{key} is {}, {wanted}",
+                    args::describe(target.get(key))
+                ),
+            )),
+        }
+    };
+    let target = match target.as_object().map(|o| {
+        (
+            o.len(),
+            o.contains_key("margin"),
+            o.contains_key("targetSpeed"),
+        )
+    }) {
+        Some((1, true, false)) => one("margin", Target::Margin)?,
+        Some((1, false, true)) => one("targetSpeed", Target::Speed)?,
+        _ => {
+            return Err(Error::one(
+                ErrorCode::InvalidInput,
+                "/target",
+                format!("target is {}, {wanted}", args::describe(Some(target))),
+            ))
+        }
+    };
+    let solved = solve_for(v, pointer, target, &Options::default())?;
+    let mut doc = solved.to_json();
+    if let Value::Object(o) = &mut doc {
+        o.insert("notes".into(), json!(solved.notes));
+    }
+    Ok(doc)
+}
+
 /// Every problem of a case; empty when it is valid.
 pub fn validate(v: &Value) -> Vec<Problem> {
     match parse_case(v) {

@@ -71,6 +71,18 @@ pub fn sensitivity(case_text: Option<&str>, options_text: Option<&str>) -> Resul
     super::sensitivity(&case(case_text)?, &options).map(|v| to_text(&v))
 }
 
+/// [`super::solve_for`]: the value that meets the target.
+pub fn solve_for(
+    case_text: Option<&str>,
+    pointer: Option<&str>,
+    target: Option<&str>,
+) -> Result<String, Error> {
+    let case = case(case_text)?;
+    let pointer = args::encoded(pointer, "pointer", "/pointer")?.unwrap_or(Value::Null);
+    let target = args::encoded(target, "target", "/target")?.unwrap_or(Value::Null);
+    super::solve_for(&case, &pointer, &target).map(|v| to_text(&v))
+}
+
 /// [`super::validate`]: a JSON array of problems, `[]` for a valid case; an
 /// argument that is not a case at all is a problem too (never fails).
 pub fn validate(case_text: Option<&str>) -> String {
