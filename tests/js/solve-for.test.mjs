@@ -9,7 +9,7 @@ import { pk, readCase, throwsPk } from "./helpers.mjs";
 test("solveFor gives the program's value, and the case with it meets the target", () => {
   const c = readCase("examples/flat-plate-section.json");
   const pointer = "/structure/section/modes/1/frequency_hz";
-  const target = pk.analyze(c).governing.velocity_m_s * 1.1; // in m/s: the example's wind unit
+  const target = pk.analyze(c).governing.velocity_m_s * 0.9; // in m/s (the example's unit), inside its wind range
   assert.equal(c.wind.unit ?? "m/s", "m/s");
   const got = pk.solveFor(c, pointer, { targetSpeed: target });
   assert.equal(got.parameter, pointer);
