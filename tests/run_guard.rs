@@ -111,22 +111,10 @@ fn a_monte_carlo_run_too_large_is_refused_at_the_sample_count() {
 fn the_program_refuses_under_max_run_seconds_with_status_2() {
     for (name, case, path, _) in cases() {
         let text = serde_json::to_string(&case).unwrap();
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_pkflutter"))
-            .args(["--max-run-seconds", "60", "--summary-csv"])
-            .arg("-")
-            .stdin(std::process::Stdio::piped())
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .and_then(|mut child| {
-                use std::io::Write;
-                child.stdin.take().unwrap().write_all(text.as_bytes())?;
-                child.wait_with_output()
-            })
-            .unwrap();
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{name}: {stderr}");
-        assert!(out.stdout.is_empty(), "{name}");
+        let (status, stdout, stderr) =
+            common::run_cli_stdin_with(&["--max-run-seconds", "60", "--summary-csv"], &text);
+        assert_eq!(status, Some(2), "{name}: {stderr}");
+        assert!(stdout.is_empty(), "{name}");
         assert!(
             stderr.contains(&format!("too_large at {path}: ")),
             "{name}: {stderr}"

@@ -73,9 +73,15 @@ pub fn rel_err(a: f64, b: f64) -> f64 {
 /// Run the command-line program on `text` from standard input (`-`):
 /// (exit status, stdout, stderr).
 pub fn run_cli_stdin(text: &str) -> (Option<i32>, String, String) {
+    run_cli_stdin_with(&[], text)
+}
+
+/// [`run_cli_stdin`] with the options `args` before the `-`.
+pub fn run_cli_stdin_with(args: &[&str], text: &str) -> (Option<i32>, String, String) {
     use std::io::Write;
     use std::process::{Command, Stdio};
     let mut child = Command::new(env!("CARGO_BIN_EXE_pkflutter"))
+        .args(args)
         .arg("-")
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
